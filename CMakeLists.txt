@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.16)
+project(RefractiveScattering VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+option(BUILD_TESTING "Build the tests" ON)
+option(RS_WARNINGS_AS_ERRORS "Treat warnings in the project's own code as errors" ON)
+
+find_package(ParaView 5.11 REQUIRED
+  COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
+find_package(OpenCL REQUIRED)
+find_package(glm REQUIRED)
+if (NOT TARGET glm::glm)
+  add_library(glm::glm INTERFACE IMPORTED)
+  set_target_properties(glm::glm PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${GLM_INCLUDE_DIRS}")
+endif ()
+
+include(CTest)
+enable_testing()
+
+# Warning flags for the project's own targets (not for generated wrapping code).
+set(rs_warning_flags -Wall -Wextra)
+if (RS_WARNINGS_AS_ERRORS)
+  list(APPEND rs_warning_flags -Werror)
+endif ()
+
+# The OpenCL kernels (plain .cl files) and the pure C++ core (no VTK).
+add_subdirectory(Kernels)
+add_subdirectory(Core)
+
+# The ParaView plugin with its VTK module (Filters/).
+paraview_plugin_scan(
+  PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+  PROVIDES_PLUGINS  plugins
+  ENABLE_BY_DEFAULT ON
+  HIDE_PLUGINS_FROM_CACHE ON)
+
+foreach (module IN ITEMS VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+  if (NOT TARGET "${module}")
+    message(FATAL_ERROR "Missing required module: ${module}")
+  endif ()
+endforeach ()
+
+paraview_plugin_build(
+  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY_SUBDIRECTORY "paraview-plugins"
+  PLUGINS ${plugins}
+  AUTOLOAD ${plugins})
+
+add_subdirectory(Examples)
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

@@ -1,0 +1,1145 @@
+#include "rsLightTransport.h"
+
+#include "rsLightRays.h"
+
+#define CL_HPP_TARGET_OPENCL_VERSION 120
+#define CL_HPP_MINIMUM_OPENCL_VERSION 120
+#define CL_HPP_ENABLE_EXCEPTIONS
+#include <CL/opencl.hpp>
+
+#include "rsInitKernel.h"
+#include "rsMarchKernel.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace rs
+{
+
+namespace
+{
+// Russian roulette starts below this fraction of a ray's initial power.
+constexpr double RouletteThreshold = 1e-4;
+// Cells per brick edge for empty-space skipping.
+constexpr int BrickSize = 4;
+// Fixed-point units per unit of normalised power times h (see rsMarch.cl).
+constexpr double FixedScale = 72057594037927936.0; // 2^56
+// Refractive indices above this are rejected (the fixed-step integration of
+// the ray equation is not meant for them).
+constexpr double MaxIndex = 10.0;
+
+struct Failure : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+std::string ClErrorName(cl_int code)
+{
+  switch (code)
+  {
+    case CL_DEVICE_NOT_FOUND:
+      return "CL_DEVICE_NOT_FOUND";
+    case CL_MEM_OBJECT_ALLOCATION_FAILURE:
+      return "CL_MEM_OBJECT_ALLOCATION_FAILURE";
+    case CL_OUT_OF_RESOURCES:
+      return "CL_OUT_OF_RESOURCES";
+    case CL_OUT_OF_HOST_MEMORY:
+      return "CL_OUT_OF_HOST_MEMORY";
+    case CL_BUILD_PROGRAM_FAILURE:
+      return "CL_BUILD_PROGRAM_FAILURE";
+    case CL_INVALID_VALUE:
+      return "CL_INVALID_VALUE";
+    case CL_INVALID_BUFFER_SIZE:
+      return "CL_INVALID_BUFFER_SIZE";
+    case CL_INVALID_WORK_GROUP_SIZE:
+      return "CL_INVALID_WORK_GROUP_SIZE";
+    case CL_INVALID_KERNEL_ARGS:
+      return "CL_INVALID_KERNEL_ARGS";
+    case CL_PLATFORM_NOT_FOUND_KHR:
+      return "CL_PLATFORM_NOT_FOUND_KHR";
+    default:
+      return "OpenCL error " + std::to_string(code);
+  }
+}
+
+std::string Env(const char* name)
+{
+  const char* v = std::getenv(name);
+  return v ? std::string(v) : std::string();
+}
+
+std::string Lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+std::string FloatLiteral(double v)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.9ef", v);
+  return buf;
+}
+
+std::string DeviceTypeName(cl_device_type t)
+{
+  if (t & CL_DEVICE_TYPE_GPU)
+  {
+    return "GPU";
+  }
+  if (t & CL_DEVICE_TYPE_CPU)
+  {
+    return "CPU";
+  }
+  if (t & CL_DEVICE_TYPE_ACCELERATOR)
+  {
+    return "accelerator";
+  }
+  return "other";
+}
+
+struct Candidate
+{
+  int platform;
+  int index;
+  cl::Device device;
+  std::string name;
+  cl_device_type type;
+};
+
+std::vector<Candidate> Candidates()
+{
+  std::vector<Candidate> out;
+  std::vector<cl::Platform> platforms;
+  try
+  {
+    cl::Platform::get(&platforms);
+  }
+  catch (const cl::Error&)
+  {
+    return out; // no ICD or no platform
+  }
+  for (std::size_t p = 0; p < platforms.size(); ++p)
+  {
+    std::vector<cl::Device> devices;
+    try
+    {
+      platforms[p].getDevices(CL_DEVICE_TYPE_ALL, &devices);
+    }
+    catch (const cl::Error&)
+    {
+      continue;
+    }
+    for (std::size_t d = 0; d < devices.size(); ++d)
+    {
+      Candidate c{ static_cast<int>(p), static_cast<int>(d), devices[d],
+        devices[d].getInfo<CL_DEVICE_NAME>(), devices[d].getInfo<CL_DEVICE_TYPE>() };
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+/**
+ * Device specification: "auto" (first GPU, else first device), "gpu", "cpu",
+ * "P:D" (platform and device indices), or a case-insensitive part of the
+ * device name. The environment variable RS_OPENCL_DEVICE overrides it.
+ */
+Candidate Select(const std::string& requested)
+{
+  std::string spec = Env("RS_OPENCL_DEVICE");
+  if (spec.empty())
+  {
+    spec = requested.empty() ? "auto" : requested;
+  }
+  const auto all = Candidates();
+  if (all.empty())
+  {
+    throw Failure("No OpenCL platform or device found (is an OpenCL ICD such as "
+                  "pocl-opencl-icd installed?)");
+  }
+  const std::string s = Lower(spec);
+  auto pick = [&](cl_device_type t) -> const Candidate* {
+    for (const auto& c : all)
+    {
+      if (c.type & t)
+      {
+        return &c;
+      }
+    }
+    return nullptr;
+  };
+  const Candidate* found = nullptr;
+  if (s == "auto")
+  {
+    found = pick(CL_DEVICE_TYPE_GPU);
+    if (!found)
+    {
+      found = &all.front();
+    }
+  }
+  else if (s == "gpu" || s == "cpu" || s == "accelerator")
+  {
+    found = pick(s == "gpu" ? CL_DEVICE_TYPE_GPU
+                            : (s == "cpu" ? CL_DEVICE_TYPE_CPU : CL_DEVICE_TYPE_ACCELERATOR));
+  }
+  else
+  {
+    int p = -1, d = -1;
+    char extra = 0;
+    if (std::sscanf(s.c_str(), "%d:%d%c", &p, &d, &extra) == 2)
+    {
+      for (const auto& c : all)
+      {
+        if (c.platform == p && c.index == d)
+        {
+          found = &c;
+        }
+      }
+    }
+    else
+    {
+      for (const auto& c : all)
+      {
+        if (Lower(c.name).find(s) != std::string::npos)
+        {
+          found = &c;
+          break;
+        }
+      }
+    }
+  }
+  if (!found)
+  {
+    throw Failure("No OpenCL device matches \"" + spec + "\". Devices found:\n" + ListDevices());
+  }
+  return *found;
+}
+
+double EventSeconds(const cl::Event& e)
+{
+  try
+  {
+    const cl_ulong a = e.getProfilingInfo<CL_PROFILING_COMMAND_START>();
+    const cl_ulong b = e.getProfilingInfo<CL_PROFILING_COMMAND_END>();
+    return b > a ? static_cast<double>(b - a) * 1e-9 : 0.0;
+  }
+  catch (const cl::Error&)
+  {
+    return 0.0;
+  }
+}
+
+cl::NDRange Range3(int x, int y, int z)
+{
+  return cl::NDRange(static_cast<std::size_t>(x), static_cast<std::size_t>(y),
+    static_cast<std::size_t>(z));
+}
+
+std::size_t RoundUp(std::size_t n, std::size_t m)
+{
+  return (n + m - 1) / m * m;
+}
+
+cl_int4 Int4(int x, int y, int z)
+{
+  cl_int4 v;
+  v.s[0] = x;
+  v.s[1] = y;
+  v.s[2] = z;
+  v.s[3] = 0;
+  return v;
+}
+
+cl_float4 Float4(double x, double y, double z, double w = 0.0)
+{
+  cl_float4 v;
+  v.s[0] = static_cast<float>(x);
+  v.s[1] = static_cast<float>(y);
+  v.s[2] = static_cast<float>(z);
+  v.s[3] = static_cast<float>(w);
+  return v;
+}
+
+std::uint32_t Hash32(std::uint64_t x)
+{
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  x ^= x >> 31;
+  const auto v = static_cast<std::uint32_t>(x);
+  return v ? v : 1u;
+}
+}
+
+//------------------------------------------------------------------------------
+std::string ListDevices()
+{
+  std::ostringstream os;
+  for (const auto& c : Candidates())
+  {
+    os << c.platform << ":" << c.index << " " << c.name << " (" << DeviceTypeName(c.type) << ")\n";
+  }
+  return os.str();
+}
+
+//------------------------------------------------------------------------------
+std::string ValidateMaterial(const MaterialVolume& m)
+{
+  const Grid& g = m.grid;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (g.dims[a] < 2)
+    {
+      return "the material grid must be 3D with at least 2 points along each axis (dimensions " +
+        std::to_string(g.dims[0]) + " x " + std::to_string(g.dims[1]) + " x " +
+        std::to_string(g.dims[2]) + ")";
+    }
+    if (!(g.spacing[a] > 0.0) || !std::isfinite(g.spacing[a]))
+    {
+      return "the grid spacing must be positive and finite (axis " + std::to_string(a) +
+        ": " + std::to_string(g.spacing[a]) + ")";
+    }
+    if (!std::isfinite(g.origin[a]))
+    {
+      return "the grid origin must be finite";
+    }
+  }
+  if (!m.sigma_s || !m.sigma_a)
+  {
+    return "the scattering and absorption coefficients are missing";
+  }
+  const std::size_t n = g.numberOfPoints();
+  auto checkSigma = [n](const float* s, const char* what) -> std::string {
+    for (std::size_t i = 0; i < 3 * n; ++i)
+    {
+      if (!std::isfinite(s[i]) || s[i] < 0.0f)
+      {
+        std::ostringstream os;
+        os << what << " must be finite and non-negative: point " << i / 3 << " channel " << i % 3
+           << " holds " << s[i];
+        return os.str();
+      }
+    }
+    return std::string();
+  };
+  std::string err = checkSigma(m.sigma_s, "the scattering coefficient sigma_s");
+  if (err.empty())
+  {
+    err = checkSigma(m.sigma_a, "the absorption coefficient sigma_a");
+  }
+  if (err.empty() && m.n)
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (!std::isfinite(m.n[i]) || m.n[i] < 1.0f || m.n[i] > MaxIndex)
+      {
+        std::ostringstream os;
+        os << "the refractive index n must lie in [1, " << MaxIndex << "]: point " << i
+           << " holds " << m.n[i];
+        return os.str();
+      }
+    }
+  }
+  return err;
+}
+
+//------------------------------------------------------------------------------
+std::string ValidateLight(const Light& l)
+{
+  auto finite3 = [](const glm::dvec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+  };
+  if (!finite3(l.position) || !finite3(l.focalPoint) || !finite3(l.color) ||
+    !std::isfinite(l.intensity) || !std::isfinite(l.coneAngle))
+  {
+    return "light parameters must be finite";
+  }
+  if (l.intensity < 0.0 || l.color.x < 0.0 || l.color.y < 0.0 || l.color.z < 0.0)
+  {
+    return "light color and intensity must be non-negative";
+  }
+  if (l.type != Light::Type::Point && glm::length(l.focalPoint - l.position) <= 0.0)
+  {
+    return "the light's position and focal point coincide, so it has no direction";
+  }
+  if (l.type == Light::Type::Spot && !(l.coneAngle > 0.0))
+  {
+    return "a spot light needs a cone angle above 0 degrees";
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+struct LightTransport::Internals
+{
+  std::string Error;
+  std::string DeviceKey;
+  cl::Device Device;
+  cl::Context Context;
+  cl::CommandQueue Queue;
+  std::string DeviceName;
+  std::uint64_t DeviceMemory = 0;
+  std::uint64_t MaxAlloc = 0;
+  std::map<std::string, cl::Program> Programs;
+
+  // The prepared volume of a run (Init pass output), in kernel units.
+  struct Volume
+  {
+    int dims[3];
+    int pad;
+    int pd[3]; // padded points
+    int cd[3]; // padded cells
+    int bd[3]; // bricks
+    double h;
+    glm::dvec3 originPad; // world position of padded point (0,0,0)
+    glm::dvec3 spacingK;  // spacing / h
+    cl::Buffer sigmaS, sigmaA, gradN, flag, cellOcc, brickOcc;
+  };
+
+  void EnsureDevice(const TransportSettings& settings)
+  {
+    const Candidate c = Select(settings.device);
+    const std::string key = std::to_string(c.platform) + ":" + std::to_string(c.index) + c.name;
+    if (key == this->DeviceKey)
+    {
+      return;
+    }
+    this->Programs.clear();
+    this->Device = c.device;
+    this->Context = cl::Context(c.device);
+    this->Queue = cl::CommandQueue(this->Context, c.device, CL_QUEUE_PROFILING_ENABLE);
+    this->DeviceName = c.name;
+    this->DeviceMemory = c.device.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
+    this->MaxAlloc = c.device.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>();
+    this->DeviceKey = key;
+  }
+
+  cl::Program& Program(const char* name, const char* source, const std::string& options)
+  {
+    const std::string key = std::string(name) + "|" + options;
+    auto it = this->Programs.find(key);
+    if (it != this->Programs.end())
+    {
+      return it->second;
+    }
+    cl::Program program(this->Context, std::string(source));
+    try
+    {
+      program.build({ this->Device }, options.c_str());
+    }
+    catch (const cl::Error&)
+    {
+      std::string log;
+      try
+      {
+        log = program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(this->Device);
+      }
+      catch (const cl::Error&)
+      {
+      }
+      if (log.size() > 4000)
+      {
+        log = log.substr(0, 4000) + "\n[...]";
+      }
+      throw Failure(std::string("OpenCL kernel build failed for ") + name + " on " +
+        this->DeviceName + " with options \"" + options + "\":\n" + log);
+    }
+    return this->Programs.emplace(key, program).first->second;
+  }
+
+  std::uint64_t MemoryLimit(const TransportSettings& settings) const
+  {
+    std::uint64_t limit = this->DeviceMemory;
+    std::uint64_t cap = settings.deviceMemoryCap;
+    const std::string env = Env("RS_TEST_DEVICE_MEMORY_CAP");
+    if (!env.empty())
+    {
+      cap = std::strtoull(env.c_str(), nullptr, 10);
+    }
+    if (cap > 0)
+    {
+      limit = std::min(limit, cap);
+    }
+    return limit;
+  }
+
+  std::string BuildOptions(const TransportSettings& settings) const
+  {
+    std::string extra = settings.extraBuildOptions;
+    const std::string env = Env("RS_TEST_KERNEL_DEFINES");
+    if (!env.empty())
+    {
+      extra += " " + env;
+    }
+    return "-cl-std=CL1.2 -DRS_BRICK=" + std::to_string(BrickSize) + " " + extra;
+  }
+
+  cl::Buffer Alloc(std::size_t bytes, cl_mem_flags flags = CL_MEM_READ_WRITE)
+  {
+    return cl::Buffer(this->Context, flags, std::max<std::size_t>(bytes, 16));
+  }
+
+  /** The Init pass. */
+  Volume Prepare(const MaterialVolume& m, const TransportSettings& settings,
+    std::size_t reserveBytes, double& seconds);
+
+  /** Marches `rays` (world units); accumulates into accPhi/accSc when given. */
+  void March(Volume& vol, const RaySet& rays, double powerNorm, const TransportSettings& settings,
+    std::uint64_t memoryLeft, cl::Buffer* accPhi, cl::Buffer* accSc, int pathMax,
+    std::vector<std::vector<glm::dvec3>>* paths, TransportResult& result,
+    const ProgressCallback& progress, const ChunkCallback& chunk);
+};
+
+namespace
+{
+int Padding(double smoothing)
+{
+  return static_cast<int>(std::ceil(3.0 * smoothing)) + 2;
+}
+
+std::vector<float> GaussianWeights(double sigma)
+{
+  const int radius = static_cast<int>(std::ceil(3.0 * sigma));
+  std::vector<float> w(2 * radius + 1, 1.0f);
+  if (radius > 0)
+  {
+    double sum = 0.0;
+    std::vector<double> d(w.size());
+    for (int o = -radius; o <= radius; ++o)
+    {
+      d[o + radius] = std::exp(-0.5 * o * o / (sigma * sigma));
+      sum += d[o + radius];
+    }
+    for (std::size_t i = 0; i < w.size(); ++i)
+    {
+      w[i] = static_cast<float>(d[i] / sum);
+    }
+  }
+  return w;
+}
+
+/** Bytes of device memory the Init pass needs. */
+std::uint64_t VolumeBytes(const Grid& g, int pad)
+{
+  const std::uint64_t n = g.numberOfPoints();
+  std::uint64_t np = 1, nc = 1, nb = 1;
+  for (int a = 0; a < 3; ++a)
+  {
+    const std::uint64_t p = static_cast<std::uint64_t>(g.dims[a]) + 2 * pad;
+    np *= p;
+    nc *= p - 1;
+    nb *= (p - 1 + BrickSize - 1) / BrickSize;
+  }
+  // sigma_s, sigma_a (float4), n input; two float scratch grids, grad_n
+  // (float4), two flag grids, cells, bricks; the two accumulators (3 ulong).
+  return n * (16 + 16 + 4) + np * (4 + 4 + 16 + 1 + 1) + nc + nb + n * 48;
+}
+
+std::uint64_t RayBytes(int hcap, int pathMax)
+{
+  // 9 float4/uint4 state and tally arrays, history (2 float4 per slot), count,
+  // optional path.
+  return 9 * 16 + static_cast<std::uint64_t>(hcap) * 32 + 4 +
+    static_cast<std::uint64_t>(pathMax) * 16;
+}
+
+int MaxPieces(double stepSize)
+{
+  return 3 * (static_cast<int>(std::floor(2.0 * stepSize)) + 1) + 1;
+}
+}
+
+//------------------------------------------------------------------------------
+LightTransport::Internals::Volume LightTransport::Internals::Prepare(
+  const MaterialVolume& m, const TransportSettings& settings, std::size_t reserveBytes,
+  double& seconds)
+{
+  Volume vol;
+  const Grid& g = m.grid;
+  vol.pad = Padding(settings.gradientSmoothing);
+  vol.h = g.voxelSize();
+  vol.spacingK = g.spacing / vol.h;
+  vol.originPad = g.origin - static_cast<double>(vol.pad) * g.spacing;
+  for (int a = 0; a < 3; ++a)
+  {
+    vol.dims[a] = g.dims[a];
+    vol.pd[a] = g.dims[a] + 2 * vol.pad;
+    vol.cd[a] = vol.pd[a] - 1;
+    vol.bd[a] = (vol.cd[a] + BrickSize - 1) / BrickSize;
+  }
+  const std::size_t n = g.numberOfPoints();
+  const std::size_t np = static_cast<std::size_t>(vol.pd[0]) * vol.pd[1] * vol.pd[2];
+  const std::size_t nc = static_cast<std::size_t>(vol.cd[0]) * vol.cd[1] * vol.cd[2];
+  const std::size_t nb = static_cast<std::size_t>(vol.bd[0]) * vol.bd[1] * vol.bd[2];
+
+  const std::uint64_t need = VolumeBytes(g, vol.pad) + reserveBytes;
+  const std::uint64_t limit = this->MemoryLimit(settings);
+  const std::uint64_t largest = std::max<std::uint64_t>(np * 16, n * 48 / 2);
+  if (need > limit || largest > this->MaxAlloc)
+  {
+    std::ostringstream os;
+    os << "out of device memory: the volume (" << g.dims[0] << " x " << g.dims[1] << " x "
+       << g.dims[2] << ") needs " << need / (1024 * 1024) << " MiB on " << this->DeviceName
+       << ", which offers " << limit / (1024 * 1024) << " MiB (largest buffer "
+       << this->MaxAlloc / (1024 * 1024) << " MiB)";
+    throw Failure(os.str());
+  }
+
+  // Coefficients per h, as float4 (RGB + pad).
+  std::vector<cl_float4> ss(n), sa(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    ss[i] = Float4(m.sigma_s[3 * i] * vol.h, m.sigma_s[3 * i + 1] * vol.h,
+      m.sigma_s[3 * i + 2] * vol.h);
+    sa[i] = Float4(m.sigma_a[3 * i] * vol.h, m.sigma_a[3 * i + 1] * vol.h,
+      m.sigma_a[3 * i + 2] * vol.h);
+  }
+  std::vector<float> nIn(m.n ? std::vector<float>(m.n, m.n + n) : std::vector<float>(n, 1.0f));
+  const std::vector<float> weights = GaussianWeights(settings.gradientSmoothing);
+  const int radius = static_cast<int>(weights.size() / 2);
+
+  const std::string options = this->BuildOptions(settings);
+  cl::Program& program = this->Program("rsInit.cl", rsInitKernel, options);
+
+  vol.sigmaS = this->Alloc(n * 16, CL_MEM_READ_ONLY);
+  vol.sigmaA = this->Alloc(n * 16, CL_MEM_READ_ONLY);
+  cl::Buffer nBuf = this->Alloc(n * 4, CL_MEM_READ_ONLY);
+  cl::Buffer a = this->Alloc(np * 4), b = this->Alloc(np * 4);
+  cl::Buffer w = this->Alloc(weights.size() * 4, CL_MEM_READ_ONLY);
+  vol.gradN = this->Alloc(np * 16);
+  cl::Buffer medium = this->Alloc(np);
+  vol.flag = this->Alloc(np);
+  vol.cellOcc = this->Alloc(nc);
+  vol.brickOcc = this->Alloc(nb);
+
+  cl::CommandQueue& q = this->Queue;
+  q.enqueueWriteBuffer(vol.sigmaS, CL_FALSE, 0, n * 16, ss.data());
+  q.enqueueWriteBuffer(vol.sigmaA, CL_FALSE, 0, n * 16, sa.data());
+  q.enqueueWriteBuffer(nBuf, CL_FALSE, 0, n * 4, nIn.data());
+  q.enqueueWriteBuffer(w, CL_FALSE, 0, weights.size() * 4, weights.data());
+
+  const cl_int4 dims = Int4(vol.dims[0], vol.dims[1], vol.dims[2]);
+  const cl_int4 pd = Int4(vol.pd[0], vol.pd[1], vol.pd[2]);
+  const cl_int4 cdv = Int4(vol.cd[0], vol.cd[1], vol.cd[2]);
+  const cl_int4 bdv = Int4(vol.bd[0], vol.bd[1], vol.bd[2]);
+  const cl::NDRange padRange = Range3(vol.pd[0], vol.pd[1], vol.pd[2]);
+  std::vector<cl::Event> events;
+  auto run = [&](cl::Kernel& k, const cl::NDRange& range) {
+    cl::Event e;
+    q.enqueueNDRangeKernel(k, cl::NullRange, range, cl::NullRange, nullptr, &e);
+    events.push_back(e);
+  };
+
+  cl::Kernel padK(program, "rs_pad_index");
+  padK.setArg(0, nBuf);
+  padK.setArg(1, a);
+  padK.setArg(2, dims);
+  padK.setArg(3, vol.pad);
+  run(padK, padRange);
+
+  cl::Kernel smooth(program, "rs_smooth_axis");
+  cl::Buffer* src = &a;
+  cl::Buffer* dst = &b;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    smooth.setArg(0, *src);
+    smooth.setArg(1, *dst);
+    smooth.setArg(2, w);
+    smooth.setArg(3, radius);
+    smooth.setArg(4, axis);
+    smooth.setArg(5, pd);
+    run(smooth, padRange);
+    std::swap(src, dst);
+  }
+
+  cl::Kernel grad(program, "rs_gradient");
+  grad.setArg(0, *src);
+  grad.setArg(1, vol.gradN);
+  grad.setArg(2, pd);
+  grad.setArg(3,
+    Float4(0.5 / vol.spacingK.x, 0.5 / vol.spacingK.y, 0.5 / vol.spacingK.z));
+  run(grad, padRange);
+
+  cl::Kernel med(program, "rs_medium_points");
+  med.setArg(0, vol.sigmaS);
+  med.setArg(1, vol.sigmaA);
+  med.setArg(2, vol.gradN);
+  med.setArg(3, medium);
+  med.setArg(4, dims);
+  med.setArg(5, vol.pad);
+  med.setArg(6, 1e-6f);
+  run(med, padRange);
+
+  cl::Kernel dil(program, "rs_dilate");
+  dil.setArg(0, medium);
+  dil.setArg(1, vol.flag);
+  dil.setArg(2, pd);
+  run(dil, padRange);
+
+  cl::Kernel cells(program, "rs_cell_occupancy");
+  cells.setArg(0, vol.flag);
+  cells.setArg(1, vol.cellOcc);
+  cells.setArg(2, pd);
+  run(cells, Range3(vol.cd[0], vol.cd[1], vol.cd[2]));
+
+  cl::Kernel bricks(program, "rs_brick_occupancy");
+  bricks.setArg(0, vol.cellOcc);
+  bricks.setArg(1, vol.brickOcc);
+  bricks.setArg(2, cdv);
+  bricks.setArg(3, bdv);
+  run(bricks, Range3(vol.bd[0], vol.bd[1], vol.bd[2]));
+
+  q.finish();
+  seconds = 0.0;
+  for (const auto& e : events)
+  {
+    seconds += EventSeconds(e);
+  }
+  return vol;
+}
+
+//------------------------------------------------------------------------------
+void LightTransport::Internals::March(Volume& vol, const RaySet& rays, double powerNorm,
+  const TransportSettings& settings, std::uint64_t memoryLeft, cl::Buffer* accPhi,
+  cl::Buffer* accSc, int pathMax, std::vector<std::vector<glm::dvec3>>* paths,
+  TransportResult& result, const ProgressCallback& progress, const ChunkCallback& chunk)
+{
+  const int k = settings.rayHistoryLength;
+  const int maxPieces = MaxPieces(settings.stepSize);
+  const int hcap = k + maxPieces + 1;
+  const int maxSteps = static_cast<int>(std::min(1e9,
+    16.0 * (vol.pd[0] + vol.pd[1] + vol.pd[2]) / settings.stepSize));
+
+  std::string options = this->BuildOptions(settings);
+  options += " -DRS_K=" + std::to_string(k) + " -DRS_HCAP=" + std::to_string(hcap) +
+    " -DRS_MAX_PIECES=" + std::to_string(maxPieces) + " -DRS_STEP=" +
+    FloatLiteral(settings.stepSize) + " -DRS_ROULETTE=" + FloatLiteral(RouletteThreshold);
+  cl::Program& program = this->Program("rsMarch.cl", rsMarchKernel, options);
+  cl::Kernel march(program, "rs_march");
+  cl::Kernel transfer(program, "rs_transfer");
+
+  // Rays per batch: what fits in a quarter of the memory left, at most 2^20.
+  const std::uint64_t perRay = RayBytes(hcap, pathMax);
+  std::uint64_t batch = std::max<std::uint64_t>(256, memoryLeft / 4 / perRay);
+  batch = std::min<std::uint64_t>(batch, std::uint64_t(1) << 20);
+  batch = std::min<std::uint64_t>(batch, this->MaxAlloc / (static_cast<std::uint64_t>(hcap) * 32));
+  batch = std::min<std::uint64_t>(batch, std::max<std::size_t>(rays.size(), 1));
+  if (batch * perRay > memoryLeft)
+  {
+    throw Failure("out of device memory: no room left for the light rays");
+  }
+
+  const std::size_t B = static_cast<std::size_t>(batch);
+  cl::Buffer bx = this->Alloc(B * 16), bv = this->Alloc(B * 16), bP = this->Alloc(B * 16);
+  cl::Buffer bmeta = this->Alloc(B * 16);
+  cl::Buffer tAbs = this->Alloc(B * 16), tSc = this->Alloc(B * 16), tEsc = this->Alloc(B * 16);
+  cl::Buffer tEnt = this->Alloc(B * 16), tRou = this->Alloc(B * 16);
+  cl::Buffer hist = this->Alloc(B * static_cast<std::size_t>(hcap) * 32);
+  cl::Buffer count = this->Alloc(B * 4);
+  cl::Buffer alive = this->Alloc(4);
+  cl::Buffer path = this->Alloc(B * static_cast<std::size_t>(std::max(pathMax, 0)) * 16);
+  cl::Buffer dummyAcc;
+  if (!accPhi)
+  {
+    dummyAcc = this->Alloc(16);
+  }
+
+  const cl_int4 dims = Int4(vol.dims[0], vol.dims[1], vol.dims[2]);
+  const cl_float4 spacing = Float4(vol.spacingK.x, vol.spacingK.y, vol.spacingK.z);
+  cl::CommandQueue& q = this->Queue;
+
+  std::vector<cl_float4> hx(B), hv(B), hP(B), zero(B, Float4(0, 0, 0));
+  std::vector<cl_uint4> hmeta(B);
+  std::vector<cl_float4> rA(B), rS(B), rE(B), rN(B), rR(B);
+  std::vector<cl_float4> hpath;
+
+  const std::size_t total = rays.size();
+  const std::size_t nBatches = (total + B - 1) / B;
+  for (std::size_t b0 = 0, bi = 0; b0 < total; b0 += B, ++bi)
+  {
+    const std::size_t nb = std::min(B, total - b0);
+    for (std::size_t i = 0; i < nb; ++i)
+    {
+      const glm::dvec3 x = (rays.origins[b0 + i] - vol.originPad) / vol.h;
+      const glm::dvec3& d = rays.directions[b0 + i];
+      const glm::dvec3 P = rays.powers[b0 + i] / powerNorm;
+      hx[i] = Float4(x.x, x.y, x.z);
+      hv[i] = Float4(d.x, d.y, d.z);
+      hP[i] = Float4(P.x, P.y, P.z, std::max(P.x, std::max(P.y, P.z)));
+      cl_uint4 meta;
+      meta.s[0] = Hash32((settings.seed << 32) ^ (b0 + i));
+      meta.s[1] = 0;      // alive
+      meta.s[2] = 0;      // steps
+      meta.s[3] = 2u;     // RS_FLAG_INIT_V
+      hmeta[i] = meta;
+    }
+    q.enqueueWriteBuffer(bx, CL_FALSE, 0, nb * 16, hx.data());
+    q.enqueueWriteBuffer(bv, CL_FALSE, 0, nb * 16, hv.data());
+    q.enqueueWriteBuffer(bP, CL_FALSE, 0, nb * 16, hP.data());
+    q.enqueueWriteBuffer(bmeta, CL_FALSE, 0, nb * 16, hmeta.data());
+    for (cl::Buffer* t : { &tAbs, &tSc, &tEsc, &tEnt, &tRou })
+    {
+      q.enqueueWriteBuffer(*t, CL_FALSE, 0, nb * 16, zero.data());
+    }
+
+    int a = 0;
+    march.setArg(a++, bx);
+    march.setArg(a++, bv);
+    march.setArg(a++, bP);
+    march.setArg(a++, bmeta);
+    march.setArg(a++, tAbs);
+    march.setArg(a++, tSc);
+    march.setArg(a++, tEsc);
+    march.setArg(a++, tEnt);
+    march.setArg(a++, tRou);
+    march.setArg(a++, hist);
+    march.setArg(a++, count);
+    march.setArg(a++, vol.sigmaS);
+    march.setArg(a++, vol.sigmaA);
+    march.setArg(a++, vol.gradN);
+    march.setArg(a++, vol.flag);
+    march.setArg(a++, vol.cellOcc);
+    march.setArg(a++, vol.brickOcc);
+    march.setArg(a++, alive);
+    march.setArg(a++, path);
+    march.setArg(a++, pathMax);
+    march.setArg(a++, maxSteps);
+    march.setArg(a++, static_cast<cl_int>(nb));
+    march.setArg(a++, dims);
+    march.setArg(a++, vol.pad);
+    march.setArg(a++, spacing);
+
+    transfer.setArg(0, hist);
+    transfer.setArg(1, count);
+    transfer.setArg(2, accPhi ? *accPhi : dummyAcc);
+    transfer.setArg(3, accSc ? *accSc : dummyAcc);
+    transfer.setArg(4, static_cast<cl_int>(nb));
+    transfer.setArg(5, static_cast<cl_float>(FixedScale));
+
+    const cl::NDRange rayRange(RoundUp(nb, 64));
+    const cl::NDRange slotRange(RoundUp(nb * static_cast<std::size_t>(hcap), 256));
+    cl_int nAlive = static_cast<cl_int>(nb);
+    while (nAlive > 0)
+    {
+      const cl_int zeroCount = 0;
+      q.enqueueFillBuffer(alive, zeroCount, 0, sizeof(cl_int));
+      cl::Event em, et;
+      q.enqueueNDRangeKernel(march, cl::NullRange, rayRange, cl::NullRange, nullptr, &em);
+      if (accPhi)
+      {
+        q.enqueueNDRangeKernel(transfer, cl::NullRange, slotRange, cl::NullRange, nullptr, &et);
+      }
+      q.enqueueReadBuffer(alive, CL_TRUE, 0, sizeof(cl_int), &nAlive);
+      result.marchSeconds += EventSeconds(em);
+      if (accPhi)
+      {
+        result.transferSeconds += EventSeconds(et);
+      }
+      if (chunk)
+      {
+        chunk(result.chunks);
+      }
+      ++result.chunks;
+      if (progress)
+      {
+        const double done = (static_cast<double>(bi) +
+                              1.0 - static_cast<double>(nAlive) / static_cast<double>(nb)) /
+          static_cast<double>(nBatches);
+        if (!progress(std::min(done, 1.0)))
+        {
+          throw Failure("aborted");
+        }
+      }
+    }
+
+    // Tallies of the batch, summed in double in ray order (deterministic).
+    q.enqueueReadBuffer(bP, CL_FALSE, 0, nb * 16, hP.data());
+    q.enqueueReadBuffer(bmeta, CL_FALSE, 0, nb * 16, hmeta.data());
+    q.enqueueReadBuffer(tAbs, CL_FALSE, 0, nb * 16, rA.data());
+    q.enqueueReadBuffer(tSc, CL_FALSE, 0, nb * 16, rS.data());
+    q.enqueueReadBuffer(tEsc, CL_FALSE, 0, nb * 16, rE.data());
+    q.enqueueReadBuffer(tEnt, CL_FALSE, 0, nb * 16, rN.data());
+    q.enqueueReadBuffer(tRou, CL_TRUE, 0, nb * 16, rR.data());
+    auto add = [powerNorm](glm::dvec3& acc, const cl_float4& v) {
+      acc += powerNorm * glm::dvec3(v.s[0], v.s[1], v.s[2]);
+    };
+    for (std::size_t i = 0; i < nb; ++i)
+    {
+      add(result.budget.absorbed, rA[i]);
+      add(result.budget.scattered, rS[i]);
+      add(result.budget.escaped, rE[i]);
+      add(result.budget.entered, rN[i]);
+      add(result.budget.rouletteNet, rR[i]);
+      if (hmeta[i].s[1] == 3u || hmeta[i].s[1] == 0u) // capped (or alive)
+      {
+        add(result.budget.inFlight, hP[i]);
+      }
+      result.steps += hmeta[i].s[2];
+    }
+    result.raysTraced += nb;
+
+    if (paths && pathMax > 0)
+    {
+      hpath.resize(nb * static_cast<std::size_t>(pathMax));
+      q.enqueueReadBuffer(path, CL_TRUE, 0, hpath.size() * 16, hpath.data());
+      for (std::size_t i = 0; i < nb; ++i)
+      {
+        std::vector<glm::dvec3>& out = (*paths)[b0 + i];
+        const unsigned n = std::min<unsigned>(hmeta[i].s[2], static_cast<unsigned>(pathMax));
+        for (unsigned s = 0; s < n; ++s)
+        {
+          const cl_float4& p = hpath[i * pathMax + s];
+          out.push_back(vol.originPad + vol.h * glm::dvec3(p.s[0], p.s[1], p.s[2]));
+        }
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+LightTransport::LightTransport()
+  : Impl(new Internals)
+{
+}
+
+LightTransport::~LightTransport() = default;
+
+const std::string& LightTransport::LastError() const
+{
+  return this->Impl->Error;
+}
+
+namespace
+{
+std::string ValidateSettings(const TransportSettings& s)
+{
+  if (s.rayHistoryLength < 1 || s.rayHistoryLength > 4096)
+  {
+    return "RayHistoryLength must lie in [1, 4096]";
+  }
+  if (!(s.stepSize >= 0.01 && s.stepSize <= 4.0))
+  {
+    return "StepSize must lie in [0.01, 4] voxels";
+  }
+  if (!(s.gradientSmoothing >= 0.0 && s.gradientSmoothing <= 16.0))
+  {
+    return "GradientSmoothing must lie in [0, 16] voxels";
+  }
+  if (!(s.raysPerVoxel >= 0.01 && s.raysPerVoxel <= 4096.0))
+  {
+    return "RaysPerVoxel must lie in [0.01, 4096]";
+  }
+  return std::string();
+}
+}
+
+//------------------------------------------------------------------------------
+bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light>& lights,
+  const TransportSettings& settings, TransportResult& result, const ProgressCallback& progress,
+  const ChunkCallback& chunk)
+{
+  const auto start = std::chrono::steady_clock::now();
+  Internals& I = *this->Impl;
+  I.Error.clear();
+  result = TransportResult();
+  try
+  {
+    std::string err = ValidateSettings(settings);
+    if (err.empty())
+    {
+      err = ValidateMaterial(material);
+    }
+    if (!err.empty())
+    {
+      throw Failure(err);
+    }
+    if (lights.empty())
+    {
+      throw Failure("there are no lights");
+    }
+    for (const auto& l : lights)
+    {
+      err = ValidateLight(l);
+      if (!err.empty())
+      {
+        throw Failure(err);
+      }
+    }
+
+    I.EnsureDevice(settings);
+    result.deviceName = I.DeviceName;
+
+    // Launch the rays (host, GLM) into the box padded by the smoothing margin.
+    const auto raysStart = std::chrono::steady_clock::now();
+    const Grid& g = material.grid;
+    const int pad = Padding(settings.gradientSmoothing);
+    Box box{ g.lower() - static_cast<double>(pad) * g.spacing,
+      g.upper() + static_cast<double>(pad) * g.spacing };
+    RaySet rays;
+    for (std::size_t i = 0; i < lights.size(); ++i)
+    {
+      rays.append(GenerateLightRays(lights[i], box, g.voxelSize(), settings.raysPerVoxel,
+        settings.seed * 1000003ull + i));
+    }
+    double powerNorm = 0.0;
+    {
+      glm::dvec3 sum(0.0);
+      for (const auto& p : rays.powers)
+      {
+        sum += p;
+      }
+      powerNorm = std::max(sum.x, std::max(sum.y, sum.z));
+    }
+    result.raySetupSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - raysStart).count();
+    if (!(powerNorm > 0.0))
+    {
+      throw Failure(rays.size() == 0
+          ? "no light reaches the volume (check the lights' positions and directions)"
+          : "the lights carry no power (color or intensity is zero)");
+    }
+
+    const std::size_t n = g.numberOfPoints();
+    const std::uint64_t limit = I.MemoryLimit(settings);
+    const int hcap = settings.rayHistoryLength + MaxPieces(settings.stepSize) + 1;
+    // Reserve room for at least a small batch of rays when checking the volume.
+    const std::uint64_t minRays = RayBytes(hcap, 0) * 256;
+    Internals::Volume vol = I.Prepare(material, settings, minRays, result.initSeconds);
+
+    cl::Buffer accPhi = I.Alloc(n * 24), accSc = I.Alloc(n * 24);
+    const cl_ulong zero = 0;
+    I.Queue.enqueueFillBuffer(accPhi, zero, 0, n * 24);
+    I.Queue.enqueueFillBuffer(accSc, zero, 0, n * 24);
+    const std::uint64_t used = VolumeBytes(g, vol.pad);
+    const std::uint64_t left = limit > used ? limit - used : 0;
+    I.March(vol, rays, powerNorm, settings, left, &accPhi, &accSc, 0, nullptr, result, progress,
+      chunk);
+
+    std::vector<cl_ulong> phi(3 * n), sc(3 * n);
+    I.Queue.enqueueReadBuffer(accPhi, CL_FALSE, 0, n * 24, phi.data());
+    I.Queue.enqueueReadBuffer(accSc, CL_TRUE, 0, n * 24, sc.data());
+
+    // Fluence = power-weighted path / voxel volume (dual cells, clipped to the bounds).
+    result.directIrradiance.resize(3 * n);
+    result.scatteredPower.resize(3 * n);
+    const double h = g.voxelSize();
+    const double toPath = powerNorm * h / FixedScale;
+    const double toPower = powerNorm / FixedScale;
+    std::size_t i = 0;
+    for (int z = 0; z < g.dims[2]; ++z)
+    {
+      const double vz = g.spacing.z * ((z == 0 || z == g.dims[2] - 1) ? 0.5 : 1.0);
+      for (int y = 0; y < g.dims[1]; ++y)
+      {
+        const double vy = g.spacing.y * ((y == 0 || y == g.dims[1] - 1) ? 0.5 : 1.0);
+        for (int x = 0; x < g.dims[0]; ++x, ++i)
+        {
+          const double vx = g.spacing.x * ((x == 0 || x == g.dims[0] - 1) ? 0.5 : 1.0);
+          const double volume = vx * vy * vz;
+          for (int c = 0; c < 3; ++c)
+          {
+            result.directIrradiance[3 * i + c] =
+              static_cast<float>(static_cast<double>(phi[3 * i + c]) * toPath / volume);
+            result.scatteredPower[3 * i + c] =
+              static_cast<float>(static_cast<double>(sc[3 * i + c]) * toPower);
+          }
+        }
+      }
+    }
+  }
+  catch (const Failure& f)
+  {
+    I.Error = f.what();
+  }
+  catch (const cl::Error& e)
+  {
+    const cl_int code = e.err();
+    if (code == CL_MEM_OBJECT_ALLOCATION_FAILURE || code == CL_OUT_OF_RESOURCES ||
+      code == CL_OUT_OF_HOST_MEMORY || code == CL_INVALID_BUFFER_SIZE)
+    {
+      I.Error = std::string("out of device memory (") + e.what() + ": " + ClErrorName(code) + ")";
+    }
+    else
+    {
+      I.Error = std::string("OpenCL call ") + e.what() + " failed: " + ClErrorName(code);
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    I.Error = "out of host memory";
+  }
+  if (!I.Error.empty())
+  {
+    // A failed or aborted run leaves the device usable for the next one.
+    try
+    {
+      if (I.Queue())
+      {
+        I.Queue.finish();
+      }
+    }
+    catch (const cl::Error&)
+    {
+      I.DeviceKey.clear();
+    }
+    result = TransportResult();
+    return false;
+  }
+  result.totalSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool LightTransport::TracePaths(const MaterialVolume& material,
+  const std::vector<glm::dvec3>& origins, const std::vector<glm::dvec3>& directions,
+  const TransportSettings& settings, int maxSteps, std::vector<std::vector<glm::dvec3>>& paths)
+{
+  Internals& I = *this->Impl;
+  I.Error.clear();
+  paths.assign(origins.size(), {});
+  try
+  {
+    std::string err = ValidateSettings(settings);
+    if (err.empty())
+    {
+      err = ValidateMaterial(material);
+    }
+    if (!err.empty())
+    {
+      throw Failure(err);
+    }
+    I.EnsureDevice(settings);
+    TransportResult result;
+    Internals::Volume vol = I.Prepare(material, settings, 0, result.initSeconds);
+    RaySet rays;
+    rays.origins = origins;
+    for (const auto& d : directions)
+    {
+      rays.directions.push_back(glm::normalize(d));
+      rays.powers.emplace_back(1.0);
+    }
+    const std::uint64_t limit = I.MemoryLimit(settings);
+    const std::uint64_t used = VolumeBytes(material.grid, vol.pad);
+    I.March(vol, rays, 1.0, settings, limit > used ? limit - used : 0, nullptr, nullptr,
+      maxSteps, &paths, result, {}, {});
+  }
+  catch (const Failure& f)
+  {
+    I.Error = f.what();
+  }
+  catch (const cl::Error& e)
+  {
+    I.Error = std::string("OpenCL call ") + e.what() + " failed: " + ClErrorName(e.err());
+  }
+  return I.Error.empty();
+}
+
+}

@@ -1,0 +1,117 @@
+/**
+ * @file rsLightTransport.h
+ * @brief Host orchestration of the light-transport passes on an OpenCL device.
+ *
+ * Pure C++ (no VTK; OpenCL types stay in the .cxx). rs::LightTransport runs
+ * the paper's Init pass (smoothing and gradient of n, occupancy) and the
+ * Marching pass (rays from the lights with eikonal bending that deposit their
+ * power-weighted path into a ray history, transferred into the irradiance
+ * volume chunk by chunk). The device, its context and the built programs are
+ * kept between runs.
+ *
+ * Chunks: the marching advances every ray by RayHistoryLength voxel visits per
+ * launch and transfers the history after each launch; ChunkCallback is called
+ * after every transfer, which is where a diffusion pass can be overlapped with
+ * the next chunk.
+ */
+#ifndef rsLightTransport_h
+#define rsLightTransport_h
+
+#include "rsScene.h"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rs
+{
+
+/** Settings of a run; the defaults are those of the filter. */
+struct TransportSettings
+{
+  int rayHistoryLength = 16;     //!< k: voxel visits per ray per marching chunk
+  double stepSize = 0.5;         //!< delta, in voxels (of the smallest spacing)
+  double gradientSmoothing = 1.0; //!< std. dev. of the Gaussian on n, in voxels
+  double raysPerVoxel = 4.0;     //!< rays per voxel face area across the beam
+  std::string device = "auto";   //!< see SelectDevice(); RS_OPENCL_DEVICE overrides it
+  std::uint64_t seed = 0;        //!< jitter and roulette seed
+  // Test-only fault injection (also from the environment, see the .cxx):
+  std::uint64_t deviceMemoryCap = 0; //!< pretend the device has only this many bytes (0: off)
+  std::string extraBuildOptions;     //!< appended to the kernels' build options
+};
+
+/** Power bookkeeping of a run, per RGB channel, in W. */
+struct EnergyBudget
+{
+  glm::dvec3 entered{ 0.0 };   //!< carried by the rays into the medium's bounds
+  glm::dvec3 scattered{ 0.0 }; //!< removed from the rays by scattering (the diffusion source)
+  glm::dvec3 absorbed{ 0.0 };  //!< absorbed along the rays
+  glm::dvec3 escaped{ 0.0 };   //!< carried out of the volume by the rays
+  glm::dvec3 inFlight{ 0.0 };  //!< still carried by rays that hit the step limit
+  glm::dvec3 rouletteNet{ 0.0 }; //!< gained (+) or lost (-) by Russian roulette
+};
+
+/** What a run produces. Arrays hold 3 floats (RGB) per material point. */
+struct TransportResult
+{
+  std::vector<float> directIrradiance; //!< fluence rate of unscattered light, W / unit^2
+  std::vector<float> scatteredPower;   //!< power scattered out of the rays per voxel, W
+  EnergyBudget budget;
+  std::uint64_t raysTraced = 0;
+  std::uint64_t steps = 0;   //!< ray-equation steps of all rays
+  std::uint64_t chunks = 0;  //!< marching launches
+  double initSeconds = 0.0;     //!< Init pass (device time)
+  double marchSeconds = 0.0;    //!< marching kernels (device time)
+  double transferSeconds = 0.0; //!< transfer kernels (device time)
+  double raySetupSeconds = 0.0; //!< launching the rays on the host
+  double totalSeconds = 0.0;    //!< wall clock of the run
+  std::string deviceName;
+};
+
+/** Progress in [0, 1]; return false to abort the run. */
+using ProgressCallback = std::function<bool(double)>;
+/** Called after the transfer of each marching chunk (index from 0). */
+using ChunkCallback = std::function<void(std::uint64_t)>;
+
+/** Human-readable list of the OpenCL devices found, one per line ("p:d name (type)"). */
+std::string ListDevices();
+
+/** Checks a material volume; returns an empty string when valid, else the reason. */
+std::string ValidateMaterial(const MaterialVolume& material);
+/** Checks a light; returns an empty string when valid, else the reason. */
+std::string ValidateLight(const Light& light);
+
+class LightTransport
+{
+public:
+  LightTransport();
+  ~LightTransport();
+  LightTransport(const LightTransport&) = delete;
+  LightTransport& operator=(const LightTransport&) = delete;
+
+  /** Runs Init and Marching. On failure returns false and sets LastError(). */
+  bool Run(const MaterialVolume& material, const std::vector<Light>& lights,
+    const TransportSettings& settings, TransportResult& result,
+    const ProgressCallback& progress = {}, const ChunkCallback& chunk = {});
+
+  /**
+   * Test support: marches the given rays (world origins and unit directions,
+   * no deposits needed) with the same kernels and returns the position after
+   * each ray-equation step, in world units, for up to maxSteps steps.
+   */
+  bool TracePaths(const MaterialVolume& material, const std::vector<glm::dvec3>& origins,
+    const std::vector<glm::dvec3>& directions, const TransportSettings& settings, int maxSteps,
+    std::vector<std::vector<glm::dvec3>>& paths);
+
+  const std::string& LastError() const;
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+}
+
+#endif

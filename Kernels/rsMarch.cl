@@ -1,0 +1,456 @@
+/*
+ * Marching pass (Bernabei et al. 2012, Sec. III-B, Fig. 4) and the transfer of
+ * the ray history into the irradiance volume.
+ *
+ * One work item per light ray. Positions x are in voxel units h (the smallest
+ * grid spacing), measured from the first point of the padded grid; the padded
+ * grid holds grad_n = (dn/dx, dn/dy, dn/dz, n) of the Gaussian-smoothed index.
+ * The material grid (sigma_s, sigma_a per RGB channel, per unit h) sits `pad`
+ * points inside it; outside the material grid the medium is vacuum.
+ *
+ * Ray equation. With arc length s and v = n dx/ds (so |v| = n), the eikonal
+ * equation d/ds (n dx/ds) = grad n becomes the first-order system
+ *   dx/ds = v / n,    dv/ds = grad n,
+ * integrated explicitly with a fixed step delta (paper Eq. 2-3):
+ *   x += delta v / n,  v += delta grad n.
+ * v is scaled by n so that x advances by the arc length delta per step and v
+ * changes by the plain gradient; in a layered medium the component of v across
+ * grad n (= n cos theta, Snell's invariant) is then conserved exactly.
+ *
+ * Attenuation. sigma_t = sigma_s + sigma_a is taken constant on each piece of
+ * a step inside one voxel (sampled trilinearly at the piece midpoint), and the
+ * Beer-Lambert decay over the piece is exact: a piece of length l carrying
+ * power P has transmittance T = exp(-sigma_t l) and a power-weighted path
+ *   w P = P (1 - exp(-sigma_t l)) / sigma_t        (track-length estimator),
+ * of which sigma_s w P is scattered (the diffusion source) and sigma_a w P is
+ * absorbed. The fluence of a voxel is its summed w P divided by its volume.
+ *
+ * Voxels. The voxel of material point j is its dual cell [j - 1/2, j + 1/2]^3
+ * clipped to the points' bounds; each step is split where it crosses a dual
+ * cell face so every piece lands in the right voxel.
+ *
+ * Ray history. Each ray writes one entry per voxel visit (voxel index, w P,
+ * sigma_s w P) into its history; a launch ends a ray's chunk after RS_K entries
+ * (k = RayHistoryLength), and rs_transfer accumulates the entries into the
+ * volume with 64-bit fixed-point integer atomics: integer addition is
+ * associative, so the sum does not depend on the order of the work items.
+ *
+ * Russian roulette. When a ray's strongest channel falls under RS_ROULETTE of
+ * its initial power it survives with probability q = P / (RS_ROULETTE P0) and
+ * is then divided by q (unbiased); the power gained or lost is tallied.
+ *
+ * Compile-time constants (-D): RS_K, RS_HCAP (history capacity per ray),
+ * RS_STEP (delta in h), RS_ROULETTE, RS_BRICK, RS_MAX_PIECES. The step limit per
+ * ray, max_steps, is an argument so that the program does not depend on the grid.
+ */
+
+#ifndef RS_K
+#define RS_K 16
+#endif
+#ifndef RS_MAX_PIECES
+#define RS_MAX_PIECES 8
+#endif
+#ifndef RS_HCAP
+#define RS_HCAP (RS_K + RS_MAX_PIECES + 1)
+#endif
+#ifndef RS_STEP
+#define RS_STEP 0.5f
+#endif
+#ifndef RS_ROULETTE
+#define RS_ROULETTE 1e-4f
+#endif
+#ifndef RS_BRICK
+#define RS_BRICK 4
+#endif
+
+#ifdef RS_INJECT_BUILD_ERROR
+#error "build failure injected by RS_INJECT_BUILD_ERROR (test only)"
+#endif
+
+#define RS_ALIVE 0u
+#define RS_ESCAPED 1u
+#define RS_KILLED 2u
+#define RS_CAPPED 3u
+
+#define RS_FLAG_ENTERED 1u
+#define RS_FLAG_INIT_V 2u /* v holds a unit direction: scale it by n at x */
+
+/* Skips past a face when leaving a cell or brick, in h units. */
+#define RS_SKIP_EPS 1e-3f
+
+inline int rs_lin3(int3 i, int4 d)
+{
+  return i.x + d.x * (i.y + d.y * i.z);
+}
+
+/* Trilinear interpolation of a float4 point field at index coordinates u. */
+inline float4 rs_trilinear(__global const float4* f, float3 u, int4 d)
+{
+  const float3 hi = (float3)((float)(d.x - 1), (float)(d.y - 1), (float)(d.z - 1));
+  u = clamp(u, (float3)(0.0f), hi);
+  int3 i0 = convert_int3(floor(u));
+  i0 = min(i0, (int3)(d.x - 2, d.y - 2, d.z - 2));
+  const float3 t = u - convert_float3(i0);
+  const int sx = 1, sy = d.x, sz = d.x * d.y;
+  const int b = rs_lin3(i0, d);
+  const float4 c00 = mix(f[b], f[b + sx], t.x);
+  const float4 c10 = mix(f[b + sy], f[b + sy + sx], t.x);
+  const float4 c01 = mix(f[b + sz], f[b + sz + sx], t.x);
+  const float4 c11 = mix(f[b + sz + sy], f[b + sz + sy + sx], t.x);
+  return mix(mix(c00, c10, t.y), mix(c01, c11, t.y), t.z);
+}
+
+/* PCG-style generator, one 32-bit state per ray. */
+inline float rs_uniform(uint* state)
+{
+  *state = *state * 747796405u + 2891336453u;
+  uint w = ((*state >> ((*state >> 28u) + 4u)) ^ *state) * 277803737u;
+  w = (w >> 22u) ^ w;
+  return (float)(w >> 8) * (1.0f / 16777216.0f);
+}
+
+/* Parameter t in [0, 1] where x + t d leaves the box [lo, hi]. */
+inline float rs_exit_t(float3 x, float3 d, float3 lo, float3 hi)
+{
+  float t = FLT_MAX;
+  if (d.x > 0.0f) t = fmin(t, (hi.x - x.x) / d.x);
+  if (d.x < 0.0f) t = fmin(t, (lo.x - x.x) / d.x);
+  if (d.y > 0.0f) t = fmin(t, (hi.y - x.y) / d.y);
+  if (d.y < 0.0f) t = fmin(t, (lo.y - x.y) / d.y);
+  if (d.z > 0.0f) t = fmin(t, (hi.z - x.z) / d.z);
+  if (d.z < 0.0f) t = fmin(t, (lo.z - x.z) / d.z);
+  return fmax(t, 0.0f);
+}
+
+/* Clips the segment a + t (b - a), t in [0, 1], to the box [lo, hi]. */
+inline int rs_clip(float3 a, float3 b, float3 lo, float3 hi, float* t0, float* t1)
+{
+  float s0 = 0.0f, s1 = 1.0f;
+  const float3 d = b - a;
+  for (int c = 0; c < 3; ++c)
+  {
+    const float ac = c == 0 ? a.x : (c == 1 ? a.y : a.z);
+    const float dc = c == 0 ? d.x : (c == 1 ? d.y : d.z);
+    const float lc = c == 0 ? lo.x : (c == 1 ? lo.y : lo.z);
+    const float hc = c == 0 ? hi.x : (c == 1 ? hi.y : hi.z);
+    if (dc == 0.0f)
+    {
+      if (ac < lc || ac > hc)
+      {
+        return 0;
+      }
+    }
+    else
+    {
+      float ta = (lc - ac) / dc, tb = (hc - ac) / dc;
+      if (ta > tb)
+      {
+        const float tmp = ta;
+        ta = tb;
+        tb = tmp;
+      }
+      s0 = fmax(s0, ta);
+      s1 = fmin(s1, tb);
+    }
+  }
+  *t0 = s0;
+  *t1 = s1;
+  return s0 < s1;
+}
+
+/* The pending history entry of a ray: one voxel visit being accumulated. */
+typedef struct
+{
+  int voxel;
+  float3 phi; /* power-weighted path, w P */
+  float3 sc;  /* scattered power, sigma_s w P */
+} rs_entry;
+
+inline void rs_flush(rs_entry* e, __global float4* hist, int* nent)
+{
+  if (e->voxel >= 0)
+  {
+    hist[2 * (*nent)] = (float4)(e->phi, as_float(e->voxel));
+    hist[2 * (*nent) + 1] = (float4)(e->sc, 0.0f);
+    ++(*nent);
+  }
+  e->voxel = -1;
+  e->phi = (float3)(0.0f);
+  e->sc = (float3)(0.0f);
+}
+
+__kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global float4* ray_P,
+  __global uint4* ray_meta, __global float4* tally_absorbed, __global float4* tally_scattered,
+  __global float4* tally_escaped, __global float4* tally_entered, __global float4* tally_roulette,
+  __global float4* history, __global int* hist_count, __global const float4* sigma_s,
+  __global const float4* sigma_a, __global const float4* grad_n, __global const uchar* flag,
+  __global const uchar* cell_occ, __global const uchar* brick_occ, __global int* alive_count,
+  __global float4* path_out, int path_max, int max_steps, int num_rays, int4 dims, int pad,
+  float4 spacing)
+{
+  const int r = get_global_id(0);
+  if (r >= num_rays)
+  {
+    return;
+  }
+  const int4 pd = (int4)(dims.x + 2 * pad, dims.y + 2 * pad, dims.z + 2 * pad, 0);
+  const int4 cd = (int4)(pd.x - 1, pd.y - 1, pd.z - 1, 0);
+  const int4 bd = (int4)((cd.x + RS_BRICK - 1) / RS_BRICK, (cd.y + RS_BRICK - 1) / RS_BRICK,
+    (cd.z + RS_BRICK - 1) / RS_BRICK, 0);
+  const float3 s = spacing.xyz;
+  const float3 inv_s = (float3)(1.0f) / s;
+  /* Padded box and material box, in x units. */
+  const float3 pad_lo = (float3)(0.0f);
+  const float3 pad_hi = convert_float3(cd.xyz) * s;
+  const float3 mat_lo = (float3)((float)pad) * s;
+  const float3 mat_hi = (convert_float3(dims.xyz) + (float)(pad - 1)) * s;
+  const float3 idx_hi = convert_float3(dims.xyz) - 1.0f;
+
+  uint4 meta = ray_meta[r]; /* x: rng state, y: status, z: steps, w: flags */
+  uint rng = meta.x;
+  __global float4* hist = history + (size_t)r * RS_HCAP * 2;
+  int nent = 0;
+  if (meta.y != RS_ALIVE)
+  {
+    hist_count[r] = 0;
+    return;
+  }
+
+  float3 x = ray_x[r].xyz;
+  float3 v = ray_v[r].xyz;
+  float4 P4 = ray_P[r];
+  float3 P = P4.xyz;
+  const float P0 = P4.w;
+  float3 absorbed = tally_absorbed[r].xyz;
+  float3 scattered = tally_scattered[r].xyz;
+  float3 escaped = tally_escaped[r].xyz;
+  float3 entered = tally_entered[r].xyz;
+  float3 roulette = tally_roulette[r].xyz;
+
+  if (meta.w & RS_FLAG_INIT_V)
+  {
+    /* |v| = n at the start (the light may sit inside a refractive medium). */
+    v = normalize(v) * rs_trilinear(grad_n, x * inv_s, pd).w;
+    meta.w &= ~RS_FLAG_INIT_V;
+  }
+
+  rs_entry e;
+  e.voxel = -1;
+  e.phi = (float3)(0.0f);
+  e.sc = (float3)(0.0f);
+
+  while (meta.y == RS_ALIVE && nent < RS_K)
+  {
+    if (meta.z >= (uint)max_steps)
+    {
+      meta.y = RS_CAPPED; /* its power stays "in flight" */
+      break;
+    }
+    const float3 up = x * inv_s; /* padded index coordinates */
+    if (up.x < 0.0f || up.y < 0.0f || up.z < 0.0f || up.x > (float)cd.x || up.y > (float)cd.y ||
+      up.z > (float)cd.z)
+    {
+      escaped += P;
+      P = (float3)(0.0f);
+      meta.y = RS_ESCAPED;
+      break;
+    }
+    const int3 c = clamp(convert_int3(floor(up)), (int3)(0), cd.xyz - 1);
+    const int3 b = c / RS_BRICK;
+    const float3 dir = normalize(v);
+    float3 x1;
+    int bend = 0;
+    if (!brick_occ[rs_lin3(b, bd)])
+    {
+      /* Empty brick: straight line, nothing to interact with. */
+      const float3 lo = convert_float3(b * RS_BRICK) * s;
+      const float3 hi = convert_float3(min((b + 1) * RS_BRICK, cd.xyz)) * s;
+      x1 = x + (rs_exit_t(x, dir, lo, hi) + RS_SKIP_EPS) * dir;
+    }
+    else if (!cell_occ[rs_lin3(c, cd)])
+    {
+      /* Empty cell inside an occupied brick. */
+      const float3 lo = convert_float3(c) * s;
+      const float3 hi = convert_float3(c + 1) * s;
+      x1 = x + (rs_exit_t(x, dir, lo, hi) + RS_SKIP_EPS) * dir;
+    }
+    else
+    {
+      /* One explicit step of the ray equation (Eq. 2-3). The step length is
+       * capped at 2 delta, which bounds the pieces per step (RS_MAX_PIECES). */
+      const float4 g = rs_trilinear(grad_n, up, pd);
+      float3 dx = (RS_STEP / g.w) * v;
+      const float len = length(dx);
+      if (len > 2.0f * RS_STEP)
+      {
+        dx *= 2.0f * RS_STEP / len;
+      }
+      x1 = x + dx;
+      v += RS_STEP * g.xyz;
+      bend = 1;
+      meta.z += 1u;
+    }
+
+    /* Deposit along the straight segment x -> x1 inside the material box. */
+    float t0, t1;
+    if (rs_clip(x, x1, mat_lo, mat_hi, &t0, &t1))
+    {
+      if (!(meta.w & RS_FLAG_ENTERED))
+      {
+        meta.w |= RS_FLAG_ENTERED;
+        entered += P;
+      }
+      const float L = length(x1 - x);
+      const float3 ua = x * inv_s - (float)pad;
+      const float3 du = x1 * inv_s - (float)pad - ua;
+      const float3 sgn = sign(du);
+      float t = t0;
+      for (int piece = 0; piece < RS_MAX_PIECES && t < t1; ++piece)
+      {
+        /* Voxel (dual cell) holding the start of this piece. */
+        const float3 p = ua + du * t + sgn * 1e-5f;
+        const int3 j = convert_int3(clamp(floor(p + 0.5f), (float3)(0.0f), idx_hi));
+        float tn = t1;
+        if (du.x != 0.0f) tn = fmin(tn, (convert_float(j.x) + 0.5f * sgn.x - ua.x) / du.x);
+        if (du.y != 0.0f) tn = fmin(tn, (convert_float(j.y) + 0.5f * sgn.y - ua.y) / du.y);
+        if (du.z != 0.0f) tn = fmin(tn, (convert_float(j.z) + 0.5f * sgn.z - ua.z) / du.z);
+        if (piece == RS_MAX_PIECES - 1)
+        {
+          tn = t1; /* never reached for |dx| <= 2 delta; keeps all path */
+        }
+        tn = fmax(tn, t);
+        const float l = (tn - t) * L;
+        if (l > 0.0f)
+        {
+          const float3 um = ua + du * (0.5f * (t + tn));
+          const float3 ss = rs_trilinear(sigma_s, um, dims).xyz;
+          const float3 sa = rs_trilinear(sigma_a, um, dims).xyz;
+          const float3 st = ss + sa;
+          const float3 tau = st * l;
+          const float3 T = exp(-tau);
+          /* w = int_0^l exp(-sigma_t s) ds, with its series for small tau. */
+          float3 w;
+          w.x = tau.x > 1e-3f ? (1.0f - T.x) / st.x : l * (1.0f - 0.5f * tau.x);
+          w.y = tau.y > 1e-3f ? (1.0f - T.y) / st.y : l * (1.0f - 0.5f * tau.y);
+          w.z = tau.z > 1e-3f ? (1.0f - T.z) / st.z : l * (1.0f - 0.5f * tau.z);
+          const float3 wP = w * P;
+          absorbed += sa * wP;
+          scattered += ss * wP;
+          const int vox = rs_lin3(j, dims);
+          if (flag[rs_lin3(j + pad, pd)])
+          {
+            if (vox != e.voxel)
+            {
+              rs_flush(&e, hist, &nent);
+              e.voxel = vox;
+            }
+            e.phi += wP;
+            e.sc += ss * wP;
+          }
+          P *= T;
+        }
+        t = tn;
+      }
+    }
+
+    if (bend)
+    {
+      if (path_max > 0 && meta.z <= (uint)path_max)
+      {
+        path_out[(size_t)r * path_max + meta.z - 1u] = (float4)(x1, 1.0f);
+      }
+      /* Russian roulette on weak rays. */
+      const float pm = fmax(P.x, fmax(P.y, P.z));
+      if (pm < RS_ROULETTE * P0)
+      {
+        const float q = pm / (RS_ROULETTE * P0);
+        if (q > 0.0f && rs_uniform(&rng) < q)
+        {
+          roulette += P * (1.0f / q - 1.0f);
+          P *= 1.0f / q;
+        }
+        else
+        {
+          roulette -= P;
+          P = (float3)(0.0f);
+          meta.y = RS_KILLED;
+        }
+      }
+    }
+    x = x1;
+  }
+  rs_flush(&e, hist, &nent);
+
+  meta.x = rng;
+  ray_meta[r] = meta;
+  ray_x[r] = (float4)(x, 0.0f);
+  ray_v[r] = (float4)(v, 0.0f);
+  ray_P[r] = (float4)(P, P0);
+  tally_absorbed[r] = (float4)(absorbed, 0.0f);
+  tally_scattered[r] = (float4)(scattered, 0.0f);
+  tally_escaped[r] = (float4)(escaped, 0.0f);
+  tally_entered[r] = (float4)(entered, 0.0f);
+  tally_roulette[r] = (float4)(roulette, 0.0f);
+  hist_count[r] = nent;
+  if (meta.y == RS_ALIVE)
+  {
+    atomic_inc(alive_count);
+  }
+}
+
+#ifdef cl_khr_int64_base_atomics
+#pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
+inline void rs_add_fixed(__global ulong* acc, float value, float scale)
+{
+  const ulong q = convert_ulong_sat_rte(value * scale);
+  if (q)
+  {
+    atom_add((volatile __global ulong*)acc, q);
+  }
+}
+#else
+/* 64-bit add from two 32-bit atomics (little-endian words): exact, and the
+ * carries make the total independent of the order of the additions. */
+inline void rs_add_fixed(__global ulong* acc, float value, float scale)
+{
+  const ulong q = convert_ulong_sat_rte(value * scale);
+  if (q)
+  {
+    volatile __global uint* w = (volatile __global uint*)acc;
+    const uint lo = (uint)q;
+    uint hi = (uint)(q >> 32);
+    const uint old = atomic_add(w, lo);
+    if (old + lo < old)
+    {
+      hi += 1u;
+    }
+    if (hi)
+    {
+      atomic_add(w + 1, hi);
+    }
+  }
+}
+#endif
+
+/* Transfer: one work item per history slot; fixed point with `scale` units per
+ * unit of (normalised) power times h. acc_* hold 3 channels per voxel. */
+__kernel void rs_transfer(__global const float4* history, __global const int* hist_count,
+  __global ulong* acc_phi, __global ulong* acc_sc, int num_rays, float scale)
+{
+  const int gid = get_global_id(0);
+  const int r = gid / RS_HCAP;
+  const int slot = gid - r * RS_HCAP;
+  if (r >= num_rays || slot >= hist_count[r])
+  {
+    return;
+  }
+  const float4 a = history[2 * (size_t)gid];
+  const float4 b = history[2 * (size_t)gid + 1];
+  const int vox = as_int(a.w);
+  rs_add_fixed(acc_phi + 3 * (size_t)vox, a.x, scale);
+  rs_add_fixed(acc_phi + 3 * (size_t)vox + 1, a.y, scale);
+  rs_add_fixed(acc_phi + 3 * (size_t)vox + 2, a.z, scale);
+  rs_add_fixed(acc_sc + 3 * (size_t)vox, b.x, scale);
+  rs_add_fixed(acc_sc + 3 * (size_t)vox + 1, b.y, scale);
+  rs_add_fixed(acc_sc + 3 * (size_t)vox + 2, b.z, scale);
+}
