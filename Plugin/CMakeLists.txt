@@ -1,0 +1,7 @@
+paraview_add_plugin(RefractiveScattering
+  REQUIRED_ON_CLIENT
+  REQUIRED_ON_SERVER
+  VERSION "${PROJECT_VERSION}"
+  MODULES RefractiveScattering::Filters
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
+  SERVER_MANAGER_XML RefractiveScattering.xml)

@@ -1,0 +1,16 @@
+# C++ tests of the VTK filter: one driver (create_test_sourcelist), VTK's
+# TestX.cxx convention with int TestX(int, char*[]).
+set(filter_tests
+  TestRefractiveScatteringBeerLambert.cxx)
+create_test_sourcelist(filter_test_sources RefractiveScatteringFilterTests.cxx ${filter_tests})
+add_executable(RefractiveScatteringFilterTests ${filter_test_sources} rsTestUtilities.h)
+target_link_libraries(RefractiveScatteringFilterTests PRIVATE
+  RefractiveScattering::Filters RefractiveScatteringCore
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingCore)
+target_compile_options(RefractiveScatteringFilterTests PRIVATE ${rs_warning_flags})
+foreach (test IN LISTS filter_tests)
+  get_filename_component(name "${test}" NAME_WE)
+  add_test(NAME RefractiveScattering-${name} COMMAND RefractiveScatteringFilterTests ${name})
+  set_tests_properties(RefractiveScattering-${name} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR: ;Segmentation|AddressSanitizer")
+endforeach ()
