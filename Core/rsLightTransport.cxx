@@ -877,7 +877,8 @@ void LightTransport::Internals::March(Volume& vol, const RaySet& rays, double po
       add(result.budget.escaped, rE[i]);
       add(result.budget.entered, rN[i]);
       add(result.budget.rouletteNet, rR[i]);
-      if (hmeta[i].s[1] == 3u || hmeta[i].s[1] == 0u) // capped (or alive)
+      // Capped (or still alive) rays that entered the medium: still in flight.
+      if ((hmeta[i].s[1] == 3u || hmeta[i].s[1] == 0u) && (hmeta[i].s[3] & 1u))
       {
         add(result.budget.inFlight, hP[i]);
       }

@@ -250,7 +250,10 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
     if (up.x < 0.0f || up.y < 0.0f || up.z < 0.0f || up.x > (float)cd.x || up.y > (float)cd.y ||
       up.z > (float)cd.z)
     {
-      escaped += P;
+      if (meta.w & RS_FLAG_ENTERED)
+      {
+        escaped += P; /* rays that never entered the medium's bounds are not tallied */
+      }
       P = (float3)(0.0f);
       meta.y = RS_ESCAPED;
       break;

@@ -1,7 +1,8 @@
 # C++ tests of the VTK filter: one driver (create_test_sourcelist), VTK's
 # TestX.cxx convention with int TestX(int, char*[]).
 set(filter_tests
-  TestRefractiveScatteringBeerLambert.cxx)
+  TestRefractiveScatteringBeerLambert.cxx
+  TestRefractiveScatteringEnergy.cxx)
 create_test_sourcelist(filter_test_sources RefractiveScatteringFilterTests.cxx ${filter_tests})
 add_executable(RefractiveScatteringFilterTests ${filter_test_sources} rsTestUtilities.h)
 target_link_libraries(RefractiveScatteringFilterTests PRIVATE
