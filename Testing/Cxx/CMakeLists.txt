@@ -2,7 +2,8 @@
 # TestX.cxx convention with int TestX(int, char*[]).
 set(filter_tests
   TestRefractiveScatteringBeerLambert.cxx
-  TestRefractiveScatteringEnergy.cxx)
+  TestRefractiveScatteringEnergy.cxx
+  TestRefractiveScatteringPointSpot.cxx)
 create_test_sourcelist(filter_test_sources RefractiveScatteringFilterTests.cxx ${filter_tests})
 add_executable(RefractiveScatteringFilterTests ${filter_test_sources} rsTestUtilities.h)
 target_link_libraries(RefractiveScatteringFilterTests PRIVATE
