@@ -586,9 +586,9 @@ LightTransport::Internals::Volume LightTransport::Internals::Prepare(
   {
     std::ostringstream os;
     os << "out of device memory: the volume (" << g.dims[0] << " x " << g.dims[1] << " x "
-       << g.dims[2] << ") needs " << need / (1024 * 1024) << " MiB on " << this->DeviceName
-       << ", which offers " << limit / (1024 * 1024) << " MiB (largest buffer "
-       << this->MaxAlloc / (1024 * 1024) << " MiB)";
+       << g.dims[2] << ") needs " << need / 1048576.0 << " MiB on " << this->DeviceName
+       << ", which offers " << limit / 1048576.0 << " MiB (largest buffer "
+       << this->MaxAlloc / 1048576.0 << " MiB)";
     throw Failure(os.str());
   }
 

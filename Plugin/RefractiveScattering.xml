@@ -1,9 +1,48 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
-    <SourceProxy name="RefractiveScattering" class="vtkRefractiveScatteringFilter" label="Refractive Scattering">
-      <Documentation long_help="Light transport in translucent, refractive volumes." short_help="Light transport.">
-        Computes the irradiance volume of a material volume.
+    <SourceProxy name="RefractiveScattering"
+                 class="vtkRefractiveScatteringFilter"
+                 label="Refractive Scattering">
+      <Documentation
+        long_help="Compute the irradiance volume of a translucent, refractive material volume lit by directional, point and spot lights (OpenCL)."
+        short_help="Light transport with refraction in a material volume.">
+        The Refractive Scattering filter computes how light travels through a
+        heterogeneous translucent and refractive medium, after Bernabei et al.,
+        "A Parallel Architecture for Interactively Rendering Scattering and
+        Refraction Effects" (IEEE CG&amp;A 2012). Light rays are marched from
+        the lights through the medium with the eikonal ray equation, so they
+        bend in gradient-index media and at (smoothed) material boundaries; they
+        are attenuated per RGB channel by Beer-Lambert and deposit their
+        power-weighted path into the voxels they cross.
+
+        Input: a 3D image (at least 2 points along each axis, any origin and
+        spacing, identity direction matrix) holding the scattering coefficient
+        sigma_s and the absorption coefficient sigma_a (each with 3 components,
+        RGB, or 1, grey; per world unit of length, finite and non-negative) and
+        optionally the refractive index n (1 component, at least 1; n = 1 where
+        the array is absent). Any numeric array type is accepted. Values are
+        point samples, trilinearly interpolated; the medium occupies the
+        points' bounds and outside is vacuum. Cell arrays are used when no point
+        array of that name exists (each point takes the average of the cells
+        that share it).
+
+        Output: the input's geometry and arrays plus the RGB point arrays
+        Irradiance (the scalar irradiance or fluence rate, the integral of the
+        radiance over the sphere, in W per square world unit), DirectIrradiance
+        (carried by unscattered light) and ScatteredIrradiance (multiple
+        scattering; zero until the diffusion pass is added), and field data
+        with the rays traced, the ray-equation steps, the time of each pass and
+        the energy budget (PowerEntered, scattered, absorbed, escaped, still in
+        flight and the net power gained by Russian roulette), each RGB, in W.
+        Irradiance is computed where light interacts with the medium and in the
+        voxels next to it; empty space farther away reads 0.
+
+        Bad input (a missing or mistyped array, non-3D data, a negative or
+        non-finite coefficient, n &lt; 1, no lights, lights without power) or
+        an OpenCL device failure gives an error message and an empty output.
+        The input is never modified.
       </Documentation>
+
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
           <Group name="sources"/>
@@ -12,8 +51,421 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkImageData"/>
         </DataTypeDomain>
-        <Documentation>The material volume (vtkImageData).</Documentation>
+        <!-- Only to restrict the array lists below to point and cell arrays
+             of a suitable width. Optional, so that the filter can always be
+             applied and reports a missing or mistyped array itself. -->
+        <InputArrayDomain name="material_arrays"
+                          attribute_type="any-except-field"
+                          number_of_components="1,3"
+                          optional="1"/>
+        <InputArrayDomain name="index_arrays"
+                          attribute_type="any-except-field"
+                          number_of_components="1"
+                          optional="1"/>
+        <Documentation>
+          The material volume: a 3D vtkImageData (at least 2 points along each
+          axis, identity direction matrix) with the arrays named by Scattering,
+          Absorption and, optionally, Refractive Index.
+        </Documentation>
       </InputProperty>
+
+      <!-- ================================================ Material arrays -->
+      <!-- The NoDefault hints keep the XML defaults ("sigma_s", "sigma_a",
+           "n"): without them ParaView would replace a default name that the
+           input lacks by the active scalars or the first array, and the filter
+           would silently run on the wrong data. -->
+      <StringVectorProperty name="Scattering"
+                            label="Scattering"
+                            command="SetScatteringArrayName"
+                            number_of_elements="1"
+                            default_values="sigma_s">
+        <ArrayListDomain name="array_list" input_domain_name="material_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Name of the scattering coefficient array sigma_s (point or cell data;
+          3 components, RGB, or 1, grey; per world unit of length, finite and
+          non-negative). Default: "sigma_s". The default is not replaced by
+          another array when the input has no array of that name: a missing
+          array is an error.
+        </Documentation>
+        <Hints>
+          <NoDefault/>
+        </Hints>
+      </StringVectorProperty>
+
+      <StringVectorProperty name="Absorption"
+                            label="Absorption"
+                            command="SetAbsorptionArrayName"
+                            number_of_elements="1"
+                            default_values="sigma_a">
+        <ArrayListDomain name="array_list" input_domain_name="material_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Name of the absorption coefficient array sigma_a (point or cell data;
+          3 components, RGB, or 1, grey; per world unit of length, finite and
+          non-negative). Default: "sigma_a". The default is not replaced by
+          another array when the input has no array of that name: a missing
+          array is an error.
+        </Documentation>
+        <Hints>
+          <NoDefault/>
+        </Hints>
+      </StringVectorProperty>
+
+      <StringVectorProperty name="RefractiveIndex"
+                            label="Refractive Index"
+                            command="SetRefractiveIndexArrayName"
+                            number_of_elements="1"
+                            default_values="n">
+        <ArrayListDomain name="array_list"
+                         input_domain_name="index_arrays"
+                         none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Name of the refractive index array n (point or cell data, 1
+          component, each value in [1, 10] and finite). Default: "n".
+          Optional: where the input has no array of this name, n = 1 (no
+          refraction) everywhere; choose "None" to ignore any index array (the
+          filter then looks for an array literally named "None"). A present
+          array with the wrong number of components or a value outside [1, 10] is an
+          error.
+        </Documentation>
+        <Hints>
+          <NoDefault/>
+        </Hints>
+      </StringVectorProperty>
+
+      <!-- ====================================================== Key light -->
+      <IntVectorProperty name="KeyLight"
+                         label="Key Light"
+                         command="SetKeyLight"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Use the key light set by the Light* properties below. Default: on.
+          Turn it off to light the volume only with the Additional Lights.
+          With no light at all the filter reports an error.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="AutoLight"
+                         label="Auto Light"
+                         command="SetAutoLight"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Place the key light from the data bounds. Default: on. A directional
+          key light then shines from center + 2 D u towards the center of the
+          bounds (D the length of the bounds' diagonal, u = (0.3, 0.4, 1)
+          normalised); point and spot key lights sit at center + 1.5 D u, and a
+          spot's cone is widened to cover the bounds. Off: Light Position,
+          Light Focal Point and Light Cone Angle are used as given. Light Type,
+          Light Color and Light Intensity always apply.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="LightType"
+                         label="Light Type"
+                         command="SetLightType"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Directional"/>
+          <Entry value="1" text="Point"/>
+          <Entry value="2" text="Spot"/>
+        </EnumerationDomain>
+        <Documentation>
+          Type of the key light. Default: Directional. Directional: parallel
+          light travelling from Light Position towards Light Focal Point. Point:
+          light radiating from Light Position in all directions. Spot: a point
+          light restricted to a cone around the direction from Light Position
+          to Light Focal Point, with a hard edge at Light Cone Angle.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="LightPosition"
+                            label="Light Position"
+                            command="SetLightPosition"
+                            number_of_elements="3"
+                            default_values="0 0 1">
+        <DoubleRangeDomain name="range"/>
+        <Documentation>
+          Position of the key light, in world coordinates. Default: (0, 0, 1).
+          Ignored while Auto Light is on.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="LightFocalPoint"
+                            label="Light Focal Point"
+                            command="SetLightFocalPoint"
+                            number_of_elements="3"
+                            default_values="0 0 0">
+        <DoubleRangeDomain name="range"/>
+        <Documentation>
+          Point the key light is aimed at, in world coordinates (directional
+          and spot lights; a point light ignores it). Default: (0, 0, 0). It
+          must differ from Light Position for directional and spot lights.
+          Ignored while Auto Light is on.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="LightColor"
+                            label="Light Color"
+                            command="SetLightColor"
+                            number_of_elements="3"
+                            default_values="1 1 1"
+                            panel_widget="color_selector">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
+        <Documentation>
+          RGB color of the key light. Default: white (1, 1, 1). Color times
+          Light Intensity is the light's strength per channel: the irradiance
+          E in W per square world unit (perpendicular to the beam) of a
+          directional light, the radiant intensity I in W/sr of a point or spot
+          light.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="LightIntensity"
+                            label="Light Intensity"
+                            command="SetLightIntensity"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Intensity of the key light, at least 0. Default: 1. Light Color times
+          Light Intensity is E in W per square world unit for a directional
+          light, I in W/sr for a point or spot light. Light falls off
+          physically (by 1/r^2 and through the medium). Lights that carry no
+          power (zero intensity or black color) give an error.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="LightConeAngle"
+                            label="Light Cone Angle"
+                            command="SetLightConeAngle"
+                            number_of_elements="1"
+                            default_values="30">
+        <DoubleRangeDomain name="range" min="0.01" max="90"/>
+        <Documentation>
+          Half-angle of a spot key light's cone, in degrees, in [0.01, 90].
+          Default: 30. The cone has a hard edge. Used by spot lights only, and
+          widened to cover the bounds while Auto Light is on.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <!-- =============================================== Additional lights -->
+      <DoubleVectorProperty name="AdditionalLights"
+                            label="Additional Lights"
+                            command="AddAdditionalLight"
+                            clean_command="RemoveAllAdditionalLights"
+                            repeat_command="1"
+                            number_of_elements_per_command="12"
+                            number_of_elements="0">
+        <Documentation>
+          Further lights, one row of 12 values per light. Default: none
+          (empty). Columns: type (0 directional, 1 point, 2 spot), position
+          x, y, z, focal point x, y, z (world coordinates; the direction of a
+          directional or spot light is from position to focal point, ignored by
+          a point light), color r, g, b, intensity (color times intensity is E
+          in W per square world unit for a directional light, I in W/sr for a
+          point or spot light) and cone half-angle in degrees (spot lights
+          only). These lights are used as given, whatever Auto Light says, and
+          whether the key light is on or not. A type other than 0, 1 or 2,
+          non-finite values, a negative color or intensity, or coinciding
+          position and focal point (directional, spot) give an error.
+        </Documentation>
+        <Hints>
+          <ShowLabel/>
+          <ShowComponentLabels>
+            <ComponentLabel component="0" label="Type"/>
+            <ComponentLabel component="1" label="Pos X"/>
+            <ComponentLabel component="2" label="Pos Y"/>
+            <ComponentLabel component="3" label="Pos Z"/>
+            <ComponentLabel component="4" label="Focal X"/>
+            <ComponentLabel component="5" label="Focal Y"/>
+            <ComponentLabel component="6" label="Focal Z"/>
+            <ComponentLabel component="7" label="R"/>
+            <ComponentLabel component="8" label="G"/>
+            <ComponentLabel component="9" label="B"/>
+            <ComponentLabel component="10" label="Intensity"/>
+            <ComponentLabel component="11" label="Cone Angle"/>
+          </ShowComponentLabels>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <!-- ====================================================== Algorithm -->
+      <DoubleVectorProperty name="RaysPerVoxel"
+                            label="Rays Per Voxel"
+                            command="SetRaysPerVoxel"
+                            number_of_elements="1"
+                            default_values="4">
+        <DoubleRangeDomain name="range" min="0.01" max="4096"/>
+        <Documentation>
+          Light rays per voxel face area across the beam, measured where the
+          beam crosses the volume (stratified and jittered), in [0.01, 4096].
+          Default: 4. More rays give less noise and take longer.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="RayHistoryLength"
+                         label="Ray History Length"
+                         command="SetRayHistoryLength"
+                         number_of_elements="1"
+                         default_values="16"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="4096"/>
+        <Documentation>
+          k of the paper: voxel visits recorded per ray per marching chunk (the
+          length of each ray's local history), in [1, 4096]. Default: 16.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="StepSize"
+                            label="Step Size"
+                            command="SetStepSize"
+                            number_of_elements="1"
+                            default_values="0.5"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="4"/>
+        <Documentation>
+          delta of the paper: the step of the ray equation, in voxels, in
+          [0.01, 4]. Default: 0.5.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GradientSmoothing"
+                            label="Gradient Smoothing"
+                            command="SetGradientSmoothing"
+                            number_of_elements="1"
+                            default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="16"/>
+        <Documentation>
+          Standard deviation, in voxels, of the Gaussian applied to the
+          refractive index n before its gradient is taken (outside the grid
+          counts as vacuum, n = 1), in [0, 16]. 0 turns the smoothing off.
+          Default: 1.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <!-- ======================================================= Advanced -->
+      <IntVectorProperty name="BlockSize"
+                         label="Block Size"
+                         command="SetBlockSize"
+                         number_of_elements="1"
+                         default_values="4"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="32"/>
+        <Documentation>
+          b of the paper: the edge of the diffusion blocks, in voxels, in
+          [1, 32]. Default: 4. Reserved for the lattice-Boltzmann diffusion
+          pass, which is not implemented yet; currently has no effect.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ConvergenceThreshold"
+                            label="Convergence Threshold"
+                            command="SetConvergenceThreshold"
+                            number_of_elements="1"
+                            default_values="1e-3"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Relative change under which the diffusion stops, in [0, 1]. Default:
+          1e-3. Reserved for the lattice-Boltzmann diffusion pass, which is not
+          implemented yet; currently has no effect.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="MaxIterations"
+                         label="Max Iterations"
+                         command="SetMaxIterations"
+                         number_of_elements="1"
+                         default_values="10000"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="2147483647"/>
+        <Documentation>
+          Upper bound of the diffusion iterations, in [1, 2147483647]. Default:
+          10000. Reserved for the lattice-Boltzmann diffusion pass, which is
+          not implemented yet; currently has no effect.
+        </Documentation>
+      </IntVectorProperty>
+
+      <StringVectorProperty name="Device"
+                            label="Device"
+                            command="SetDevice"
+                            number_of_elements="1"
+                            default_values="auto"
+                            panel_visibility="advanced">
+        <Documentation>
+          OpenCL device to run on. Default: "auto" (the first GPU, else the
+          first device). Accepted: "auto", "gpu", "cpu", "P:D" (platform and
+          device indices, e.g. "0:1") or part of a device's name. The
+          environment variable RS_OPENCL_DEVICE, when set, overrides this
+          property. No matching device is an error that lists the devices
+          found.
+        </Documentation>
+        <Hints>
+          <PlaceholderText>auto, gpu, cpu, P:D or part of a device name</PlaceholderText>
+        </Hints>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="RandomSeed"
+                         label="Random Seed"
+                         command="SetRandomSeed"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <Documentation>
+          Seed of the ray jitter and the Russian roulette. Default: 0. The same
+          seed, input and settings give the same result on the same device.
+        </Documentation>
+      </IntVectorProperty>
+
+      <!-- ================================================= Property groups -->
+      <PropertyGroup label="Material arrays">
+        <Property name="Scattering"/>
+        <Property name="Absorption"/>
+        <Property name="RefractiveIndex"/>
+      </PropertyGroup>
+      <PropertyGroup label="Key light">
+        <Property name="KeyLight"/>
+        <Property name="AutoLight"/>
+        <Property name="LightType"/>
+        <Property name="LightPosition"/>
+        <Property name="LightFocalPoint"/>
+        <Property name="LightColor"/>
+        <Property name="LightIntensity"/>
+        <Property name="LightConeAngle"/>
+      </PropertyGroup>
+      <PropertyGroup label="Additional lights">
+        <Property name="AdditionalLights"/>
+      </PropertyGroup>
+      <PropertyGroup label="Algorithm">
+        <Property name="RaysPerVoxel"/>
+        <Property name="RayHistoryLength"/>
+        <Property name="StepSize"/>
+        <Property name="GradientSmoothing"/>
+      </PropertyGroup>
+      <PropertyGroup label="Advanced">
+        <Property name="BlockSize"/>
+        <Property name="ConvergenceThreshold"/>
+        <Property name="MaxIterations"/>
+        <Property name="Device"/>
+        <Property name="RandomSeed"/>
+      </PropertyGroup>
+
       <Hints>
         <ShowInMenu category="Light Transport"/>
       </Hints>

@@ -3,11 +3,12 @@
 set(filter_tests
   TestRefractiveScatteringBeerLambert.cxx
   TestRefractiveScatteringEnergy.cxx
-  TestRefractiveScatteringPointSpot.cxx)
+  TestRefractiveScatteringPointSpot.cxx
+  TestRefractiveScatteringBadInput.cxx)
 create_test_sourcelist(filter_test_sources RefractiveScatteringFilterTests.cxx ${filter_tests})
 add_executable(RefractiveScatteringFilterTests ${filter_test_sources} rsTestUtilities.h)
 target_link_libraries(RefractiveScatteringFilterTests PRIVATE
-  RefractiveScattering::Filters RefractiveScatteringCore
+  RefractiveScattering::Filters RefractiveScatteringCore VTK::CommonMath
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingCore)
 target_compile_options(RefractiveScatteringFilterTests PRIVATE ${rs_warning_flags})
 foreach (test IN LISTS filter_tests)
