@@ -92,7 +92,7 @@
           array is an error.
         </Documentation>
         <Hints>
-          <NoDefault/>
+          <!--ND-->
         </Hints>
       </StringVectorProperty>
 
@@ -114,7 +114,7 @@
           array is an error.
         </Documentation>
         <Hints>
-          <NoDefault/>
+          <!--ND-->
         </Hints>
       </StringVectorProperty>
 
@@ -140,7 +140,7 @@
           error.
         </Documentation>
         <Hints>
-          <NoDefault/>
+          <!--ND-->
         </Hints>
       </StringVectorProperty>
 
