@@ -1,3 +1,18 @@
 add_subdirectory(Cxx)
 add_subdirectory(Python)
 add_subdirectory(Benchmarks)
+
+# The plugin in the real ParaView GUI, under Xvfb.
+find_program(RS_XVFB_RUN xvfb-run)
+find_program(RS_PARAVIEW_GUI paraview)
+if (RS_XVFB_RUN AND RS_PARAVIEW_GUI)
+  add_test(NAME RefractiveScattering-GUI
+    COMMAND "${RS_XVFB_RUN}" -a "${RS_PARAVIEW_GUI}"
+            "--script=${CMAKE_CURRENT_SOURCE_DIR}/GUI/TestRefractiveScatteringGUI.py" --exit)
+  set_tests_properties(RefractiveScattering-GUI PROPERTIES
+    ENVIRONMENT "RS_PLUGIN=$<TARGET_FILE:RefractiveScattering>"
+    PASS_REGULAR_EXPRESSION "GUI-OK"
+    TIMEOUT 300)
+else ()
+  message(FATAL_ERROR "xvfb-run and paraview are needed for the GUI test (scripts/install-deps.sh installs them)")
+endif ()
