@@ -92,7 +92,7 @@
           array is an error.
         </Documentation>
         <Hints>
-          <!--ND-->
+          <NoDefault/>
         </Hints>
       </StringVectorProperty>
 
@@ -114,7 +114,7 @@
           array is an error.
         </Documentation>
         <Hints>
-          <!--ND-->
+          <NoDefault/>
         </Hints>
       </StringVectorProperty>
 
@@ -136,11 +136,11 @@
           Optional: where the input has no array of this name, n = 1 (no
           refraction) everywhere; choose "None" to ignore any index array (the
           filter then looks for an array literally named "None"). A present
-          array with the wrong number of components or a value outside [1, 10] is an
-          error.
+          array with the wrong number of components or a value outside
+          [1, 10] is an error.
         </Documentation>
         <Hints>
-          <!--ND-->
+          <NoDefault/>
         </Hints>
       </StringVectorProperty>
 

@@ -13,7 +13,7 @@ from paraview.simple import (LoadPlugin, ProgrammableSource, SaveData, UpdatePip
                              servermanager)
 
 plugin = sys.argv[1]
-output = sys.argv[2] if len(sys.argv) > 2 else "sphere_and_lens.vti"
+out_path = sys.argv[2] if len(sys.argv) > 2 else "sphere_and_lens.vti"
 n = int(sys.argv[3]) if len(sys.argv) > 3 else 48
 LoadPlugin(plugin, remote=False, ns=globals())
 
@@ -65,5 +65,5 @@ entered = fd.GetArray("PowerEntered").GetTuple3(0)
 print("rays traced: %d, marching %.3f s" % (fd.GetArray("RaysTraced").GetValue(0),
                                            fd.GetArray("MarchingSeconds").GetValue(0)))
 print("power entered (R, G, B): %.4f %.4f %.4f W" % entered)
-SaveData(output, proxy=light, DataMode="Binary")
-print("wrote the irradiance volume to %s" % output)
+SaveData(out_path, proxy=light, DataMode="Binary")
+print("wrote the irradiance volume to %s" % out_path)
