@@ -534,6 +534,12 @@ int vtkRefractiveScatteringFilter::RequestData(
   device->InsertNextValue(result.deviceName);
   fd->AddArray(device);
   output->SetFieldData(fd);
+  // Time-dependent inputs: the output carries the input's time.
+  if (input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
+  {
+    output->GetInformation()->Set(
+      vtkDataObject::DATA_TIME_STEP(), input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()));
+  }
   return 1;
 }
 

@@ -8,6 +8,7 @@
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
+#include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkMatrix3x3.h"
 #include "vtkPolyData.h"
@@ -309,6 +310,20 @@ int TestRefractiveScatteringBadInput(int, char*[])
     const Outcome b = Run(Good(), none, same);
     const bool ok = a.failed && !a.hasOutput && !b.failed && b.hasOutput;
     std::printf("%s same filter: fails under a memory cap, then runs\n", ok ? "  ok " : "ERROR: ");
+    (ok ? passed : failedCount)++;
+  }
+  {
+    // Time-dependent input: the data time passes through to the output.
+    auto v = Good();
+    v->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), 2.5);
+    vtkNew<vtkRefractiveScatteringFilter> f;
+    f->SetInputData(v);
+    f->Update();
+    vtkInformation* info = f->GetOutput()->GetInformation();
+    const bool ok = info->Has(vtkDataObject::DATA_TIME_STEP()) &&
+      info->Get(vtkDataObject::DATA_TIME_STEP()) == 2.5;
+    std::printf("%s time passes through: output DATA_TIME_STEP %s\n", ok ? "  ok " : "ERROR: ",
+      info->Has(vtkDataObject::DATA_TIME_STEP()) ? "2.5" : "missing");
     (ok ? passed : failedCount)++;
   }
   std::printf("bad-input corpus: %d passed, %d failed\n", passed, failedCount);
