@@ -43,15 +43,7 @@ vtkSmartPointer<vtkImageData> Sphere()
 vtkSmartPointer<vtkImageData> Run(vtkImageData* volume, double E)
 {
   const double dir[3] = { 0.2, -0.3, -1.0 };
-  vtkNew<vtkRefractiveScatteringFilter> filter;
-  filter->SetInputData(volume);
-  filter->KeyLightOff();
-  filter->AddLight(rstest::Directional(dir, E));
-  filter->SetRaysPerVoxel(16);
-  filter->Update();
-  auto out = vtkSmartPointer<vtkImageData>::New();
-  out->ShallowCopy(filter->GetOutput());
-  return out;
+  return rstest::RunWithLight(volume, rstest::Directional(dir, E), 16.0);
 }
 }
 

@@ -24,18 +24,6 @@ vtkSmartPointer<vtkImageData> Homogeneous(int n, double h, const double origin[3
   });
 }
 
-vtkSmartPointer<vtkImageData> Run(vtkImageData* volume, vtkLight* light, double raysPerVoxel)
-{
-  vtkNew<vtkRefractiveScatteringFilter> filter;
-  filter->SetInputData(volume);
-  filter->KeyLightOff();
-  filter->AddLight(light);
-  filter->SetRaysPerVoxel(raysPerVoxel);
-  filter->Update();
-  auto out = vtkSmartPointer<vtkImageData>::New();
-  out->ShallowCopy(filter->GetOutput());
-  return out;
-}
 }
 
 int TestRefractiveScatteringPointSpot(int, char*[])
@@ -49,7 +37,7 @@ int TestRefractiveScatteringPointSpot(int, char*[])
     const double h = 0.5, origin[3] = { -6.0, -6.0, 0.0 }; // box [-6, 6]^2 x [0, 12]
     auto volume = Homogeneous(n, h, origin, 0.2f);
     const double pos[3] = { 0.0, 0.0, -12.0 }, focal[3] = { 0, 0, 0 };
-    auto out = Run(volume, rstest::Positional(pos, focal, I, 180.0), 4.0);
+    auto out = rstest::RunWithLight(volume, rstest::Positional(pos, focal, I, 180.0), 4.0);
     const double omega = rs::analytic::RectangleSolidAngle(6.0, 6.0, 12.0);
     ok &= rstest::Near("power entering the box from a point light", rstest::Field(out, "PowerEntered"),
       I * omega, 0.01);
@@ -62,7 +50,7 @@ int TestRefractiveScatteringPointSpot(int, char*[])
     const float sigmaT = 0.3f;
     auto volume = Homogeneous(n, h, origin, sigmaT);
     const double pos[3] = { 16.3, 15.8, 16.1 }, focal[3] = { 0, 0, 0 };
-    auto out = Run(volume, rstest::Positional(pos, focal, I, 180.0), 48.0);
+    auto out = rstest::RunWithLight(volume, rstest::Positional(pos, focal, I, 180.0), 48.0);
     vtkDataArray* phi = rstest::Array(out, "DirectIrradiance");
     double worst = 0.0;
     int count = 0;
@@ -107,7 +95,7 @@ int TestRefractiveScatteringPointSpot(int, char*[])
     auto volume = Homogeneous(n, h, origin, 0.05f);
     const double pos[3] = { 0.0, 0.0, -10.0 }, focal[3] = { 0.0, 0.0, 10.0 };
     const double cone = 15.0;
-    auto out = Run(volume, rstest::Positional(pos, focal, I, cone), 4.0);
+    auto out = rstest::RunWithLight(volume, rstest::Positional(pos, focal, I, cone), 4.0);
     vtkDataArray* phi = rstest::Array(out, "DirectIrradiance");
     int outsideLit = 0, insideDark = 0, outside = 0, inside = 0;
     for (int k = 1; k < n - 1 && phi; ++k)

@@ -15,6 +15,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
+#include "vtkRefractiveScatteringFilter.h"
 
 #include <cmath>
 #include <cstdio>
@@ -119,6 +120,21 @@ inline vtkSmartPointer<vtkLight> Positional(
   l->SetIntensity(I);
   l->SetConeAngle(cone);
   return l;
+}
+
+/** Runs the filter on `volume` lit by `light` alone; returns a copy of the output. */
+inline vtkSmartPointer<vtkImageData> RunWithLight(
+  vtkImageData* volume, vtkLight* light, double raysPerVoxel)
+{
+  vtkNew<vtkRefractiveScatteringFilter> filter;
+  filter->SetInputData(volume);
+  filter->KeyLightOff();
+  filter->AddLight(light);
+  filter->SetRaysPerVoxel(raysPerVoxel);
+  filter->Update();
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->ShallowCopy(filter->GetOutput());
+  return out;
 }
 
 inline vtkDataArray* Array(vtkImageData* image, const char* name)
