@@ -4,7 +4,8 @@ set(filter_tests
   TestRefractiveScatteringBeerLambert.cxx
   TestRefractiveScatteringEnergy.cxx
   TestRefractiveScatteringPointSpot.cxx
-  TestRefractiveScatteringBadInput.cxx)
+  TestRefractiveScatteringBadInput.cxx
+  TestRefractiveScatteringNoDevice.cxx)
 create_test_sourcelist(filter_test_sources RefractiveScatteringFilterTests.cxx ${filter_tests})
 add_executable(RefractiveScatteringFilterTests ${filter_test_sources} rsTestUtilities.h)
 target_link_libraries(RefractiveScatteringFilterTests PRIVATE
@@ -17,3 +18,8 @@ foreach (test IN LISTS filter_tests)
   set_tests_properties(RefractiveScattering-${name} PROPERTIES
     FAIL_REGULAR_EXPRESSION "ERROR: ;Segmentation|AddressSanitizer")
 endforeach ()
+
+# No OpenCL driver at all: point the ICD loader at an empty folder.
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/no-icd")
+set_tests_properties(RefractiveScattering-TestRefractiveScatteringNoDevice PROPERTIES
+  ENVIRONMENT "OCL_ICD_VENDORS=${CMAKE_CURRENT_BINARY_DIR}/no-icd")
