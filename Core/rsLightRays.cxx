@@ -10,8 +10,7 @@ namespace rs
 void RaySet::append(const RaySet& other)
 {
   this->origins.insert(this->origins.end(), other.origins.begin(), other.origins.end());
-  this->directions.insert(
-    this->directions.end(), other.directions.begin(), other.directions.end());
+  this->directions.insert(this->directions.end(), other.directions.begin(), other.directions.end());
   this->powers.insert(this->powers.end(), other.powers.begin(), other.powers.end());
 }
 
@@ -80,8 +79,8 @@ std::array<glm::dvec3, 8> Corners(const Box& b)
   std::array<glm::dvec3, 8> c;
   for (int i = 0; i < 8; ++i)
   {
-    c[i] = glm::dvec3((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y,
-      (i & 4) ? b.hi.z : b.lo.z);
+    c[i] =
+      glm::dvec3((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
   }
   return c;
 }

@@ -165,7 +165,8 @@ Candidate Select(const std::string& requested)
                   "pocl-opencl-icd installed?)");
   }
   const std::string s = Lower(spec);
-  auto pick = [&](cl_device_type t) -> const Candidate* {
+  auto pick = [&](cl_device_type t) -> const Candidate*
+  {
     for (const auto& c : all)
     {
       if (c.type & t)
@@ -238,8 +239,8 @@ double EventSeconds(const cl::Event& e)
 
 cl::NDRange Range3(int x, int y, int z)
 {
-  return cl::NDRange(static_cast<std::size_t>(x), static_cast<std::size_t>(y),
-    static_cast<std::size_t>(z));
+  return cl::NDRange(
+    static_cast<std::size_t>(x), static_cast<std::size_t>(y), static_cast<std::size_t>(z));
 }
 
 std::size_t RoundUp(std::size_t n, std::size_t m)
@@ -303,8 +304,8 @@ std::string ValidateMaterial(const MaterialVolume& m)
     }
     if (!(g.spacing[a] > 0.0) || !std::isfinite(g.spacing[a]))
     {
-      return "the grid spacing must be positive and finite (axis " + std::to_string(a) +
-        ": " + std::to_string(g.spacing[a]) + ")";
+      return "the grid spacing must be positive and finite (axis " + std::to_string(a) + ": " +
+        std::to_string(g.spacing[a]) + ")";
     }
     if (!std::isfinite(g.origin[a]))
     {
@@ -316,7 +317,8 @@ std::string ValidateMaterial(const MaterialVolume& m)
     return "the scattering and absorption coefficients are missing";
   }
   const std::size_t n = g.numberOfPoints();
-  auto checkSigma = [n](const float* s, const char* what) -> std::string {
+  auto checkSigma = [n](const float* s, const char* what) -> std::string
+  {
     for (std::size_t i = 0; i < 3 * n; ++i)
     {
       if (!std::isfinite(s[i]) || s[i] < 0.0f)
@@ -341,8 +343,8 @@ std::string ValidateMaterial(const MaterialVolume& m)
       if (!std::isfinite(m.n[i]) || m.n[i] < 1.0f || m.n[i] > MaxIndex)
       {
         std::ostringstream os;
-        os << "the refractive index n must lie in [1, " << MaxIndex << "]: point " << i
-           << " holds " << m.n[i];
+        os << "the refractive index n must lie in [1, " << MaxIndex << "]: point " << i << " holds "
+           << m.n[i];
         return os.str();
       }
     }
@@ -353,9 +355,8 @@ std::string ValidateMaterial(const MaterialVolume& m)
 //------------------------------------------------------------------------------
 std::string ValidateLight(const Light& l)
 {
-  auto finite3 = [](const glm::dvec3& v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-  };
+  auto finite3 = [](const glm::dvec3& v)
+  { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
   if (!finite3(l.position) || !finite3(l.focalPoint) || !finite3(l.color) ||
     !std::isfinite(l.intensity) || !std::isfinite(l.coneAngle))
   {
@@ -557,9 +558,8 @@ int MaxPieces(double stepSize)
 }
 
 //------------------------------------------------------------------------------
-LightTransport::Internals::Volume LightTransport::Internals::Prepare(
-  const MaterialVolume& m, const TransportSettings& settings, std::size_t reserveBytes,
-  double& seconds)
+LightTransport::Internals::Volume LightTransport::Internals::Prepare(const MaterialVolume& m,
+  const TransportSettings& settings, std::size_t reserveBytes, double& seconds)
 {
   Volume vol;
   const Grid& g = m.grid;
@@ -596,10 +596,10 @@ LightTransport::Internals::Volume LightTransport::Internals::Prepare(
   std::vector<cl_float4> ss(n), sa(n);
   for (std::size_t i = 0; i < n; ++i)
   {
-    ss[i] = Float4(m.sigma_s[3 * i] * vol.h, m.sigma_s[3 * i + 1] * vol.h,
-      m.sigma_s[3 * i + 2] * vol.h);
-    sa[i] = Float4(m.sigma_a[3 * i] * vol.h, m.sigma_a[3 * i + 1] * vol.h,
-      m.sigma_a[3 * i + 2] * vol.h);
+    ss[i] =
+      Float4(m.sigma_s[3 * i] * vol.h, m.sigma_s[3 * i + 1] * vol.h, m.sigma_s[3 * i + 2] * vol.h);
+    sa[i] =
+      Float4(m.sigma_a[3 * i] * vol.h, m.sigma_a[3 * i + 1] * vol.h, m.sigma_a[3 * i + 2] * vol.h);
   }
   std::vector<float> nIn(m.n ? std::vector<float>(m.n, m.n + n) : std::vector<float>(n, 1.0f));
   const std::vector<float> weights = GaussianWeights(settings.gradientSmoothing);
@@ -631,7 +631,8 @@ LightTransport::Internals::Volume LightTransport::Internals::Prepare(
   const cl_int4 bdv = Int4(vol.bd[0], vol.bd[1], vol.bd[2]);
   const cl::NDRange padRange = Range3(vol.pd[0], vol.pd[1], vol.pd[2]);
   std::vector<cl::Event> events;
-  auto run = [&](cl::Kernel& k, const cl::NDRange& range) {
+  auto run = [&](cl::Kernel& k, const cl::NDRange& range)
+  {
     cl::Event e;
     q.enqueueNDRangeKernel(k, cl::NullRange, range, cl::NullRange, nullptr, &e);
     events.push_back(e);
@@ -663,8 +664,7 @@ LightTransport::Internals::Volume LightTransport::Internals::Prepare(
   grad.setArg(0, *src);
   grad.setArg(1, vol.gradN);
   grad.setArg(2, pd);
-  grad.setArg(3,
-    Float4(0.5 / vol.spacingK.x, 0.5 / vol.spacingK.y, 0.5 / vol.spacingK.z));
+  grad.setArg(3, Float4(0.5 / vol.spacingK.x, 0.5 / vol.spacingK.y, 0.5 / vol.spacingK.z));
   run(grad, padRange);
 
   cl::Kernel med(program, "rs_medium_points");
@@ -714,13 +714,14 @@ void LightTransport::Internals::March(Volume& vol, const RaySet& rays, double po
   const int k = settings.rayHistoryLength;
   const int maxPieces = MaxPieces(settings.stepSize);
   const int hcap = k + maxPieces + 1;
-  const int maxSteps = static_cast<int>(std::min(1e9,
-    16.0 * (vol.pd[0] + vol.pd[1] + vol.pd[2]) / settings.stepSize));
+  const int maxSteps =
+    static_cast<int>(std::min(1e9, 16.0 * (vol.pd[0] + vol.pd[1] + vol.pd[2]) / settings.stepSize));
 
   std::string options = this->BuildOptions(settings);
   options += " -DRS_K=" + std::to_string(k) + " -DRS_HCAP=" + std::to_string(hcap) +
-    " -DRS_MAX_PIECES=" + std::to_string(maxPieces) + " -DRS_STEP=" +
-    FloatLiteral(settings.stepSize) + " -DRS_ROULETTE=" + FloatLiteral(RouletteThreshold);
+    " -DRS_MAX_PIECES=" + std::to_string(maxPieces) +
+    " -DRS_STEP=" + FloatLiteral(settings.stepSize) +
+    " -DRS_ROULETTE=" + FloatLiteral(RouletteThreshold);
   cl::Program& program = this->Program("rsMarch.cl", rsMarchKernel, options);
   cl::Kernel march(program, "rs_march");
   cl::Kernel transfer(program, "rs_transfer");
@@ -775,9 +776,9 @@ void LightTransport::Internals::March(Volume& vol, const RaySet& rays, double po
       hP[i] = Float4(P.x, P.y, P.z, std::max(P.x, std::max(P.y, P.z)));
       cl_uint4 meta;
       meta.s[0] = Hash32((settings.seed << 32) ^ (b0 + i));
-      meta.s[1] = 0;      // alive
-      meta.s[2] = 0;      // steps
-      meta.s[3] = 2u;     // RS_FLAG_INIT_V
+      meta.s[1] = 0;  // alive
+      meta.s[2] = 0;  // steps
+      meta.s[3] = 2u; // RS_FLAG_INIT_V
       hmeta[i] = meta;
     }
     q.enqueueWriteBuffer(bx, CL_FALSE, 0, nb * 16, hx.data());
@@ -849,8 +850,8 @@ void LightTransport::Internals::March(Volume& vol, const RaySet& rays, double po
       ++result.chunks;
       if (progress)
       {
-        const double done = (static_cast<double>(bi) +
-                              1.0 - static_cast<double>(nAlive) / static_cast<double>(nb)) /
+        const double done =
+          (static_cast<double>(bi) + 1.0 - static_cast<double>(nAlive) / static_cast<double>(nb)) /
           static_cast<double>(nBatches);
         if (!progress(std::min(done, 1.0)))
         {
@@ -867,9 +868,8 @@ void LightTransport::Internals::March(Volume& vol, const RaySet& rays, double po
     q.enqueueReadBuffer(tEsc, CL_FALSE, 0, nb * 16, rE.data());
     q.enqueueReadBuffer(tEnt, CL_FALSE, 0, nb * 16, rN.data());
     q.enqueueReadBuffer(tRou, CL_TRUE, 0, nb * 16, rR.data());
-    auto add = [powerNorm](glm::dvec3& acc, const cl_float4& v) {
-      acc += powerNorm * glm::dvec3(v.s[0], v.s[1], v.s[2]);
-    };
+    auto add = [powerNorm](glm::dvec3& acc, const cl_float4& v)
+    { acc += powerNorm * glm::dvec3(v.s[0], v.s[1], v.s[2]); };
     for (std::size_t i = 0; i < nb; ++i)
     {
       add(result.budget.absorbed, rA[i]);
@@ -986,8 +986,8 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
     RaySet rays;
     for (std::size_t i = 0; i < lights.size(); ++i)
     {
-      rays.append(GenerateLightRays(lights[i], box, g.voxelSize(), settings.raysPerVoxel,
-        settings.seed * 1000003ull + i));
+      rays.append(GenerateLightRays(
+        lights[i], box, g.voxelSize(), settings.raysPerVoxel, settings.seed * 1000003ull + i));
     }
     double powerNorm = 0.0;
     {
@@ -1020,8 +1020,8 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
     I.Queue.enqueueFillBuffer(accSc, zero, 0, n * 24);
     const std::uint64_t used = VolumeBytes(g, vol.pad);
     const std::uint64_t left = limit > used ? limit - used : 0;
-    I.March(vol, rays, powerNorm, settings, left, &accPhi, &accSc, 0, nullptr, result, progress,
-      chunk);
+    I.March(
+      vol, rays, powerNorm, settings, left, &accPhi, &accSc, 0, nullptr, result, progress, chunk);
 
     std::vector<cl_ulong> phi(3 * n), sc(3 * n);
     I.Queue.enqueueReadBuffer(accPhi, CL_FALSE, 0, n * 24, phi.data());
@@ -1129,8 +1129,8 @@ bool LightTransport::TracePaths(const MaterialVolume& material,
     }
     const std::uint64_t limit = I.MemoryLimit(settings);
     const std::uint64_t used = VolumeBytes(material.grid, vol.pad);
-    I.March(vol, rays, 1.0, settings, limit > used ? limit - used : 0, nullptr, nullptr,
-      maxSteps, &paths, result, {}, {});
+    I.March(vol, rays, 1.0, settings, limit > used ? limit - used : 0, nullptr, nullptr, maxSteps,
+      &paths, result, {}, {});
   }
   catch (const Failure& f)
   {

@@ -31,12 +31,12 @@ namespace rs
 /** Settings of a run; the defaults are those of the filter. */
 struct TransportSettings
 {
-  int rayHistoryLength = 16;     //!< k: voxel visits per ray per marching chunk
-  double stepSize = 0.5;         //!< delta, in voxels (of the smallest spacing)
+  int rayHistoryLength = 16;      //!< k: voxel visits per ray per marching chunk
+  double stepSize = 0.5;          //!< delta, in voxels (of the smallest spacing)
   double gradientSmoothing = 1.0; //!< std. dev. of the Gaussian on n, in voxels
-  double raysPerVoxel = 4.0;     //!< rays per voxel face area across the beam
-  std::string device = "auto";   //!< see SelectDevice(); RS_OPENCL_DEVICE overrides it
-  std::uint64_t seed = 0;        //!< jitter and roulette seed
+  double raysPerVoxel = 4.0;      //!< rays per voxel face area across the beam
+  std::string device = "auto";    //!< see SelectDevice(); RS_OPENCL_DEVICE overrides it
+  std::uint64_t seed = 0;         //!< jitter and roulette seed
   // Test-only fault injection (also from the environment, see the .cxx):
   std::uint64_t deviceMemoryCap = 0; //!< pretend the device has only this many bytes (0: off)
   std::string extraBuildOptions;     //!< appended to the kernels' build options
@@ -45,11 +45,11 @@ struct TransportSettings
 /** Power bookkeeping of a run, per RGB channel, in W. */
 struct EnergyBudget
 {
-  glm::dvec3 entered{ 0.0 };   //!< carried by the rays into the medium's bounds
-  glm::dvec3 scattered{ 0.0 }; //!< removed from the rays by scattering (the diffusion source)
-  glm::dvec3 absorbed{ 0.0 };  //!< absorbed along the rays
-  glm::dvec3 escaped{ 0.0 };   //!< carried out of the volume by the rays
-  glm::dvec3 inFlight{ 0.0 };  //!< still carried by rays that hit the step limit
+  glm::dvec3 entered{ 0.0 };     //!< carried by the rays into the medium's bounds
+  glm::dvec3 scattered{ 0.0 };   //!< removed from the rays by scattering (the diffusion source)
+  glm::dvec3 absorbed{ 0.0 };    //!< absorbed along the rays
+  glm::dvec3 escaped{ 0.0 };     //!< carried out of the volume by the rays
+  glm::dvec3 inFlight{ 0.0 };    //!< still carried by rays that hit the step limit
   glm::dvec3 rouletteNet{ 0.0 }; //!< gained (+) or lost (-) by Russian roulette
 };
 
@@ -60,8 +60,8 @@ struct TransportResult
   std::vector<float> scatteredPower;   //!< power scattered out of the rays per voxel, W
   EnergyBudget budget;
   std::uint64_t raysTraced = 0;
-  std::uint64_t steps = 0;   //!< ray-equation steps of all rays
-  std::uint64_t chunks = 0;  //!< marching launches
+  std::uint64_t steps = 0;      //!< ray-equation steps of all rays
+  std::uint64_t chunks = 0;     //!< marching launches
   double initSeconds = 0.0;     //!< Init pass (device time)
   double marchSeconds = 0.0;    //!< marching kernels (device time)
   double transferSeconds = 0.0; //!< transfer kernels (device time)

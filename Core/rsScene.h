@@ -33,8 +33,8 @@ struct Grid
   glm::dvec3 lower() const { return this->origin; }
   glm::dvec3 upper() const
   {
-    return this->origin + glm::dvec3(this->dims[0] - 1, this->dims[1] - 1, this->dims[2] - 1) *
-      this->spacing;
+    return this->origin +
+      glm::dvec3(this->dims[0] - 1, this->dims[1] - 1, this->dims[2] - 1) * this->spacing;
   }
   /** The voxel length h: the smallest spacing. */
   double voxelSize() const

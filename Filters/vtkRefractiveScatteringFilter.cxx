@@ -41,9 +41,8 @@ std::string ArrayNames(vtkImageData* image)
 {
   std::ostringstream os;
   int count = 0;
-  for (vtkDataSetAttributes* dsa :
-    { static_cast<vtkDataSetAttributes*>(image->GetPointData()),
-      static_cast<vtkDataSetAttributes*>(image->GetCellData()) })
+  for (vtkDataSetAttributes* dsa : { static_cast<vtkDataSetAttributes*>(image->GetPointData()),
+         static_cast<vtkDataSetAttributes*>(image->GetCellData()) })
   {
     for (int i = 0; i < dsa->GetNumberOfArrays(); ++i)
     {
@@ -128,7 +127,8 @@ bool FetchArray(vtkImageData* image, const char* name, const char* role, int com
         for (int corner = 0; corner < 8; ++corner)
         {
           const vtkIdType p = (i + (corner & 1)) +
-            static_cast<vtkIdType>(dims[0]) * ((j + ((corner >> 1) & 1)) + dims[1] * (k + (corner >> 2)));
+            static_cast<vtkIdType>(dims[0]) *
+              ((j + ((corner >> 1) & 1)) + dims[1] * (k + (corner >> 2)));
           for (int c = 0; c < comps; ++c)
           {
             sum[p * comps + c] += array->GetComponent(cell, nc == 1 ? 0 : c);
@@ -243,9 +243,8 @@ vtkLight* vtkRefractiveScatteringFilter::GetLight(int i) const
 }
 
 //------------------------------------------------------------------------------
-void vtkRefractiveScatteringFilter::AddAdditionalLight(double type, double px, double py,
-  double pz, double fx, double fy, double fz, double r, double g, double b, double intensity,
-  double coneAngle)
+void vtkRefractiveScatteringFilter::AddAdditionalLight(double type, double px, double py, double pz,
+  double fx, double fy, double fz, double r, double g, double b, double intensity, double coneAngle)
 {
   this->Internals->AdditionalLights.push_back(
     { type, px, py, pz, fx, fy, fz, r, g, b, intensity, coneAngle });
@@ -352,16 +351,16 @@ int vtkRefractiveScatteringFilter::RequestData(
   std::vector<float> sigmaS, sigmaA, index;
   std::string error;
   bool missing = false;
-  if (!this->ScatteringArrayName || !*this->ScatteringArrayName ||
-    !this->AbsorptionArrayName || !*this->AbsorptionArrayName)
+  if (!this->ScatteringArrayName || !*this->ScatteringArrayName || !this->AbsorptionArrayName ||
+    !*this->AbsorptionArrayName)
   {
     vtkErrorMacro("Both the Scattering and the Absorption arrays must be named.");
     return 1;
   }
-  if (!FetchArray(input, this->ScatteringArrayName, "Scattering (sigma_s)", 3, sigmaS, error,
-        missing) ||
-    !FetchArray(input, this->AbsorptionArrayName, "Absorption (sigma_a)", 3, sigmaA, error,
-      missing))
+  if (!FetchArray(
+        input, this->ScatteringArrayName, "Scattering (sigma_s)", 3, sigmaS, error, missing) ||
+    !FetchArray(
+      input, this->AbsorptionArrayName, "Absorption (sigma_a)", 3, sigmaA, error, missing))
   {
     vtkErrorMacro("Bad input: " << error << ".");
     return 1;
@@ -436,7 +435,8 @@ int vtkRefractiveScatteringFilter::RequestData(
       return 1;
     }
     rs::Light r;
-    r.type = !l->GetPositional() ? rs::Light::Type::Directional
+    r.type = !l->GetPositional()
+      ? rs::Light::Type::Directional
       : (l->GetConeAngle() >= 90.0 ? rs::Light::Type::Point : rs::Light::Type::Spot);
     double p[3], f[3], c[3];
     l->GetPosition(p);
@@ -484,7 +484,8 @@ int vtkRefractiveScatteringFilter::RequestData(
   settings.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
 
   rs::TransportResult result;
-  auto progress = [this](double p) {
+  auto progress = [this](double p)
+  {
     this->UpdateProgress(p);
     return !this->CheckAbort();
   };
@@ -537,8 +538,8 @@ int vtkRefractiveScatteringFilter::RequestData(
   // Time-dependent inputs: the output carries the input's time.
   if (input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
   {
-    output->GetInformation()->Set(
-      vtkDataObject::DATA_TIME_STEP(), input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()));
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
+      input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()));
   }
   return 1;
 }

@@ -16,3 +16,15 @@ if (RS_XVFB_RUN AND RS_PARAVIEW_GUI)
 else ()
   message(FATAL_ERROR "xvfb-run and paraview are needed for the GUI test (scripts/install-deps.sh installs them)")
 endif ()
+
+# Formatting: the project's C++ follows VTK's clang-format style (.clang-format).
+find_program(RS_CLANG_FORMAT NAMES clang-format clang-format-14)
+if (RS_CLANG_FORMAT)
+  file(GLOB_RECURSE rs_format_files
+    "${PROJECT_SOURCE_DIR}/Core/*.h" "${PROJECT_SOURCE_DIR}/Core/*.cxx"
+    "${PROJECT_SOURCE_DIR}/Filters/*.h" "${PROJECT_SOURCE_DIR}/Filters/*.cxx"
+    "${PROJECT_SOURCE_DIR}/Testing/*.h" "${PROJECT_SOURCE_DIR}/Testing/*.cxx"
+    "${PROJECT_SOURCE_DIR}/Examples/*.cxx")
+  add_test(NAME RefractiveScattering-Format
+    COMMAND "${RS_CLANG_FORMAT}" --dry-run -Werror ${rs_format_files})
+endif ()

@@ -5,7 +5,7 @@ set -euo pipefail
 
 PKGS=(
   # build tools
-  cmake ninja-build g++ pkg-config
+  cmake ninja-build g++ pkg-config clang-format
   # ParaView 5.11 with its bundled VTK 9.2, and the -dev packages its CMake config asks for
   paraview paraview-dev python3-paraview
   qtbase5-dev qttools5-dev qtxmlpatterns5-dev-tools libdouble-conversion-dev liblz4-dev

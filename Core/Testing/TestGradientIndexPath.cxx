@@ -78,8 +78,8 @@ int TestGradientIndexPath(int, char*[])
   const PathError fine = Trace(transport, 0.25);
   std::printf("delta 0.5 : %d points, deflection %.3f voxels, max error %.4f voxels\n",
     coarse.points, coarse.deflection, coarse.maxError);
-  std::printf("delta 0.25: %d points, deflection %.3f voxels, max error %.4f voxels\n",
-    fine.points, fine.deflection, fine.maxError);
+  std::printf("delta 0.25: %d points, deflection %.3f voxels, max error %.4f voxels\n", fine.points,
+    fine.deflection, fine.maxError);
   if (coarse.points < 90 || fine.points < 190)
   {
     std::printf("ERROR: the path was cut short\n");

@@ -31,8 +31,8 @@ int main(int argc, char* argv[])
   sun.focalPoint = glm::dvec3(0.5 * n);
 
   rs::LightTransport transport;
-  std::printf("%-10s %4s %10s %12s %9s %9s %9s %12s %12s\n", "case", "k", "rays", "steps",
-    "init s", "march s", "xfer s", "rays/s", "steps/s");
+  std::printf("%-10s %4s %10s %12s %9s %9s %9s %12s %12s\n", "case", "k", "rays", "steps", "init s",
+    "march s", "xfer s", "rays/s", "steps/s");
   for (int useIndex = 0; useIndex < 2; ++useIndex)
   {
     rs::MaterialVolume m;

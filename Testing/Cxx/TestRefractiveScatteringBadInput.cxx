@@ -26,21 +26,24 @@ const int N = 12;
 vtkSmartPointer<vtkImageData> Good()
 {
   const double origin[3] = { 0, 0, 0 };
-  return rstest::MakeVolume(N, N, N, 1.0, origin, [](int i, int, int, float* s, float* a, float& n) {
-    for (int c = 0; c < 3; ++c)
+  return rstest::MakeVolume(N, N, N, 1.0, origin,
+    [](int i, int, int, float* s, float* a, float& n)
     {
-      s[c] = 0.2f;
-      a[c] = 0.1f;
-    }
-    n = 1.0f + 0.02f * i;
-  });
+      for (int c = 0; c < 3; ++c)
+      {
+        s[c] = 0.2f;
+        a[c] = 0.1f;
+      }
+      n = 1.0f + 0.02f * i;
+    });
 }
 
 /** A checksum of every point- and cell-data array's bytes and the geometry. */
 std::uint64_t Hash(vtkImageData* image)
 {
   std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](const void* p, std::size_t n) {
+  auto mix = [&h](const void* p, std::size_t n)
+  {
     const unsigned char* b = static_cast<const unsigned char*>(p);
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -111,8 +114,8 @@ void ExpectError(const char* name, vtkDataObject* input,
   const std::uint64_t before = image ? Hash(image) : 0;
   const Outcome o = Run(input, setup);
   const bool unchanged = !image || Hash(image) == before;
-  const bool ok = o.failed && !o.hasOutput && o.errors.find(keyword) != std::string::npos &&
-    unchanged;
+  const bool ok =
+    o.failed && !o.hasOutput && o.errors.find(keyword) != std::string::npos && unchanged;
   // The message follows "vtkClass (0x...): " on the line after VTK's header.
   std::string first = o.errors;
   const std::size_t at = first.find("): ");
@@ -154,7 +157,7 @@ vtkSmartPointer<vtkImageData> WithArray(vtkDataArray* a, bool cells = false)
   return v;
 }
 
-template <typename T>
+template<typename T>
 vtkSmartPointer<T> Filled(const char* name, int comps, vtkIdType tuples, double value)
 {
   auto a = vtkSmartPointer<T>::New();
@@ -189,7 +192,8 @@ int TestRefractiveScatteringBadInput(int, char*[])
     vtkNew<vtkPolyData> poly;
     ExpectError("polydata", poly, none, "vtkImageData");
     const double o[3] = { 0, 0, 0 };
-    auto flat = rstest::MakeVolume(8, 8, 1, 1.0, o, [](int, int, int, float* s, float*, float&) { s[0] = 1; });
+    auto flat = rstest::MakeVolume(
+      8, 8, 1, 1.0, o, [](int, int, int, float* s, float*, float&) { s[0] = 1; });
     ExpectError("2D image", flat, none, "3D");
     auto one = rstest::MakeVolume(1, 1, 1, 1.0, o, [](int, int, int, float*, float*, float&) {});
     ExpectError("1-voxel grid", one, none, "3D");
@@ -212,16 +216,18 @@ int TestRefractiveScatteringBadInput(int, char*[])
     auto w = Good();
     w->GetPointData()->RemoveArray("sigma_a");
     ExpectError("missing sigma_a", w, none, "'sigma_a'");
-    ExpectError("misnamed Scattering", Good(),
+    ExpectError(
+      "misnamed Scattering", Good(),
       [](vtkRefractiveScatteringFilter* f) { f->SetScatteringArrayName("density"); }, "'density'");
-    ExpectError("empty array name", Good(),
+    ExpectError(
+      "empty array name", Good(),
       [](vtkRefractiveScatteringFilter* f) { f->SetAbsorptionArrayName(""); }, "named");
-    ExpectError("sigma_s with 2 components", WithArray(Filled<vtkFloatArray>("sigma_s", 2, np, 0.1)), none,
-      "components");
-    ExpectError("sigma_a with 4 components", WithArray(Filled<vtkFloatArray>("sigma_a", 4, np, 0.1)), none,
-      "components");
-    ExpectError("n with 3 components", WithArray(Filled<vtkFloatArray>("n", 3, np, 1.2)), none,
-      "components");
+    ExpectError("sigma_s with 2 components",
+      WithArray(Filled<vtkFloatArray>("sigma_s", 2, np, 0.1)), none, "components");
+    ExpectError("sigma_a with 4 components",
+      WithArray(Filled<vtkFloatArray>("sigma_a", 4, np, 0.1)), none, "components");
+    ExpectError(
+      "n with 3 components", WithArray(Filled<vtkFloatArray>("n", 3, np, 1.2)), none, "components");
     auto s = vtkSmartPointer<vtkStringArray>::New();
     s->SetName("sigma_s");
     s->SetNumberOfValues(np);
@@ -229,8 +235,8 @@ int TestRefractiveScatteringBadInput(int, char*[])
     str->GetPointData()->RemoveArray("sigma_s");
     str->GetPointData()->AddArray(s);
     ExpectError("string sigma_s", str, none, "not numeric");
-    ExpectError("short sigma_s", WithArray(Filled<vtkFloatArray>("sigma_s", 3, np / 2, 0.1)), none,
-      "tuples");
+    ExpectError(
+      "short sigma_s", WithArray(Filled<vtkFloatArray>("sigma_s", 3, np / 2, 0.1)), none, "tuples");
   }
   // Values.
   ExpectError("NaN sigma_s", Poked("sigma_s", 1, nan), none, "finite");
@@ -242,24 +248,30 @@ int TestRefractiveScatteringBadInput(int, char*[])
   ExpectError("huge n", Poked("n", 0, 1e6), none, "refractive index");
   ExpectError("double sigma_s overflowing float",
     WithArray(Filled<vtkDoubleArray>("sigma_s", 3, np, 1e300)), none, "finite");
-  ExpectError("negative integer sigma_a", WithArray(Filled<vtkIntArray>("sigma_a", 1, np, -2)), none,
-    "non-negative");
+  ExpectError("negative integer sigma_a", WithArray(Filled<vtkIntArray>("sigma_a", 1, np, -2)),
+    none, "non-negative");
   // Lights.
-  ExpectError("zero lights", Good(), [](vtkRefractiveScatteringFilter* f) { f->KeyLightOff(); },
-    "no lights");
-  ExpectError("zero intensity", Good(),
-    [](vtkRefractiveScatteringFilter* f) { f->SetLightIntensity(0.0); }, "no power");
-  ExpectError("black light", Good(),
-    [](vtkRefractiveScatteringFilter* f) { f->SetLightColor(0, 0, 0); }, "no power");
-  ExpectError("directional light without direction", Good(),
-    [](vtkRefractiveScatteringFilter* f) {
+  ExpectError(
+    "zero lights", Good(), [](vtkRefractiveScatteringFilter* f) { f->KeyLightOff(); }, "no lights");
+  ExpectError(
+    "zero intensity", Good(), [](vtkRefractiveScatteringFilter* f) { f->SetLightIntensity(0.0); },
+    "no power");
+  ExpectError(
+    "black light", Good(), [](vtkRefractiveScatteringFilter* f) { f->SetLightColor(0, 0, 0); },
+    "no power");
+  ExpectError(
+    "directional light without direction", Good(),
+    [](vtkRefractiveScatteringFilter* f)
+    {
       f->AutoLightOff();
       f->SetLightPosition(1, 1, 1);
       f->SetLightFocalPoint(1, 1, 1);
     },
     "no direction");
-  ExpectError("spot light facing away", Good(),
-    [](vtkRefractiveScatteringFilter* f) {
+  ExpectError(
+    "spot light facing away", Good(),
+    [](vtkRefractiveScatteringFilter* f)
+    {
       f->AutoLightOff();
       f->SetLightTypeToSpot();
       f->SetLightPosition(5, 5, -10);
@@ -267,24 +279,30 @@ int TestRefractiveScatteringBadInput(int, char*[])
       f->SetLightConeAngle(10);
     },
     "no light reaches");
-  ExpectError("headlight", Good(),
-    [](vtkRefractiveScatteringFilter* f) {
+  ExpectError(
+    "headlight", Good(),
+    [](vtkRefractiveScatteringFilter* f)
+    {
       vtkNew<vtkLight> l;
       l->SetLightTypeToHeadlight();
       f->AddLight(l);
     },
     "Headlights");
-  ExpectError("additional light of type 7", Good(),
-    [](vtkRefractiveScatteringFilter* f) { f->AddAdditionalLight(7, 0, 0, 10, 0, 0, 0, 1, 1, 1, 1, 30); },
+  ExpectError(
+    "additional light of type 7", Good(),
+    [](vtkRefractiveScatteringFilter* f)
+    { f->AddAdditionalLight(7, 0, 0, 10, 0, 0, 0, 1, 1, 1, 1, 30); },
     "type");
-  ExpectError("additional light with NaN position", Good(),
-    [nan](vtkRefractiveScatteringFilter* f) {
-      f->AddAdditionalLight(1, nan, 0, 10, 0, 0, 0, 1, 1, 1, 1, 90);
-    },
+  ExpectError(
+    "additional light with NaN position", Good(),
+    [nan](vtkRefractiveScatteringFilter* f)
+    { f->AddAdditionalLight(1, nan, 0, 10, 0, 0, 0, 1, 1, 1, 1, 90); },
     "finite");
   // Devices and faults.
-  ExpectError("unknown device", Good(),
-    [](vtkRefractiveScatteringFilter* f) { f->SetDevice("no-such-device-xyz"); }, "No OpenCL device");
+  ExpectError(
+    "unknown device", Good(),
+    [](vtkRefractiveScatteringFilter* f) { f->SetDevice("no-such-device-xyz"); },
+    "No OpenCL device");
   setenv("RS_TEST_KERNEL_DEFINES", "-DRS_INJECT_BUILD_ERROR", 1);
   ExpectError("kernel build failure (injected)", Good(), none, "kernel build failed");
   unsetenv("RS_TEST_KERNEL_DEFINES");
@@ -296,7 +314,8 @@ int TestRefractiveScatteringBadInput(int, char*[])
   ExpectSuccess("float RGB (after failures)", Good(), none);
   ExpectSuccess("double arrays", WithArray(Filled<vtkDoubleArray>("sigma_s", 3, np, 0.3)), none);
   ExpectSuccess("integer grey sigma_a", WithArray(Filled<vtkIntArray>("sigma_a", 1, np, 0)), none);
-  ExpectSuccess("cell-data sigma_s", WithArray(Filled<vtkFloatArray>("sigma_s", 3, nc, 0.4), true), none);
+  ExpectSuccess(
+    "cell-data sigma_s", WithArray(Filled<vtkFloatArray>("sigma_s", 3, nc, 0.4), true), none);
   {
     auto v = Good();
     v->GetPointData()->RemoveArray("n");
@@ -322,8 +341,8 @@ int TestRefractiveScatteringBadInput(int, char*[])
     vtkInformation* info = f->GetOutput()->GetInformation();
     const bool ok = info->Has(vtkDataObject::DATA_TIME_STEP()) &&
       info->Get(vtkDataObject::DATA_TIME_STEP()) == 2.5;
-    std::printf("%s time passes through: output DATA_TIME_STEP %s\n", ok ? "  ok " : "ERROR: ",
-      info->Has(vtkDataObject::DATA_TIME_STEP()) ? "2.5" : "missing");
+    std::printf("%s time passes through: output DATA_TIME_STEP %s\n",
+      ok ? "  ok " : "ERROR: ", info->Has(vtkDataObject::DATA_TIME_STEP()) ? "2.5" : "missing");
     (ok ? passed : failedCount)++;
   }
   std::printf("bad-input corpus: %d passed, %d failed\n", passed, failedCount);

@@ -20,14 +20,16 @@ bool RunSlab(double thetaDeg, double raysPerVoxel)
   const double h = 0.5; // world units per voxel
   const double origin[3] = { -2.0, 1.0, 0.5 };
   const float tauPerVoxel[3] = { 0.1f, 0.3f, 1.0f };
-  auto volume = rstest::MakeVolume(nx, ny, nz, h, origin, [&](int, int, int, float* s, float* a, float&) {
-    for (int c = 0; c < 3; ++c)
+  auto volume = rstest::MakeVolume(nx, ny, nz, h, origin,
+    [&](int, int, int, float* s, float* a, float&)
     {
-      // albedo 0.6; sigma per world unit
-      s[c] = 0.6f * tauPerVoxel[c] / static_cast<float>(h);
-      a[c] = 0.4f * tauPerVoxel[c] / static_cast<float>(h);
-    }
-  });
+      for (int c = 0; c < 3; ++c)
+      {
+        // albedo 0.6; sigma per world unit
+        s[c] = 0.6f * tauPerVoxel[c] / static_cast<float>(h);
+        a[c] = 0.4f * tauPerVoxel[c] / static_cast<float>(h);
+      }
+    });
   const double theta = thetaDeg * 3.14159265358979323846 / 180.0;
   const double dir[3] = { std::sin(theta), 0.0, -std::cos(theta) };
   const double E = 2.0;
@@ -70,7 +72,8 @@ bool RunSlab(double thetaDeg, double raysPerVoxel)
           {
             continue;
           }
-          const vtkIdType id = i + static_cast<vtkIdType>(nx) * (j + static_cast<vtkIdType>(ny) * k);
+          const vtkIdType id =
+            i + static_cast<vtkIdType>(nx) * (j + static_cast<vtkIdType>(ny) * k);
           const double rel = phi->GetComponent(id, c) / expected - 1.0;
           worst = std::max(worst, std::abs(rel));
           sumRel += rel;
@@ -80,8 +83,8 @@ bool RunSlab(double thetaDeg, double raysPerVoxel)
       }
     }
     char what[128];
-    std::snprintf(what, sizeof(what), "theta %2.0f deg, sigma_t h %.1f: worst of %d voxels", thetaDeg,
-      tauPerVoxel[c], count);
+    std::snprintf(what, sizeof(what), "theta %2.0f deg, sigma_t h %.1f: worst of %d voxels",
+      thetaDeg, tauPerVoxel[c], count);
     std::printf("%s: mean rel. error %.2e, rms %.2e\n", what, sumRel / std::max(count, 1),
       std::sqrt(sumSq / std::max(count, 1)));
     ok &= count > 100;

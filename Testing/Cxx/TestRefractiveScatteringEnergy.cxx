@@ -19,25 +19,27 @@
 namespace
 {
 const int N = 72;
-const double H = 0.25;            // world units per voxel
-const double R = 8.0;             // sphere radius, world units (32 voxels)
+const double H = 0.25;                          // world units per voxel
+const double R = 8.0;                           // sphere radius, world units (32 voxels)
 const double SigmaT[3] = { 0.0625, 0.25, 0.5 }; // per world unit: sigma_t R = 0.5, 2, 4
 const double Albedo = 0.7;
 
 vtkSmartPointer<vtkImageData> Sphere()
 {
   const double origin[3] = { -0.5 * (N - 1) * H, -0.5 * (N - 1) * H, -0.5 * (N - 1) * H };
-  return rstest::MakeVolume(N, N, N, H, origin, [&](int i, int j, int k, float* s, float* a, float&) {
-    const double x = origin[0] + i * H, y = origin[1] + j * H, z = origin[2] + k * H;
-    if (x * x + y * y + z * z <= R * R)
+  return rstest::MakeVolume(N, N, N, H, origin,
+    [&](int i, int j, int k, float* s, float* a, float&)
     {
-      for (int c = 0; c < 3; ++c)
+      const double x = origin[0] + i * H, y = origin[1] + j * H, z = origin[2] + k * H;
+      if (x * x + y * y + z * z <= R * R)
       {
-        s[c] = static_cast<float>(Albedo * SigmaT[c]);
-        a[c] = static_cast<float>((1.0 - Albedo) * SigmaT[c]);
+        for (int c = 0; c < 3; ++c)
+        {
+          s[c] = static_cast<float>(Albedo * SigmaT[c]);
+          a[c] = static_cast<float>((1.0 - Albedo) * SigmaT[c]);
+        }
       }
-    }
-  });
+    });
 }
 
 vtkSmartPointer<vtkImageData> Run(vtkImageData* volume, double E)
@@ -75,7 +77,8 @@ int TestRefractiveScatteringEnergy(int, char*[])
       c, entered, scattered, absorbed, escaped, inFlight, roulette);
     char what[96];
     std::snprintf(what, sizeof(what), "removed power, sigma_t R = %.1f", SigmaT[c] * R);
-    ok &= rstest::Near(what, scattered + absorbed, rs::analytic::SphereRemovedPower(E, SigmaT[c], R), 0.02);
+    ok &= rstest::Near(
+      what, scattered + absorbed, rs::analytic::SphereRemovedPower(E, SigmaT[c], R), 0.02);
     double fromVolume = 0.0;
     for (vtkIdType i = 0; i < volume->GetNumberOfPoints(); ++i)
     {
@@ -103,7 +106,8 @@ int TestRefractiveScatteringEnergy(int, char*[])
     const bool same = a && b && a->GetNumberOfValues() == b->GetNumberOfValues() &&
       std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0),
         a->GetNumberOfValues() * a->GetDataTypeSize()) == 0;
-    std::printf("%s determinism: %s is bit-identical over two runs\n", same ? "  ok " : "ERROR: ", name);
+    std::printf(
+      "%s determinism: %s is bit-identical over two runs\n", same ? "  ok " : "ERROR: ", name);
     ok &= same;
   }
   return ok ? 0 : 1;

@@ -7,10 +7,12 @@
 int TestRefractiveScatteringNoDevice(int, char*[])
 {
   const double origin[3] = { 0, 0, 0 };
-  auto volume = rstest::MakeVolume(8, 8, 8, 1.0, origin, [](int, int, int, float* s, float* a, float&) {
-    s[0] = s[1] = s[2] = 0.1f;
-    a[0] = a[1] = a[2] = 0.1f;
-  });
+  auto volume = rstest::MakeVolume(8, 8, 8, 1.0, origin,
+    [](int, int, int, float* s, float* a, float&)
+    {
+      s[0] = s[1] = s[2] = 0.1f;
+      a[0] = a[1] = a[2] = 0.1f;
+    });
   vtkNew<vtkRefractiveScatteringFilter> filter;
   vtkNew<rstest::ErrorObserver> obs;
   filter->AddObserver(vtkCommand::ErrorEvent, obs);

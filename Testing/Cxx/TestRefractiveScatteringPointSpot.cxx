@@ -15,13 +15,15 @@ namespace
 {
 vtkSmartPointer<vtkImageData> Homogeneous(int n, double h, const double origin[3], float sigmaT)
 {
-  return rstest::MakeVolume(n, n, n, h, origin, [&](int, int, int, float* s, float* a, float&) {
-    for (int c = 0; c < 3; ++c)
+  return rstest::MakeVolume(n, n, n, h, origin,
+    [&](int, int, int, float* s, float* a, float&)
     {
-      s[c] = 0.5f * sigmaT;
-      a[c] = 0.5f * sigmaT;
-    }
-  });
+      for (int c = 0; c < 3; ++c)
+      {
+        s[c] = 0.5f * sigmaT;
+        a[c] = 0.5f * sigmaT;
+      }
+    });
 }
 
 }
@@ -39,8 +41,8 @@ int TestRefractiveScatteringPointSpot(int, char*[])
     const double pos[3] = { 0.0, 0.0, -12.0 }, focal[3] = { 0, 0, 0 };
     auto out = rstest::RunWithLight(volume, rstest::Positional(pos, focal, I, 180.0), 4.0);
     const double omega = rs::analytic::RectangleSolidAngle(6.0, 6.0, 12.0);
-    ok &= rstest::Near("power entering the box from a point light", rstest::Field(out, "PowerEntered"),
-      I * omega, 0.01);
+    ok &= rstest::Near("power entering the box from a point light",
+      rstest::Field(out, "PowerEntered"), I * omega, 0.01);
   }
 
   // 2. Point light inside a homogeneous medium (sigma_t = 0.3 per voxel).

@@ -14,8 +14,8 @@
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
-#include "vtkSmartPointer.h"
 #include "vtkRefractiveScatteringFilter.h"
+#include "vtkSmartPointer.h"
 
 #include <cmath>
 #include <cstdio>
@@ -55,8 +55,8 @@ public:
 
 /** A material volume filled by f(i, j, k, sigma_s[3], sigma_a[3], n). */
 inline vtkSmartPointer<vtkImageData> MakeVolume(int nx, int ny, int nz, double spacing,
-  const double origin[3],
-  const std::function<void(int, int, int, float*, float*, float&)>& f, bool withIndex = true)
+  const double origin[3], const std::function<void(int, int, int, float*, float*, float&)>& f,
+  bool withIndex = true)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(nx, ny, nz);
