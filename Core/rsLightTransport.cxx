@@ -8,6 +8,7 @@
 #include <CL/opencl.hpp>
 
 #include "rsInitKernel.h"
+#include "rsLatticeKernel.h"
 #include "rsMarchKernel.h"
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -384,10 +386,13 @@ struct LightTransport::Internals
   std::string DeviceKey;
   cl::Device Device;
   cl::Context Context;
-  cl::CommandQueue Queue;
+  cl::CommandQueue Queue;  // marching (and everything else)
+  cl::CommandQueue Queue2; // diffusion, concurrent with the marching
   std::string DeviceName;
   std::uint64_t DeviceMemory = 0;
   std::uint64_t MaxAlloc = 0;
+  std::size_t MaxWorkGroup = 0;
+  std::uint64_t LocalMemory = 0;
   std::map<std::string, cl::Program> Programs;
 
   // The prepared volume of a run (Init pass output), in kernel units.
@@ -402,7 +407,10 @@ struct LightTransport::Internals
     glm::dvec3 originPad; // world position of padded point (0,0,0)
     glm::dvec3 spacingK;  // spacing / h
     cl::Buffer sigmaS, sigmaA, gradN, flag, cellOcc, brickOcc;
+    cl::Buffer nRaw; // n of the material points (unsmoothed), for the lattice
   };
+
+  struct Lattice;
 
   void EnsureDevice(const TransportSettings& settings)
   {
@@ -416,6 +424,9 @@ struct LightTransport::Internals
     this->Device = c.device;
     this->Context = cl::Context(c.device);
     this->Queue = cl::CommandQueue(this->Context, c.device, CL_QUEUE_PROFILING_ENABLE);
+    this->Queue2 = cl::CommandQueue(this->Context, c.device, CL_QUEUE_PROFILING_ENABLE);
+    this->MaxWorkGroup = c.device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
+    this->LocalMemory = c.device.getInfo<CL_DEVICE_LOCAL_MEM_SIZE>();
     this->DeviceName = c.name;
     this->DeviceMemory = c.device.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
     this->MaxAlloc = c.device.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>();
@@ -491,9 +502,12 @@ struct LightTransport::Internals
   Volume Prepare(const MaterialVolume& m, const TransportSettings& settings,
     std::size_t reserveBytes, double& seconds);
 
-  /** Marches `rays` (world units); accumulates into accPhi/accSc when given. */
+  /**
+   * Marches `rays` (world units); accumulates the fluence path into accPhi
+   * and the scattered power into the lattice's stage buffers when given.
+   */
   void March(Volume& vol, const RaySet& rays, double powerNorm, const TransportSettings& settings,
-    std::uint64_t memoryLeft, cl::Buffer* accPhi, cl::Buffer* accSc, int pathMax,
+    std::uint64_t memoryLeft, cl::Buffer* accPhi, Lattice* lattice, int pathMax,
     std::vector<std::vector<glm::dvec3>>* paths, TransportResult& result,
     const ProgressCallback& progress, const ChunkCallback& chunk);
 };
@@ -557,6 +571,432 @@ int MaxPieces(double stepSize)
 }
 }
 
+namespace
+{
+/** Whether the medium at point i extinguishes light in some channel. */
+bool Interacts(const MaterialVolume& m, std::size_t i)
+{
+  for (int c = 0; c < 3; ++c)
+  {
+    if (m.sigma_s[3 * i + c] + m.sigma_a[3 * i + c] > 0.0f)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/** Volume of the dual cell of point (x, y, z), clipped to the points' bounds. */
+double VoxelVolume(const Grid& g, int x, int y, int z)
+{
+  const int p[3] = { x, y, z };
+  double v = 1.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    v *= g.spacing[a] * ((p[a] == 0 || p[a] == g.dims[a] - 1) ? 0.5 : 1.0);
+  }
+  return v;
+}
+}
+
+//------------------------------------------------------------------------------
+/**
+ * The lattice-Boltzmann diffusion on the device (see rsLattice.cl): its
+ * buffers, the injection of the marching's scattered power (staged by the
+ * transfer in two alternating fixed-point buffers), launches, the monitor of
+ * the convergence test and the final read-back.
+ */
+struct LightTransport::Internals::Lattice
+{
+  Internals* I = nullptr;
+  bool active = false; // false: only the stage buffers (MultipleScattering off)
+  bool blocked = true;
+  bool concurrent = true;
+  int dims[3] = { 0, 0, 0 };
+  std::size_t count = 0;
+  int B = 4;
+  int nb[3] = { 0, 0, 0 };
+  std::size_t nBlocks = 0;
+  int stepsPerLaunch = 8;
+  int parity = 0; // interface half that the next launch reads
+  std::uint64_t steps = 0;
+  cl::Buffer stage[2];
+  cl::Buffer P0, P1, P2, f, fAlt, iface[2], phi, absorbed, escaped, injected, sites, sums;
+  cl::Kernel kParams, kInject, kBlock, kGlobal, kMonitor;
+  cl::Event injectDone[2];
+  std::vector<cl::Event> events; // for the device time
+  int nSites = 0;
+  static constexpr int MonitorGroups = 16;
+  static constexpr int MonitorLocal = 64;
+
+  static std::uint64_t Bytes(std::size_t count, int B, bool global, bool active)
+  {
+    std::uint64_t bytes = 2 * 24 * static_cast<std::uint64_t>(count); // stages
+    if (active)
+    {
+      std::uint64_t blocks = 1;
+      bytes += count * (96 * (global ? 2 : 1) + 48 + 64);
+      blocks = count / (static_cast<std::uint64_t>(B) * B * B) + 1;
+      bytes += 2 * blocks * 6 * B * B * 16;
+    }
+    return bytes;
+  }
+
+  void Setup(Volume& vol, const MaterialVolume& m, const TransportSettings& settings)
+  {
+    this->count = m.grid.numberOfPoints();
+    for (int a = 0; a < 3; ++a)
+    {
+      this->dims[a] = m.grid.dims[a];
+    }
+    for (cl::Buffer& b : this->stage)
+    {
+      b = I->Alloc(this->count * 24);
+      I->Queue.enqueueFillBuffer(b, cl_ulong(0), 0, this->count * 24);
+    }
+    this->active = settings.multipleScattering;
+    if (!this->active)
+    {
+      return;
+    }
+    this->blocked = settings.lattice == TransportSettings::LatticeMode::Blocked;
+    this->concurrent = settings.schedule == TransportSettings::Schedule::Concurrent;
+    this->B = settings.blockSize;
+    this->stepsPerLaunch = settings.stepsPerLaunch;
+    const std::size_t b3 = static_cast<std::size_t>(this->B) * this->B * this->B;
+    if (this->blocked && (b3 > I->MaxWorkGroup || 6 * b3 * 16 > I->LocalMemory))
+    {
+      std::ostringstream os;
+      os << "BlockSize " << this->B << " needs work-groups of " << b3 << " items and "
+         << 6 * b3 * 16 << " bytes of local memory; " << I->DeviceName << " offers "
+         << I->MaxWorkGroup << " items and " << I->LocalMemory << " bytes";
+      throw Failure(os.str());
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      this->nb[a] = (this->dims[a] + this->B - 1) / this->B;
+    }
+    this->nBlocks = static_cast<std::size_t>(this->nb[0]) * this->nb[1] * this->nb[2];
+
+    std::string options = I->BuildOptions(settings) + " -DRS_B=" + std::to_string(this->B) +
+      " -DRS_STEPS=" + std::to_string(this->stepsPerLaunch) +
+      " -DRS_REFLECT=" + (settings.reflectingBoundary ? "1" : "0");
+    cl::Program& program = I->Program("rsLattice.cl", rsLatticeKernel, options);
+    this->kParams = cl::Kernel(program, "rs_lbl_params");
+    this->kInject = cl::Kernel(program, "rs_lbl_inject");
+    this->kBlock = cl::Kernel(program, "rs_lbl_block");
+    this->kGlobal = cl::Kernel(program, "rs_lbl_global_step");
+    this->kMonitor = cl::Kernel(program, "rs_lbl_monitor");
+
+    const std::size_t n = this->count;
+    this->P0 = I->Alloc(n * 16);
+    this->P1 = I->Alloc(n * 16);
+    this->P2 = I->Alloc(n * 16);
+    this->f = I->Alloc(n * 96);
+    if (!this->blocked)
+    {
+      this->fAlt = I->Alloc(n * 96);
+    }
+    for (cl::Buffer& b : this->iface)
+    {
+      b = I->Alloc(this->nBlocks * 6 * this->B * this->B * 16);
+      I->Queue.enqueueFillBuffer(b, cl_float(0), 0, this->nBlocks * 6 * this->B * this->B * 16);
+    }
+    this->phi = I->Alloc(n * 16);
+    this->absorbed = I->Alloc(n * 16);
+    this->escaped = I->Alloc(n * 16);
+    this->injected = I->Alloc(n * 16);
+    for (cl::Buffer* b : { &this->f, &this->phi, &this->absorbed, &this->escaped, &this->injected })
+    {
+      const std::size_t bytes = (b == &this->f) ? n * 96 : n * 16;
+      I->Queue.enqueueFillBuffer(*b, cl_float(0), 0, bytes);
+    }
+    this->kParams.setArg(0, vol.sigmaS);
+    this->kParams.setArg(1, vol.sigmaA);
+    this->kParams.setArg(2, vol.nRaw);
+    this->kParams.setArg(3, this->P0);
+    this->kParams.setArg(4, this->P1);
+    this->kParams.setArg(5, this->P2);
+    this->kParams.setArg(6, static_cast<cl_int>(n));
+    I->Queue.enqueueNDRangeKernel(this->kParams, cl::NullRange, cl::NDRange(RoundUp(n, 64)));
+
+    // Monitored sites: a strided subset (at most ~4096) of the sites where the
+    // medium interacts (sigma_t > 0 in some channel).
+    std::vector<cl_int> monitored;
+    std::size_t scattering = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      scattering += Interacts(m, i) ? 1 : 0;
+    }
+    const std::size_t stride = std::max<std::size_t>(1, scattering / 4096);
+    for (std::size_t i = 0, k = 0; i < n; ++i)
+    {
+      if (Interacts(m, i))
+      {
+        if (k++ % stride == 0)
+        {
+          monitored.push_back(static_cast<cl_int>(i));
+        }
+      }
+    }
+    this->nSites = static_cast<int>(monitored.size());
+    this->sites = I->Alloc(std::max<std::size_t>(monitored.size(), 1) * 4);
+    if (!monitored.empty())
+    {
+      I->Queue.enqueueWriteBuffer(this->sites, CL_TRUE, 0, monitored.size() * 4, monitored.data());
+    }
+    this->sums = I->Alloc(MonitorGroups * 16);
+    I->Queue.finish();
+  }
+
+  /** The stage buffer the transfer of `chunk` writes, and what it must wait for. */
+  cl::Buffer& StageFor(std::uint64_t chunk, std::vector<cl::Event>& waits)
+  {
+    const int p = (this->active && this->concurrent) ? static_cast<int>(chunk % 2) : 0;
+    if (this->injectDone[p]())
+    {
+      waits.push_back(this->injectDone[p]);
+    }
+    return this->stage[p];
+  }
+
+  void AfterTransfer(std::uint64_t chunk, const cl::Event& transferDone)
+  {
+    if (!this->active || !this->concurrent)
+    {
+      return;
+    }
+    this->Inject(static_cast<int>(chunk % 2), { transferDone });
+    this->Launch();
+    I->Queue2.flush();
+  }
+
+  void Inject(int p, std::vector<cl::Event> waits)
+  {
+    this->kInject.setArg(0, this->stage[p]);
+    this->kInject.setArg(1, this->f);
+    this->kInject.setArg(2, this->injected);
+    this->kInject.setArg(3, static_cast<cl_int>(this->count));
+    this->kInject.setArg(4, static_cast<cl_float>(1.0 / FixedScale));
+    cl::Event e;
+    I->Queue2.enqueueNDRangeKernel(this->kInject, cl::NullRange,
+      cl::NDRange(RoundUp(this->count, 64)), cl::NullRange, waits.empty() ? nullptr : &waits, &e);
+    this->injectDone[p] = e;
+    this->events.push_back(e);
+  }
+
+  /** One launch: stepsPerLaunch LBL steps. */
+  void Launch()
+  {
+    const cl_int4 d = Int4(this->dims[0], this->dims[1], this->dims[2]);
+    cl::Event e;
+    if (this->blocked)
+    {
+      int a = 0;
+      this->kBlock.setArg(a++, this->f);
+      this->kBlock.setArg(a++, this->P0);
+      this->kBlock.setArg(a++, this->P1);
+      this->kBlock.setArg(a++, this->P2);
+      this->kBlock.setArg(a++, this->iface[this->parity]);
+      this->kBlock.setArg(a++, this->iface[1 - this->parity]);
+      this->kBlock.setArg(a++, this->phi);
+      this->kBlock.setArg(a++, this->absorbed);
+      this->kBlock.setArg(a++, this->escaped);
+      this->kBlock.setArg(a++, d);
+      this->kBlock.setArg(a++, Int4(this->nb[0], this->nb[1], this->nb[2]));
+      const std::size_t b3 = static_cast<std::size_t>(this->B) * this->B * this->B;
+      I->Queue2.enqueueNDRangeKernel(this->kBlock, cl::NullRange, cl::NDRange(this->nBlocks * b3),
+        cl::NDRange(b3), nullptr, &e);
+      this->events.push_back(e);
+      this->parity = 1 - this->parity;
+    }
+    else
+    {
+      for (int s = 0; s < this->stepsPerLaunch; ++s)
+      {
+        int a = 0;
+        this->kGlobal.setArg(a++, this->f);
+        this->kGlobal.setArg(a++, this->fAlt);
+        this->kGlobal.setArg(a++, this->P0);
+        this->kGlobal.setArg(a++, this->P1);
+        this->kGlobal.setArg(a++, this->P2);
+        this->kGlobal.setArg(a++, this->phi);
+        this->kGlobal.setArg(a++, this->absorbed);
+        this->kGlobal.setArg(a++, this->escaped);
+        this->kGlobal.setArg(a++, d);
+        I->Queue2.enqueueNDRangeKernel(this->kGlobal, cl::NullRange,
+          Range3(this->dims[0], this->dims[1], this->dims[2]), cl::NullRange, nullptr, &e);
+        this->events.push_back(e);
+        std::swap(this->f, this->fAlt);
+      }
+    }
+    this->steps += static_cast<std::uint64_t>(this->stepsPerLaunch);
+  }
+
+  /** Accumulated fluence of the monitored sites, per channel (normalised). */
+  glm::dvec3 Monitor()
+  {
+    glm::dvec3 total(0.0);
+    if (this->nSites == 0)
+    {
+      return total;
+    }
+    this->kMonitor.setArg(0, this->phi);
+    this->kMonitor.setArg(1, this->sites);
+    this->kMonitor.setArg(2, static_cast<cl_int>(this->nSites));
+    this->kMonitor.setArg(3, this->sums);
+    this->kMonitor.setArg(4, cl::Local(MonitorLocal * 16));
+    I->Queue2.enqueueNDRangeKernel(this->kMonitor, cl::NullRange,
+      cl::NDRange(MonitorGroups * MonitorLocal), cl::NDRange(MonitorLocal));
+    cl_float4 sums[MonitorGroups];
+    I->Queue2.enqueueReadBuffer(this->sums, CL_TRUE, 0, sizeof(sums), sums);
+    for (const auto& v : sums)
+    {
+      total += glm::dvec3(v.s[0], v.s[1], v.s[2]);
+    }
+    return total;
+  }
+
+  /**
+   * Runs launches until the estimated remaining fluence falls under the
+   * threshold (geometric tail from the ratio of successive increments), or
+   * maxIterations, or exactly fixedSteps.
+   */
+  void Converge(const TransportSettings& settings, const glm::dvec3& expected, LatticeStats& stats,
+    const ProgressCallback& progress)
+  {
+    if (settings.fixedSteps > 0)
+    {
+      while (this->steps < static_cast<std::uint64_t>(settings.fixedSteps))
+      {
+        this->Launch();
+      }
+      I->Queue2.finish();
+      stats.converged = false;
+      return;
+    }
+    glm::dvec3 previous = this->Monitor();
+    glm::dvec3 lastDelta(-1.0);
+    const double pi = 3.14159265358979323846;
+    while (true)
+    {
+      this->Launch();
+      const glm::dvec3 total = this->Monitor();
+      ++stats.launches;
+      const glm::dvec3 delta = total - previous;
+      double fraction = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        if (!(expected[c] > 0.0))
+        {
+          continue; // nothing was scattered in this channel
+        }
+        double remaining = std::numeric_limits<double>::infinity();
+        if (total[c] > 0.0 && lastDelta[c] > 0.0)
+        {
+          const double r = delta[c] / lastDelta[c];
+          if (delta[c] <= 0.0)
+          {
+            remaining = 0.0;
+          }
+          else if (r > 0.0 && r < 1.0)
+          {
+            remaining = delta[c] * r / (1.0 - r);
+          }
+        }
+        fraction = std::max(fraction, total[c] > 0.0 ? remaining / total[c] : remaining);
+      }
+      stats.history.push_back(fraction);
+      stats.increments.push_back(delta.x + delta.y + delta.z);
+      stats.remainingFraction = fraction;
+      if (fraction <= settings.convergenceThreshold)
+      {
+        stats.converged = true;
+        break;
+      }
+      if (this->steps >= static_cast<std::uint64_t>(settings.maxIterations))
+      {
+        break;
+      }
+      previous = total;
+      lastDelta = delta;
+      if (progress)
+      {
+        // Progress of the diffusion: how far the remaining fraction has come
+        // down towards the threshold, on a log scale.
+        const double f = std::isfinite(fraction)
+          ? std::log(std::max(fraction, 1e-300)) / std::log(settings.convergenceThreshold)
+          : 0.0;
+        if (!progress(0.5 + 0.5 * glm::clamp(f, 0.0, 0.99)))
+        {
+          throw Failure("aborted");
+        }
+      }
+      (void)pi;
+    }
+  }
+
+  /** Reads back the fluence and the budget. */
+  void Finish(const Grid& g, double powerNorm, TransportResult& result)
+  {
+    I->Queue2.finish();
+    const std::size_t n = this->count;
+    result.lattice.iterations = this->steps;
+    for (const auto& e : this->events)
+    {
+      result.lattice.seconds += EventSeconds(e);
+    }
+    std::vector<cl_float4> phiH(n), absH(n), escH(n), injH(n), fH(6 * n);
+    const std::size_t nIface = this->nBlocks * 6 * this->B * this->B;
+    std::vector<cl_float4> ifH(nIface);
+    I->Queue2.enqueueReadBuffer(this->phi, CL_FALSE, 0, n * 16, phiH.data());
+    I->Queue2.enqueueReadBuffer(this->absorbed, CL_FALSE, 0, n * 16, absH.data());
+    I->Queue2.enqueueReadBuffer(this->escaped, CL_FALSE, 0, n * 16, escH.data());
+    I->Queue2.enqueueReadBuffer(this->injected, CL_FALSE, 0, n * 16, injH.data());
+    I->Queue2.enqueueReadBuffer(this->f, CL_FALSE, 0, n * 96, fH.data());
+    if (this->blocked)
+    {
+      I->Queue2.enqueueReadBuffer(this->iface[this->parity], CL_FALSE, 0, nIface * 16, ifH.data());
+    }
+    I->Queue2.finish();
+    auto v3 = [](const cl_float4& v) { return glm::dvec3(v.s[0], v.s[1], v.s[2]); };
+    EnergyBudget& b = result.budget;
+    result.scatteredIrradiance.assign(3 * n, 0.0f);
+    result.latticeDensity.assign(3 * n, 0.0f);
+    const double h = g.voxelSize();
+    std::size_t i = 0;
+    for (int z = 0; z < g.dims[2]; ++z)
+    {
+      for (int y = 0; y < g.dims[1]; ++y)
+      {
+        for (int x = 0; x < g.dims[0]; ++x, ++i)
+        {
+          const double volume = VoxelVolume(g, x, y, z);
+          b.latticeAbsorbed += powerNorm * v3(absH[i]);
+          b.latticeEscaped += powerNorm * v3(escH[i]);
+          b.latticeInjected += powerNorm * v3(injH[i]);
+          glm::dvec3 density(0.0);
+          for (int d = 0; d < 6; ++d)
+          {
+            density += v3(fH[d * n + i]);
+          }
+          b.latticeRemaining += powerNorm * density;
+          for (int c = 0; c < 3; ++c)
+          {
+            result.scatteredIrradiance[3 * i + c] =
+              static_cast<float>(phiH[i].s[c] * powerNorm * h / volume);
+            result.latticeDensity[3 * i + c] = static_cast<float>(density[c] * powerNorm);
+          }
+        }
+      }
+    }
+    for (const auto& v : ifH)
+    {
+      b.latticeRemaining += powerNorm * v3(v);
+    }
+  }
+};
+
 //------------------------------------------------------------------------------
 LightTransport::Internals::Volume LightTransport::Internals::Prepare(const MaterialVolume& m,
   const TransportSettings& settings, std::size_t reserveBytes, double& seconds)
@@ -610,7 +1050,8 @@ LightTransport::Internals::Volume LightTransport::Internals::Prepare(const Mater
 
   vol.sigmaS = this->Alloc(n * 16, CL_MEM_READ_ONLY);
   vol.sigmaA = this->Alloc(n * 16, CL_MEM_READ_ONLY);
-  cl::Buffer nBuf = this->Alloc(n * 4, CL_MEM_READ_ONLY);
+  vol.nRaw = this->Alloc(n * 4, CL_MEM_READ_ONLY);
+  cl::Buffer& nBuf = vol.nRaw;
   cl::Buffer a = this->Alloc(np * 4), b = this->Alloc(np * 4);
   cl::Buffer w = this->Alloc(weights.size() * 4, CL_MEM_READ_ONLY);
   vol.gradN = this->Alloc(np * 16);
@@ -708,7 +1149,7 @@ LightTransport::Internals::Volume LightTransport::Internals::Prepare(const Mater
 //------------------------------------------------------------------------------
 void LightTransport::Internals::March(Volume& vol, const RaySet& rays, double powerNorm,
   const TransportSettings& settings, std::uint64_t memoryLeft, cl::Buffer* accPhi,
-  cl::Buffer* accSc, int pathMax, std::vector<std::vector<glm::dvec3>>* paths,
+  Lattice* lattice, int pathMax, std::vector<std::vector<glm::dvec3>>* paths,
   TransportResult& result, const ProgressCallback& progress, const ChunkCallback& chunk)
 {
   const int k = settings.rayHistoryLength;
@@ -746,11 +1187,7 @@ void LightTransport::Internals::March(Volume& vol, const RaySet& rays, double po
   cl::Buffer count = this->Alloc(B * 4);
   cl::Buffer alive = this->Alloc(4);
   cl::Buffer path = this->Alloc(B * static_cast<std::size_t>(std::max(pathMax, 0)) * 16);
-  cl::Buffer dummyAcc;
-  if (!accPhi)
-  {
-    dummyAcc = this->Alloc(16);
-  }
+  cl::Buffer dummyAcc = this->Alloc(16);
 
   const cl_int4 dims = Int4(vol.dims[0], vol.dims[1], vol.dims[2]);
   const cl_float4 spacing = Float4(vol.spacingK.x, vol.spacingK.y, vol.spacingK.z);
@@ -820,7 +1257,7 @@ void LightTransport::Internals::March(Volume& vol, const RaySet& rays, double po
     transfer.setArg(0, hist);
     transfer.setArg(1, count);
     transfer.setArg(2, accPhi ? *accPhi : dummyAcc);
-    transfer.setArg(3, accSc ? *accSc : dummyAcc);
+    transfer.setArg(3, dummyAcc);
     transfer.setArg(4, static_cast<cl_int>(nb));
     transfer.setArg(5, static_cast<cl_float>(FixedScale));
 
@@ -835,7 +1272,16 @@ void LightTransport::Internals::March(Volume& vol, const RaySet& rays, double po
       q.enqueueNDRangeKernel(march, cl::NullRange, rayRange, cl::NullRange, nullptr, &em);
       if (accPhi)
       {
-        q.enqueueNDRangeKernel(transfer, cl::NullRange, slotRange, cl::NullRange, nullptr, &et);
+        std::vector<cl::Event> waits;
+        transfer.setArg(3, lattice ? lattice->StageFor(result.chunks, waits) : dummyAcc);
+        q.enqueueNDRangeKernel(
+          transfer, cl::NullRange, slotRange, cl::NullRange, waits.empty() ? nullptr : &waits, &et);
+        q.flush();
+        if (lattice)
+        {
+          // Diffuse what this chunk deposited while the next chunk marches.
+          lattice->AfterTransfer(result.chunks, et);
+        }
       }
       q.enqueueReadBuffer(alive, CL_TRUE, 0, sizeof(cl_int), &nAlive);
       result.marchSeconds += EventSeconds(em);
@@ -937,6 +1383,22 @@ std::string ValidateSettings(const TransportSettings& s)
   {
     return "RaysPerVoxel must lie in [0.01, 4096]";
   }
+  if (s.blockSize < 2 || s.blockSize > 16)
+  {
+    return "BlockSize must lie in [2, 16]";
+  }
+  if (s.stepsPerLaunch < 1 || s.stepsPerLaunch > 1024)
+  {
+    return "StepsPerLaunch must lie in [1, 1024]";
+  }
+  if (!(s.convergenceThreshold >= 0.0 && s.convergenceThreshold <= 1.0))
+  {
+    return "ConvergenceThreshold must lie in [0, 1]";
+  }
+  if (s.maxIterations < 1)
+  {
+    return "MaxIterations must be at least 1";
+  }
   return std::string();
 }
 }
@@ -1012,44 +1474,60 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
     const int hcap = settings.rayHistoryLength + MaxPieces(settings.stepSize) + 1;
     // Reserve room for at least a small batch of rays when checking the volume.
     const std::uint64_t minRays = RayBytes(hcap, 0) * 256;
-    Internals::Volume vol = I.Prepare(material, settings, minRays, result.initSeconds);
+    const bool global = settings.lattice == TransportSettings::LatticeMode::Global;
+    const std::uint64_t latticeBytes =
+      Internals::Lattice::Bytes(n, settings.blockSize, global, settings.multipleScattering);
+    Internals::Volume vol =
+      I.Prepare(material, settings, minRays + latticeBytes, result.initSeconds);
 
-    cl::Buffer accPhi = I.Alloc(n * 24), accSc = I.Alloc(n * 24);
-    const cl_ulong zero = 0;
-    I.Queue.enqueueFillBuffer(accPhi, zero, 0, n * 24);
-    I.Queue.enqueueFillBuffer(accSc, zero, 0, n * 24);
-    const std::uint64_t used = VolumeBytes(g, vol.pad);
+    Internals::Lattice lattice;
+    lattice.I = &I;
+    lattice.Setup(vol, material, settings);
+    cl::Buffer accPhi = I.Alloc(n * 24);
+    I.Queue.enqueueFillBuffer(accPhi, cl_ulong(0), 0, n * 24);
+    const std::uint64_t used = VolumeBytes(g, vol.pad) + latticeBytes;
     const std::uint64_t left = limit > used ? limit - used : 0;
-    I.March(
-      vol, rays, powerNorm, settings, left, &accPhi, &accSc, 0, nullptr, result, progress, chunk);
+    // Progress: marching first half when diffusing, the lattice the second.
+    const double share = settings.multipleScattering ? 0.5 : 1.0;
+    ProgressCallback marchProgress;
+    if (progress)
+    {
+      marchProgress = [&progress, share](double p) { return progress(share * p); };
+    }
+    I.March(vol, rays, powerNorm, settings, left, &accPhi, &lattice, 0, nullptr, result,
+      marchProgress, chunk);
 
-    std::vector<cl_ulong> phi(3 * n), sc(3 * n);
-    I.Queue.enqueueReadBuffer(accPhi, CL_FALSE, 0, n * 24, phi.data());
-    I.Queue.enqueueReadBuffer(accSc, CL_TRUE, 0, n * 24, sc.data());
+    std::vector<cl_ulong> phi(3 * n);
+    I.Queue.enqueueReadBuffer(accPhi, CL_TRUE, 0, n * 24, phi.data());
+
+    if (lattice.active)
+    {
+      // Whatever is still staged (all of it when Sequential), then diffuse to convergence.
+      lattice.Inject(0, {});
+      lattice.Inject(1, {});
+      lattice.Converge(settings, result.budget.scattered, result.lattice, progress);
+      lattice.Finish(g, powerNorm, result);
+    }
+    else
+    {
+      result.scatteredIrradiance.assign(3 * n, 0.0f);
+    }
 
     // Fluence = power-weighted path / voxel volume (dual cells, clipped to the bounds).
     result.directIrradiance.resize(3 * n);
-    result.scatteredPower.resize(3 * n);
-    const double h = g.voxelSize();
-    const double toPath = powerNorm * h / FixedScale;
-    const double toPower = powerNorm / FixedScale;
+    const double toPath = powerNorm * g.voxelSize() / FixedScale;
     std::size_t i = 0;
     for (int z = 0; z < g.dims[2]; ++z)
     {
-      const double vz = g.spacing.z * ((z == 0 || z == g.dims[2] - 1) ? 0.5 : 1.0);
       for (int y = 0; y < g.dims[1]; ++y)
       {
-        const double vy = g.spacing.y * ((y == 0 || y == g.dims[1] - 1) ? 0.5 : 1.0);
         for (int x = 0; x < g.dims[0]; ++x, ++i)
         {
-          const double vx = g.spacing.x * ((x == 0 || x == g.dims[0] - 1) ? 0.5 : 1.0);
-          const double volume = vx * vy * vz;
+          const double volume = VoxelVolume(g, x, y, z);
           for (int c = 0; c < 3; ++c)
           {
             result.directIrradiance[3 * i + c] =
               static_cast<float>(static_cast<double>(phi[3 * i + c]) * toPath / volume);
-            result.scatteredPower[3 * i + c] =
-              static_cast<float>(static_cast<double>(sc[3 * i + c]) * toPower);
           }
         }
       }
@@ -1084,6 +1562,7 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
       if (I.Queue())
       {
         I.Queue.finish();
+        I.Queue2.finish();
       }
     }
     catch (const cl::Error&)
@@ -1096,6 +1575,74 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
   result.totalSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool LightTransport::RunLattice(const MaterialVolume& material, const std::vector<float>& source,
+  const TransportSettings& settings, TransportResult& result)
+{
+  Internals& I = *this->Impl;
+  I.Error.clear();
+  result = TransportResult();
+  try
+  {
+    std::string err = ValidateSettings(settings);
+    if (err.empty())
+    {
+      err = ValidateMaterial(material);
+    }
+    const std::size_t n = material.grid.numberOfPoints();
+    if (err.empty() && source.size() != 3 * n)
+    {
+      err = "the lattice source must hold 3 values per point";
+    }
+    glm::dvec3 total(0.0);
+    for (std::size_t i = 0; err.empty() && i < source.size(); ++i)
+    {
+      if (!std::isfinite(source[i]) || source[i] < 0.0f)
+      {
+        err = "the lattice source must be finite and non-negative";
+      }
+      total[i % 3] += source[i];
+    }
+    if (!err.empty())
+    {
+      throw Failure(err);
+    }
+    const double powerNorm = std::max(total.x, std::max(total.y, total.z));
+    if (!(powerNorm > 0.0))
+    {
+      throw Failure("the lattice source is zero");
+    }
+    I.EnsureDevice(settings);
+    result.deviceName = I.DeviceName;
+    TransportSettings s = settings;
+    s.multipleScattering = true;
+    const bool global = s.lattice == TransportSettings::LatticeMode::Global;
+    Internals::Volume vol = I.Prepare(material, s,
+      Internals::Lattice::Bytes(n, s.blockSize, global, true), result.initSeconds);
+    Internals::Lattice lattice;
+    lattice.I = &I;
+    lattice.Setup(vol, material, s);
+    std::vector<cl_ulong> staged(3 * n);
+    for (std::size_t i = 0; i < 3 * n; ++i)
+    {
+      staged[i] = static_cast<cl_ulong>(std::llround(source[i] / powerNorm * FixedScale));
+    }
+    I.Queue.enqueueWriteBuffer(lattice.stage[0], CL_TRUE, 0, 3 * n * 8, staged.data());
+    lattice.Inject(0, {});
+    lattice.Converge(s, total, result.lattice, {});
+    lattice.Finish(material.grid, powerNorm, result);
+  }
+  catch (const Failure& f)
+  {
+    I.Error = f.what();
+  }
+  catch (const cl::Error& e)
+  {
+    I.Error = std::string("OpenCL call ") + e.what() + " failed: " + ClErrorName(e.err());
+  }
+  return I.Error.empty();
 }
 
 //------------------------------------------------------------------------------

@@ -37,6 +37,29 @@ struct TransportSettings
   double raysPerVoxel = 4.0;      //!< rays per voxel face area across the beam
   std::string device = "auto";    //!< see SelectDevice(); RS_OPENCL_DEVICE overrides it
   std::uint64_t seed = 0;         //!< jitter and roulette seed
+
+  // Multiple scattering (lattice-Boltzmann lighting, Documentation/lattice-boltzmann.md).
+  enum class LatticeMode
+  {
+    Blocked, //!< b^3 blocks in local memory with interface buffers (the paper's)
+    Global   //!< one unblocked lattice over the volume (the reference)
+  };
+  enum class Schedule
+  {
+    Concurrent, //!< diffuse each marching chunk while the next one marches
+    Sequential  //!< all marching, then all diffusion
+  };
+  bool multipleScattering = true;
+  LatticeMode lattice = LatticeMode::Blocked;
+  Schedule schedule = Schedule::Concurrent;
+  int blockSize = 4;                  //!< b
+  int stepsPerLaunch = 8;             //!< LBL steps per launch
+  double convergenceThreshold = 1e-3; //!< estimated remaining / accumulated fluence
+  int maxIterations = 10000;          //!< LBL steps at most
+  // Test-only lattice controls:
+  bool reflectingBoundary = false; //!< walls reflect instead of letting density escape
+  int fixedSteps = 0;              //!< > 0: run exactly this many LBL steps (no convergence test)
+
   // Test-only fault injection (also from the environment, see the .cxx):
   std::uint64_t deviceMemoryCap = 0; //!< pretend the device has only this many bytes (0: off)
   std::string extraBuildOptions;     //!< appended to the kernels' build options
@@ -51,14 +74,32 @@ struct EnergyBudget
   glm::dvec3 escaped{ 0.0 };     //!< carried out of the volume by the rays
   glm::dvec3 inFlight{ 0.0 };    //!< still carried by rays that hit the step limit
   glm::dvec3 rouletteNet{ 0.0 }; //!< gained (+) or lost (-) by Russian roulette
+  glm::dvec3 latticeInjected{ 0.0 };  //!< scattered power handed to the lattice
+  glm::dvec3 latticeAbsorbed{ 0.0 };  //!< absorbed in the lattice
+  glm::dvec3 latticeEscaped{ 0.0 };   //!< escaped from the lattice through the boundary
+  glm::dvec3 latticeRemaining{ 0.0 }; //!< still in the lattice and its interface buffers
+};
+
+/** Convergence record of the lattice. */
+struct LatticeStats
+{
+  std::uint64_t iterations = 0;    //!< LBL steps run
+  std::uint64_t launches = 0;      //!< convergence checks (one per launch of stepsPerLaunch steps)
+  double remainingFraction = 0.0;  //!< estimated fluence still to come / accumulated
+  bool converged = false;          //!< reached convergenceThreshold before maxIterations
+  double seconds = 0.0;            //!< lattice kernels (device time)
+  std::vector<double> history;     //!< remainingFraction after each check (after marching)
+  std::vector<double> increments;  //!< monitored fluence added by each launch (all channels)
 };
 
 /** What a run produces. Arrays hold 3 floats (RGB) per material point. */
 struct TransportResult
 {
   std::vector<float> directIrradiance; //!< fluence rate of unscattered light, W / unit^2
-  std::vector<float> scatteredPower;   //!< power scattered out of the rays per voxel, W
+  std::vector<float> scatteredIrradiance; //!< fluence rate of multiply scattered light
+  std::vector<float> latticeDensity; //!< test support: final lattice density per site (W)
   EnergyBudget budget;
+  LatticeStats lattice;
   std::uint64_t raysTraced = 0;
   std::uint64_t steps = 0;      //!< ray-equation steps of all rays
   std::uint64_t chunks = 0;     //!< marching launches
@@ -104,6 +145,14 @@ public:
   bool TracePaths(const MaterialVolume& material, const std::vector<glm::dvec3>& origins,
     const std::vector<glm::dvec3>& directions, const TransportSettings& settings, int maxSteps,
     std::vector<std::vector<glm::dvec3>>& paths);
+
+  /**
+   * Test support: runs only the lattice on `material` from the given
+   * scattered power per site (3 floats per point, W) and fills
+   * scatteredIrradiance, latticeDensity, the lattice budget and stats.
+   */
+  bool RunLattice(const MaterialVolume& material, const std::vector<float>& source,
+    const TransportSettings& settings, TransportResult& result);
 
   const std::string& LastError() const;
 

@@ -482,6 +482,15 @@ int vtkRefractiveScatteringFilter::RequestData(
   settings.raysPerVoxel = this->RaysPerVoxel;
   settings.device = this->Device ? this->Device : "auto";
   settings.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
+  settings.multipleScattering = this->MultipleScattering;
+  settings.lattice = this->Lattice == GLOBAL ? rs::TransportSettings::LatticeMode::Global
+                                             : rs::TransportSettings::LatticeMode::Blocked;
+  settings.schedule = this->Schedule == SEQUENTIAL ? rs::TransportSettings::Schedule::Sequential
+                                                   : rs::TransportSettings::Schedule::Concurrent;
+  settings.blockSize = this->BlockSize;
+  settings.stepsPerLaunch = this->StepsPerLaunch;
+  settings.convergenceThreshold = this->ConvergenceThreshold;
+  settings.maxIterations = this->MaxIterations;
 
   rs::TransportResult result;
   auto progress = [this](double p)
@@ -506,10 +515,22 @@ int vtkRefractiveScatteringFilter::RequestData(
   output->GetPointData()->PassData(input->GetPointData());
   output->GetCellData()->PassData(input->GetCellData());
   const std::size_t n = static_cast<std::size_t>(input->GetNumberOfPoints());
-  const std::vector<float> scattered(3 * n, 0.0f);
-  output->GetPointData()->AddArray(PointArray("Irradiance", result.directIrradiance));
+  std::vector<float> total(result.directIrradiance);
+  for (std::size_t i = 0; i < 3 * n; ++i)
+  {
+    total[i] += result.scatteredIrradiance[i];
+  }
+  output->GetPointData()->AddArray(PointArray("Irradiance", total));
   output->GetPointData()->AddArray(PointArray("DirectIrradiance", result.directIrradiance));
-  output->GetPointData()->AddArray(PointArray("ScatteredIrradiance", scattered));
+  output->GetPointData()->AddArray(
+    PointArray("ScatteredIrradiance", result.scatteredIrradiance));
+  if (this->MultipleScattering && !result.lattice.converged)
+  {
+    vtkWarningMacro("The diffusion stopped at MaxIterations ("
+      << this->MaxIterations << " steps) before converging: an estimated "
+      << result.lattice.remainingFraction
+      << " of the scattered fluence is missing. Raise MaxIterations or ConvergenceThreshold.");
+  }
 
   vtkNew<vtkFieldData> fd;
   if (input->GetFieldData())
@@ -530,6 +551,14 @@ int vtkRefractiveScatteringFilter::RequestData(
   fd->AddArray(FieldArray("PowerEscaped", result.budget.escaped));
   fd->AddArray(FieldArray("PowerInFlight", result.budget.inFlight));
   fd->AddArray(FieldArray("PowerRouletteNet", result.budget.rouletteNet));
+  fd->AddArray(FieldArray("PowerLatticeInjected", result.budget.latticeInjected));
+  fd->AddArray(FieldArray("PowerLatticeAbsorbed", result.budget.latticeAbsorbed));
+  fd->AddArray(FieldArray("PowerLatticeEscaped", result.budget.latticeEscaped));
+  fd->AddArray(FieldArray("PowerInLattice", result.budget.latticeRemaining));
+  fd->AddArray(FieldScalar("LatticeIterations", static_cast<double>(result.lattice.iterations)));
+  fd->AddArray(FieldScalar("LatticeRemainingFraction", result.lattice.remainingFraction));
+  fd->AddArray(FieldScalar("LatticeConverged", result.lattice.converged ? 1.0 : 0.0));
+  fd->AddArray(FieldScalar("LatticeSeconds", result.lattice.seconds));
   vtkNew<vtkStringArray> device;
   device->SetName("Device");
   device->InsertNextValue(result.deviceName);
@@ -566,6 +595,11 @@ void vtkRefractiveScatteringFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LightIntensity: " << this->LightIntensity << "\n";
   os << indent << "LightConeAngle: " << this->LightConeAngle << "\n";
   os << indent << "RayHistoryLength: " << this->RayHistoryLength << "\n";
+  os << indent << "MultipleScattering: " << (this->MultipleScattering ? "On" : "Off") << "\n";
+  os << indent << "Lattice: " << (this->Lattice == GLOBAL ? "Global" : "Blocked") << "\n";
+  os << indent << "Schedule: " << (this->Schedule == SEQUENTIAL ? "Sequential" : "Concurrent")
+     << "\n";
+  os << indent << "StepsPerLaunch: " << this->StepsPerLaunch << "\n";
   os << indent << "BlockSize: " << this->BlockSize << "\n";
   os << indent << "ConvergenceThreshold: " << this->ConvergenceThreshold << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";

@@ -183,19 +183,72 @@ public:
   ///@}
 
   ///@{
-  /** b of the paper: edge of the diffusion blocks, in voxels. Default: 4. */
-  vtkSetClampMacro(BlockSize, int, 1, 32);
+  /**
+   * Multiple scattering by lattice-Boltzmann diffusion of the power the rays
+   * scatter (Documentation/lattice-boltzmann.md). Default: on. Off gives the
+   * direct (single-scattering source) result only: ScatteredIrradiance = 0.
+   */
+  vtkSetMacro(MultipleScattering, bool);
+  vtkGetMacro(MultipleScattering, bool);
+  vtkBooleanMacro(MultipleScattering, bool);
+  ///@}
+
+  enum LatticeModes
+  {
+    BLOCKED = 0,
+    GLOBAL = 1
+  };
+  enum Schedules
+  {
+    CONCURRENT = 0,
+    SEQUENTIAL = 1
+  };
+
+  ///@{
+  /**
+   * BLOCKED (default): blocks of BlockSize^3 voxels in local memory that
+   * exchange density through interface buffers (the paper's). GLOBAL: one
+   * unblocked lattice over the volume (the reference). Both converge to the
+   * same result.
+   */
+  vtkSetClampMacro(Lattice, int, BLOCKED, GLOBAL);
+  vtkGetMacro(Lattice, int);
+  ///@}
+
+  ///@{
+  /**
+   * CONCURRENT (default): each marching chunk's deposits are diffused while
+   * the next chunk marches (a second command queue). SEQUENTIAL: all
+   * marching, then all diffusion. Both give the same converged result.
+   */
+  vtkSetClampMacro(Schedule, int, CONCURRENT, SEQUENTIAL);
+  vtkGetMacro(Schedule, int);
+  ///@}
+
+  ///@{
+  /** b of the paper: edge of the diffusion blocks, in voxels, in [2, 16]. Default: 4. */
+  vtkSetClampMacro(BlockSize, int, 2, 16);
   vtkGetMacro(BlockSize, int);
   ///@}
 
   ///@{
-  /** Relative change under which the diffusion stops. Default: 1e-3. */
+  /** Lattice steps per launch (and per convergence check). Default: 8. */
+  vtkSetClampMacro(StepsPerLaunch, int, 1, 1024);
+  vtkGetMacro(StepsPerLaunch, int);
+  ///@}
+
+  ///@{
+  /**
+   * The diffusion stops when the estimated fluence still to come (from the
+   * geometric decay of successive increments) falls under this fraction of
+   * the accumulated fluence at the monitored voxels. Default: 1e-3.
+   */
   vtkSetClampMacro(ConvergenceThreshold, double, 0.0, 1.0);
   vtkGetMacro(ConvergenceThreshold, double);
   ///@}
 
   ///@{
-  /** Upper bound of diffusion iterations. Default: 10000. */
+  /** Upper bound of lattice steps; reaching it gives a warning. Default: 10000. */
   vtkSetClampMacro(MaxIterations, int, 1, VTK_INT_MAX);
   vtkGetMacro(MaxIterations, int);
   ///@}
@@ -266,6 +319,10 @@ protected:
   double LightIntensity = 1.0;
   double LightConeAngle = 30.0;
   int RayHistoryLength = 16;          // k
+  bool MultipleScattering = true;     // lattice-Boltzmann diffusion
+  int Lattice = BLOCKED;              // lattice mode
+  int Schedule = CONCURRENT;          // marching / diffusion overlap
+  int StepsPerLaunch = 8;             // lattice steps per launch
   int BlockSize = 4;                  // b
   double ConvergenceThreshold = 1e-3; // diffusion stop criterion
   int MaxIterations = 10000;          // diffusion iteration bound

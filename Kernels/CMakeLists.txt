@@ -2,7 +2,7 @@
 include("${PROJECT_SOURCE_DIR}/cmake/rsEncodeKernel.cmake")
 
 set(rs_kernel_sources)
-foreach (kernel IN ITEMS rsInit rsMarch)
+foreach (kernel IN ITEMS rsInit rsMarch rsLattice)
   rs_encode_kernel(
     INPUT         "${kernel}.cl"
     NAME          "${kernel}Kernel"

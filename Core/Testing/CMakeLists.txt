@@ -1,9 +1,10 @@
 # Tests of the core (no VTK): one driver, as VTK's create_test_sourcelist style.
 set(core_tests
   TestGradientIndexPath.cxx
+  TestLatticeConservation.cxx
   TestLightRays.cxx)
 create_test_sourcelist(core_test_sources RefractiveScatteringCoreTests.cxx ${core_tests})
-add_executable(RefractiveScatteringCoreTests ${core_test_sources})
+add_executable(RefractiveScatteringCoreTests ${core_test_sources} rsLatticeTestUtilities.h)
 target_link_libraries(RefractiveScatteringCoreTests PRIVATE RefractiveScatteringCore)
 target_compile_options(RefractiveScatteringCoreTests PRIVATE ${rs_warning_flags})
 foreach (test IN LISTS core_tests)

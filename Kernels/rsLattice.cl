@@ -1,0 +1,354 @@
+/*
+ * Multiple scattering: lattice-Boltzmann lighting (LBL, Geist et al. 2004),
+ * blocked as in Bernabei et al. 2012, Sec. III-C, Fig. 5.
+ * The collision operator and its mapping from sigma_s, sigma_a and h are
+ * derived in Documentation/lattice-boltzmann.md.
+ *
+ * Lattice: one site per material point, 6 directions c_i (0: +x, 1: -x,
+ * 2: +y, 3: -y, 4: +z, 5: -z; the opposite of i is i ^ 1), RGB densities in
+ * the xyz of a float4 (power, normalised). The state between steps is the
+ * post-collision density f*_i(r). One step is
+ *   stream:  f_i(r) = T(r - c_i -> r) f*_i(r - c_i) + (1 - T(r -> r - c_i)) f*_(i^1)(r)
+ *   collide: f*_i(r) = a [(1 - s) f_i(r) + s/6 sum_j f_j(r)]
+ * with, per channel, the survival a = exp(-sigma_a h) per hop and the lattice
+ * scattering fraction s = 2 tau_t / (2 + tau_t), tau_t = sigma_t h, which
+ * makes the lattice's diffusion coefficient h (2 - s) / (6 s) equal to
+ * D = 1 / (3 sigma_t). At albedo 1 (a = 1) the collision conserves sum_i f_i
+ * exactly. T is the transmitted fraction of a hop: (n_to / n_from)^2 towards a
+ * lower index (the rest is reflected back), 1 otherwise, which makes the
+ * equilibrium density proportional to n^2. Outside the grid is vacuum (n = 1):
+ * the transmitted part of a hop out of the grid escapes (or, in the test-only
+ * reflecting mode, everything is reflected).
+ *
+ * Fluence: the density present at a site during a step travels one hop h,
+ * decaying by a, so it adds the path w sum_i f_i with w = (1 - a) / sigma_a
+ * (-> h as sigma_a -> 0) and is absorbed by (1 - a) sum_i f_i = sigma_a w
+ * sum_i f_i: the absorbed tally equals sum(sigma_a phi V) by construction.
+ *
+ * Per-site parameters (rs_lbl_params): P0 = (s_r, s_g, s_b, n),
+ * P1 = (a_r, a_g, a_b, 0), P2 = (w_r, w_g, w_b, 0) with w in h units.
+ *
+ * Compile-time constants (-D): RS_B (block edge b), RS_STEPS (LBL steps per
+ * launch of the blocked kernel), RS_REFLECT (1: reflecting walls, test only).
+ */
+
+#ifndef RS_B
+#define RS_B 4
+#endif
+#ifndef RS_STEPS
+#define RS_STEPS 8
+#endif
+#ifndef RS_REFLECT
+#define RS_REFLECT 0
+#endif
+
+#ifdef RS_INJECT_BUILD_ERROR
+#error "build failure injected by RS_INJECT_BUILD_ERROR (test only)"
+#endif
+
+#define RS_B3 (RS_B * RS_B * RS_B)
+
+inline int rs_site(int x, int y, int z, int4 d)
+{
+  return x + d.x * (y + d.y * z);
+}
+
+inline int4 rs_dir(int i)
+{
+  const int s = (i & 1) ? -1 : 1;
+  return (int4)(i / 2 == 0 ? s : 0, i / 2 == 1 ? s : 0, i / 2 == 2 ? s : 0, 0);
+}
+
+inline int rs_inside(int4 p, int4 d)
+{
+  return p.x >= 0 && p.y >= 0 && p.z >= 0 && p.x < d.x && p.y < d.y && p.z < d.z;
+}
+
+/* Transmitted fraction of a hop from index n0 to n1. */
+inline float rs_transmit(float n0, float n1)
+{
+  const float q = n1 / n0;
+  return n1 < n0 ? q * q : 1.0f;
+}
+
+/* Per-site lattice parameters from sigma (per h) and n. */
+__kernel void rs_lbl_params(__global const float4* sigma_s, __global const float4* sigma_a,
+  __global const float* n, __global float4* P0, __global float4* P1, __global float4* P2, int count)
+{
+  const int id = get_global_id(0);
+  if (id >= count)
+  {
+    return;
+  }
+  const float3 ss = sigma_s[id].xyz, sa = sigma_a[id].xyz;
+  const float3 tau = ss + sa;
+  const float3 s = 2.0f * tau / (2.0f + tau);
+  const float3 a = exp(-sa);
+  float3 w;
+  w.x = sa.x > 1e-4f ? (1.0f - a.x) / sa.x : 1.0f - 0.5f * sa.x;
+  w.y = sa.y > 1e-4f ? (1.0f - a.y) / sa.y : 1.0f - 0.5f * sa.y;
+  w.z = sa.z > 1e-4f ? (1.0f - a.z) / sa.z : 1.0f - 0.5f * sa.z;
+  P0[id] = (float4)(s, n[id]);
+  P1[id] = (float4)(a, 0.0f);
+  P2[id] = (float4)(w, 0.0f);
+}
+
+/* Adds the scattered power staged by the transfer (64-bit fixed point) to
+ * the lattice, isotropically, and to the running total; clears the stage. */
+__kernel void rs_lbl_inject(__global ulong* stage, __global float4* f, __global float4* injected,
+  int count, float inv_scale)
+{
+  const int id = get_global_id(0);
+  if (id >= count)
+  {
+    return;
+  }
+  const float3 S = (float3)((float)stage[3 * id], (float)stage[3 * id + 1],
+                     (float)stage[3 * id + 2]) *
+    inv_scale;
+  stage[3 * id] = 0;
+  stage[3 * id + 1] = 0;
+  stage[3 * id + 2] = 0;
+  if (S.x > 0.0f || S.y > 0.0f || S.z > 0.0f)
+  {
+    const float4 q = (float4)(S / 6.0f, 0.0f);
+    for (int i = 0; i < 6; ++i)
+    {
+      f[(size_t)i * count + id] += q;
+    }
+    injected[id] += (float4)(S, 0.0f);
+  }
+}
+
+/* Collision at one site; accumulates fluence path and absorption. */
+inline void rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi, float4* absorbed)
+{
+  float4 sum = fi[0] + fi[1] + fi[2] + fi[3] + fi[4] + fi[5];
+  const float4 s = (float4)(p0.xyz, 0.0f);
+  const float4 a = (float4)(p1.xyz, 0.0f);
+  *phi += (float4)(p2.xyz, 0.0f) * sum;
+  *absorbed += ((float4)(1.0f) - a) * sum;
+  const float4 iso = s * sum * (1.0f / 6.0f);
+  for (int i = 0; i < 6; ++i)
+  {
+    fi[i] = a * (((float4)(1.0f) - s) * fi[i] + iso);
+  }
+}
+
+/* One step of the unblocked lattice (the reference: "Global"). f_in and
+ * f_out hold 6 arrays of `count` float4 each. */
+__kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f_out,
+  __global const float4* P0, __global const float4* P1, __global const float4* P2,
+  __global float4* phi, __global float4* absorbed, __global float4* escaped, int4 dims)
+{
+  const int4 r = (int4)(get_global_id(0), get_global_id(1), get_global_id(2), 0);
+  if (!rs_inside(r, dims))
+  {
+    return;
+  }
+  const int count = dims.x * dims.y * dims.z;
+  const int id = rs_site(r.x, r.y, r.z, dims);
+  const float4 p0 = P0[id];
+  float4 fi[6];
+  float4 esc = (float4)(0.0f);
+  for (int i = 0; i < 6; ++i)
+  {
+    const int4 src = r - rs_dir(i);
+    const float4 own = f_in[(size_t)(i ^ 1) * count + id]; /* heading to src */
+    if (rs_inside(src, dims))
+    {
+      const int sid = rs_site(src.x, src.y, src.z, dims);
+      const float nsrc = P0[sid].w;
+      fi[i] = rs_transmit(nsrc, p0.w) * f_in[(size_t)i * count + sid] +
+        (1.0f - rs_transmit(p0.w, nsrc)) * own;
+    }
+    else
+    {
+      const float t = RS_REFLECT ? 0.0f : rs_transmit(p0.w, 1.0f);
+      fi[i] = (1.0f - t) * own;
+      esc += t * own;
+    }
+  }
+  float4 ph = (float4)(0.0f), ab = (float4)(0.0f);
+  rs_collide(fi, p0, P1[id], P2[id], &ph, &ab);
+  for (int i = 0; i < 6; ++i)
+  {
+    f_out[(size_t)i * count + id] = fi[i];
+  }
+  phi[id] += ph;
+  absorbed[id] += ab;
+  escaped[id] += esc;
+}
+
+/*
+ * RS_STEPS steps of the blocked lattice: one work-group of b^3 work items per
+ * block, the block's densities in local memory (6 b^3 float4). Density that
+ * crosses a block face during the launch is summed per face site into the
+ * interface buffer (6 b^2 float4 per block); the neighbour adds it at the
+ * start of its next launch. The interface has two halves, read (iface_in) and
+ * written (iface_out) alternately by launch, so no location is read and
+ * written in the same launch. Delaying density does not change the
+ * time-integrated fluence of this linear, time-invariant lattice, so the
+ * converged result equals the global lattice's.
+ * Interface layout: [block][face i = direction leaving][b^2 face sites].
+ */
+__kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
+  __global float4* f, __global const float4* P0, __global const float4* P1,
+  __global const float4* P2, __global const float4* iface_in, __global float4* iface_out,
+  __global float4* phi, __global float4* absorbed, __global float4* escaped, int4 dims, int4 nb)
+{
+  __local float4 fl[6 * RS_B3];
+  const int lid = get_local_id(0);
+  const int block = get_group_id(0);
+  const int4 bi = (int4)(block % nb.x, (block / nb.x) % nb.y, block / (nb.x * nb.y), 0);
+  const int4 l = (int4)(lid % RS_B, (lid / RS_B) % RS_B, lid / (RS_B * RS_B), 0);
+  const int4 r = bi * RS_B + l;
+  const int active = rs_inside(r, dims);
+  const int count = dims.x * dims.y * dims.z;
+  const int id = active ? rs_site(r.x, r.y, r.z, dims) : 0;
+
+  float4 p0 = (float4)(0.0f, 0.0f, 0.0f, 1.0f), p1 = (float4)(1.0f), p2 = (float4)(0.0f);
+  float nsrc[6], tsrc[6], town[6];
+  int srcKind[6]; /* 0: in block, 1: other block, 2: outside the grid */
+  int srcLocal[6];
+  if (active)
+  {
+    p0 = P0[id];
+    p1 = P1[id];
+    p2 = P2[id];
+    for (int i = 0; i < 6; ++i)
+    {
+      fl[i * RS_B3 + lid] = f[(size_t)i * count + id];
+    }
+  }
+  for (int i = 0; i < 6; ++i)
+  {
+    const int4 c = rs_dir(i);
+    const int4 src = r - c;
+    const int4 ls = l - c;
+    srcLocal[i] = 0;
+    if (!rs_inside(src, dims))
+    {
+      srcKind[i] = 2;
+      nsrc[i] = 1.0f;
+    }
+    else
+    {
+      nsrc[i] = active ? P0[rs_site(src.x, src.y, src.z, dims)].w : 1.0f;
+      const int inBlock = ls.x >= 0 && ls.y >= 0 && ls.z >= 0 && ls.x < RS_B && ls.y < RS_B &&
+        ls.z < RS_B;
+      srcKind[i] = inBlock ? 0 : 1;
+      srcLocal[i] = inBlock ? ls.x + RS_B * (ls.y + RS_B * ls.z) : 0;
+    }
+    tsrc[i] = rs_transmit(nsrc[i], p0.w); /* hop src -> r */
+    town[i] = (srcKind[i] == 2 && RS_REFLECT) ? 0.0f : rs_transmit(p0.w, nsrc[i]); /* r -> src */
+  }
+  barrier(CLK_LOCAL_MEM_FENCE);
+
+  float4 ph = (float4)(0.0f), ab = (float4)(0.0f), esc = (float4)(0.0f);
+  float4 out[6];
+  for (int i = 0; i < 6; ++i)
+  {
+    out[i] = (float4)(0.0f);
+  }
+  for (int step = 0; step < RS_STEPS; ++step)
+  {
+    float4 fi[6];
+    for (int i = 0; i < 6; ++i)
+    {
+      /* f*_(i^1)(r) heads to r - c_i (the source side of direction i). */
+      const float4 own = fl[(i ^ 1) * RS_B3 + lid];
+      float4 in = (float4)(0.0f);
+      if (srcKind[i] == 0)
+      {
+        in = tsrc[i] * fl[i * RS_B3 + srcLocal[i]];
+      }
+      else if (srcKind[i] == 1)
+      {
+        /* Our own density towards the other block leaves through the face. */
+        out[i ^ 1] += town[i] * own;
+        if (step == 0)
+        {
+          /* What the neighbour sent during its last launch arrives now. */
+          const int4 c = rs_dir(i);
+          const int4 nbk = bi - c;
+          const int nblock = nbk.x + nb.x * (nbk.y + nb.y * nbk.z);
+          /* face site coordinates: the two axes other than i / 2 */
+          const int ax = i / 2;
+          const int u = ax == 0 ? l.y : l.x;
+          const int v = ax == 2 ? l.y : l.z;
+          in = iface_in[((size_t)nblock * 6 + i) * (RS_B * RS_B) + u + RS_B * v];
+        }
+      }
+      else
+      {
+        esc += town[i] * own;
+      }
+      fi[i] = in + (1.0f - town[i]) * own;
+    }
+    barrier(CLK_LOCAL_MEM_FENCE);
+    if (active)
+    {
+      rs_collide(fi, p0, p1, p2, &ph, &ab);
+    }
+    for (int i = 0; i < 6; ++i)
+    {
+      fl[i * RS_B3 + lid] = active ? fi[i] : (float4)(0.0f);
+    }
+    barrier(CLK_LOCAL_MEM_FENCE);
+  }
+
+  if (!active)
+  {
+    return;
+  }
+  for (int i = 0; i < 6; ++i)
+  {
+    f[(size_t)i * count + id] = fl[i * RS_B3 + lid];
+  }
+  /* Outgoing face sums (only face sites have any). */
+  for (int j = 0; j < 6; ++j)
+  {
+    const int4 c = rs_dir(j);
+    const int4 ln = l + c;
+    const int crosses = !(ln.x >= 0 && ln.y >= 0 && ln.z >= 0 && ln.x < RS_B && ln.y < RS_B &&
+      ln.z < RS_B);
+    if (crosses)
+    {
+      const int ax = j / 2;
+      const int u = ax == 0 ? l.y : l.x;
+      const int v = ax == 2 ? l.y : l.z;
+      iface_out[((size_t)block * 6 + j) * (RS_B * RS_B) + u + RS_B * v] = out[j];
+    }
+  }
+  phi[id] += ph;
+  absorbed[id] += ab;
+  escaped[id] += esc;
+}
+
+/* Sums the fluence of the monitored sites, per channel, for the convergence
+ * test: one work-group reduces into sums[group]. */
+__kernel void rs_lbl_monitor(__global const float4* phi, __global const int* sites, int nsites,
+  __global float4* sums, __local float4* scratch)
+{
+  const int lid = get_local_id(0), n = get_local_size(0);
+  float4 acc = (float4)(0.0f);
+  for (int k = get_global_id(0); k < nsites; k += get_global_size(0))
+  {
+    acc += phi[sites[k]];
+  }
+  scratch[lid] = acc;
+  barrier(CLK_LOCAL_MEM_FENCE);
+  for (int s = n / 2; s > 0; s >>= 1)
+  {
+    if (lid < s)
+    {
+      scratch[lid] += scratch[lid + s];
+    }
+    barrier(CLK_LOCAL_MEM_FENCE);
+  }
+  if (lid == 0)
+  {
+    sums[get_group_id(0)] = scratch[0];
+  }
+}
