@@ -2,6 +2,7 @@
 set(core_tests
   TestGradientIndexPath.cxx
   TestLatticeConservation.cxx
+  TestLatticeDiffusion.cxx
   TestLightRays.cxx)
 create_test_sourcelist(core_test_sources RefractiveScatteringCoreTests.cxx ${core_tests})
 add_executable(RefractiveScatteringCoreTests ${core_test_sources} rsLatticeTestUtilities.h)
