@@ -621,7 +621,8 @@ struct LightTransport::Internals::Lattice
   int parity = 0; // interface half that the next launch reads
   std::uint64_t steps = 0;
   cl::Buffer stage[2];
-  cl::Buffer P0, P1, P2, f, fAlt, iface[2], phi, absorbed, escaped, injected, sites, sums;
+  cl::Buffer P0, P1, P2, f, fAlt, iface[2], phi, phiC, dphi, absorbed, escaped, injected, sites,
+    sums;
   cl::Kernel kParams, kInject, kBlock, kGlobal, kMonitor;
   cl::Event injectDone[2];
   std::vector<cl::Event> events; // for the device time
@@ -635,7 +636,7 @@ struct LightTransport::Internals::Lattice
     if (active)
     {
       std::uint64_t blocks = 1;
-      bytes += count * (96 * (global ? 2 : 1) + 48 + 64);
+      bytes += count * (96 * (global ? 2 : 1) + 48 + 96);
       blocks = count / (static_cast<std::uint64_t>(B) * B * B) + 1;
       bytes += 2 * blocks * 6 * B * B * 16;
     }
@@ -703,10 +704,13 @@ struct LightTransport::Internals::Lattice
       I->Queue.enqueueFillBuffer(b, cl_float(0), 0, this->nBlocks * 6 * this->B * this->B * 16);
     }
     this->phi = I->Alloc(n * 16);
+    this->phiC = I->Alloc(n * 16);
+    this->dphi = I->Alloc(n * 16);
     this->absorbed = I->Alloc(n * 16);
     this->escaped = I->Alloc(n * 16);
     this->injected = I->Alloc(n * 16);
-    for (cl::Buffer* b : { &this->f, &this->phi, &this->absorbed, &this->escaped, &this->injected })
+    for (cl::Buffer* b : { &this->f, &this->phi, &this->phiC, &this->dphi, &this->absorbed,
+           &this->escaped, &this->injected })
     {
       const std::size_t bytes = (b == &this->f) ? n * 96 : n * 16;
       I->Queue.enqueueFillBuffer(*b, cl_float(0), 0, bytes);
@@ -745,7 +749,7 @@ struct LightTransport::Internals::Lattice
     {
       I->Queue.enqueueWriteBuffer(this->sites, CL_TRUE, 0, monitored.size() * 4, monitored.data());
     }
-    this->sums = I->Alloc(MonitorGroups * 16);
+    this->sums = I->Alloc(2 * MonitorGroups * 16);
     I->Queue.finish();
   }
 
@@ -800,18 +804,21 @@ struct LightTransport::Internals::Lattice
       this->kBlock.setArg(a++, this->iface[this->parity]);
       this->kBlock.setArg(a++, this->iface[1 - this->parity]);
       this->kBlock.setArg(a++, this->phi);
+      this->kBlock.setArg(a++, this->phiC);
+      this->kBlock.setArg(a++, this->dphi);
       this->kBlock.setArg(a++, this->absorbed);
       this->kBlock.setArg(a++, this->escaped);
       this->kBlock.setArg(a++, d);
       this->kBlock.setArg(a++, Int4(this->nb[0], this->nb[1], this->nb[2]));
       const std::size_t b3 = static_cast<std::size_t>(this->B) * this->B * this->B;
-      I->Queue2.enqueueNDRangeKernel(this->kBlock, cl::NullRange, cl::NDRange(this->nBlocks * b3),
-        cl::NDRange(b3), nullptr, &e);
+      I->Queue2.enqueueNDRangeKernel(
+        this->kBlock, cl::NullRange, cl::NDRange(this->nBlocks * b3), cl::NDRange(b3), nullptr, &e);
       this->events.push_back(e);
       this->parity = 1 - this->parity;
     }
     else
     {
+      I->Queue2.enqueueFillBuffer(this->dphi, cl_float(0), 0, this->count * 16);
       for (int s = 0; s < this->stepsPerLaunch; ++s)
       {
         int a = 0;
@@ -821,6 +828,8 @@ struct LightTransport::Internals::Lattice
         this->kGlobal.setArg(a++, this->P1);
         this->kGlobal.setArg(a++, this->P2);
         this->kGlobal.setArg(a++, this->phi);
+        this->kGlobal.setArg(a++, this->phiC);
+        this->kGlobal.setArg(a++, this->dphi);
         this->kGlobal.setArg(a++, this->absorbed);
         this->kGlobal.setArg(a++, this->escaped);
         this->kGlobal.setArg(a++, d);
@@ -833,28 +842,32 @@ struct LightTransport::Internals::Lattice
     this->steps += static_cast<std::uint64_t>(this->stepsPerLaunch);
   }
 
-  /** Accumulated fluence of the monitored sites, per channel (normalised). */
-  glm::dvec3 Monitor()
+  /**
+   * Accumulated fluence of the monitored sites and the last launch's
+   * increment, per channel (normalised).
+   */
+  void Monitor(glm::dvec3& total, glm::dvec3& increment)
   {
-    glm::dvec3 total(0.0);
+    total = increment = glm::dvec3(0.0);
     if (this->nSites == 0)
     {
-      return total;
+      return;
     }
     this->kMonitor.setArg(0, this->phi);
-    this->kMonitor.setArg(1, this->sites);
-    this->kMonitor.setArg(2, static_cast<cl_int>(this->nSites));
-    this->kMonitor.setArg(3, this->sums);
-    this->kMonitor.setArg(4, cl::Local(MonitorLocal * 16));
+    this->kMonitor.setArg(1, this->dphi);
+    this->kMonitor.setArg(2, this->sites);
+    this->kMonitor.setArg(3, static_cast<cl_int>(this->nSites));
+    this->kMonitor.setArg(4, this->sums);
+    this->kMonitor.setArg(5, cl::Local(2 * MonitorLocal * 16));
     I->Queue2.enqueueNDRangeKernel(this->kMonitor, cl::NullRange,
       cl::NDRange(MonitorGroups * MonitorLocal), cl::NDRange(MonitorLocal));
-    cl_float4 sums[MonitorGroups];
+    cl_float4 sums[2 * MonitorGroups];
     I->Queue2.enqueueReadBuffer(this->sums, CL_TRUE, 0, sizeof(sums), sums);
-    for (const auto& v : sums)
+    for (int g = 0; g < MonitorGroups; ++g)
     {
-      total += glm::dvec3(v.s[0], v.s[1], v.s[2]);
+      total += glm::dvec3(sums[2 * g].s[0], sums[2 * g].s[1], sums[2 * g].s[2]);
+      increment += glm::dvec3(sums[2 * g + 1].s[0], sums[2 * g + 1].s[1], sums[2 * g + 1].s[2]);
     }
-    return total;
   }
 
   /**
@@ -875,15 +888,13 @@ struct LightTransport::Internals::Lattice
       stats.converged = false;
       return;
     }
-    glm::dvec3 previous = this->Monitor();
     glm::dvec3 lastDelta(-1.0);
-    const double pi = 3.14159265358979323846;
     while (true)
     {
       this->Launch();
-      const glm::dvec3 total = this->Monitor();
+      glm::dvec3 total, delta;
+      this->Monitor(total, delta);
       ++stats.launches;
-      const glm::dvec3 delta = total - previous;
       double fraction = 0.0;
       for (int c = 0; c < 3; ++c)
       {
@@ -918,7 +929,6 @@ struct LightTransport::Internals::Lattice
       {
         break;
       }
-      previous = total;
       lastDelta = delta;
       if (progress)
       {
@@ -932,7 +942,6 @@ struct LightTransport::Internals::Lattice
           throw Failure("aborted");
         }
       }
-      (void)pi;
     }
   }
 
@@ -1148,9 +1157,9 @@ LightTransport::Internals::Volume LightTransport::Internals::Prepare(const Mater
 
 //------------------------------------------------------------------------------
 void LightTransport::Internals::March(Volume& vol, const RaySet& rays, double powerNorm,
-  const TransportSettings& settings, std::uint64_t memoryLeft, cl::Buffer* accPhi,
-  Lattice* lattice, int pathMax, std::vector<std::vector<glm::dvec3>>* paths,
-  TransportResult& result, const ProgressCallback& progress, const ChunkCallback& chunk)
+  const TransportSettings& settings, std::uint64_t memoryLeft, cl::Buffer* accPhi, Lattice* lattice,
+  int pathMax, std::vector<std::vector<glm::dvec3>>* paths, TransportResult& result,
+  const ProgressCallback& progress, const ChunkCallback& chunk)
 {
   const int k = settings.rayHistoryLength;
   const int maxPieces = MaxPieces(settings.stepSize);
@@ -1619,8 +1628,8 @@ bool LightTransport::RunLattice(const MaterialVolume& material, const std::vecto
     TransportSettings s = settings;
     s.multipleScattering = true;
     const bool global = s.lattice == TransportSettings::LatticeMode::Global;
-    Internals::Volume vol = I.Prepare(material, s,
-      Internals::Lattice::Bytes(n, s.blockSize, global, true), result.initSeconds);
+    Internals::Volume vol = I.Prepare(
+      material, s, Internals::Lattice::Bytes(n, s.blockSize, global, true), result.initSeconds);
     Internals::Lattice lattice;
     lattice.I = &I;
     lattice.Setup(vol, material, s);

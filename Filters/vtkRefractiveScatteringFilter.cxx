@@ -522,8 +522,7 @@ int vtkRefractiveScatteringFilter::RequestData(
   }
   output->GetPointData()->AddArray(PointArray("Irradiance", total));
   output->GetPointData()->AddArray(PointArray("DirectIrradiance", result.directIrradiance));
-  output->GetPointData()->AddArray(
-    PointArray("ScatteredIrradiance", result.scatteredIrradiance));
+  output->GetPointData()->AddArray(PointArray("ScatteredIrradiance", result.scatteredIrradiance));
   if (this->MultipleScattering && !result.lattice.converged)
   {
     vtkWarningMacro("The diffusion stopped at MaxIterations ("

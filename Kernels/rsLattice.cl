@@ -120,6 +120,16 @@ __kernel void rs_lbl_inject(__global ulong* stage, __global float4* f, __global 
   }
 }
 
+/* Compensated (Kahan) addition of x into sum with compensation c: the
+ * fluence of a site adds up many small increments over thousands of steps. */
+inline void rs_kahan_add(__global float4* sum, __global float4* c, int id, float4 x)
+{
+  const float4 y = x - c[id];
+  const float4 t = sum[id] + y;
+  c[id] = (t - sum[id]) - y;
+  sum[id] = t;
+}
+
 /* Collision at one site; accumulates fluence path and absorption. */
 inline void rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi, float4* absorbed)
 {
@@ -139,7 +149,8 @@ inline void rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi,
  * f_out hold 6 arrays of `count` float4 each. */
 __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f_out,
   __global const float4* P0, __global const float4* P1, __global const float4* P2,
-  __global float4* phi, __global float4* absorbed, __global float4* escaped, int4 dims)
+  __global float4* phi, __global float4* phi_c, __global float4* dphi, __global float4* absorbed,
+  __global float4* escaped, int4 dims)
 {
   const int4 r = (int4)(get_global_id(0), get_global_id(1), get_global_id(2), 0);
   if (!rs_inside(r, dims))
@@ -175,7 +186,8 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
   {
     f_out[(size_t)i * count + id] = fi[i];
   }
-  phi[id] += ph;
+  rs_kahan_add(phi, phi_c, id, ph);
+  dphi[id] += ph; /* this launch's increment, for the convergence test */
   absorbed[id] += ab;
   escaped[id] += esc;
 }
@@ -195,7 +207,8 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
 __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   __global float4* f, __global const float4* P0, __global const float4* P1,
   __global const float4* P2, __global const float4* iface_in, __global float4* iface_out,
-  __global float4* phi, __global float4* absorbed, __global float4* escaped, int4 dims, int4 nb)
+  __global float4* phi, __global float4* phi_c, __global float4* dphi, __global float4* absorbed,
+  __global float4* escaped, int4 dims, int4 nb)
 {
   __local float4 fl[6 * RS_B3];
   const int lid = get_local_id(0);
@@ -321,34 +334,40 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
       iface_out[((size_t)block * 6 + j) * (RS_B * RS_B) + u + RS_B * v] = out[j];
     }
   }
-  phi[id] += ph;
+  rs_kahan_add(phi, phi_c, id, ph);
+  dphi[id] = ph; /* this launch's increment, for the convergence test */
   absorbed[id] += ab;
   escaped[id] += esc;
 }
 
-/* Sums the fluence of the monitored sites, per channel, for the convergence
- * test: one work-group reduces into sums[group]. */
-__kernel void rs_lbl_monitor(__global const float4* phi, __global const int* sites, int nsites,
-  __global float4* sums, __local float4* scratch)
+/* Sums, per channel, the accumulated fluence (sums[2 g]) and the last
+ * launch's increment (sums[2 g + 1]) of the monitored sites, for the
+ * convergence test: one work-group g reduces a share of the sites. */
+__kernel void rs_lbl_monitor(__global const float4* phi, __global const float4* dphi,
+  __global const int* sites, int nsites, __global float4* sums, __local float4* scratch)
 {
   const int lid = get_local_id(0), n = get_local_size(0);
-  float4 acc = (float4)(0.0f);
+  float4 acc = (float4)(0.0f), dacc = (float4)(0.0f);
   for (int k = get_global_id(0); k < nsites; k += get_global_size(0))
   {
     acc += phi[sites[k]];
+    dacc += dphi[sites[k]];
   }
   scratch[lid] = acc;
+  scratch[n + lid] = dacc;
   barrier(CLK_LOCAL_MEM_FENCE);
   for (int s = n / 2; s > 0; s >>= 1)
   {
     if (lid < s)
     {
       scratch[lid] += scratch[lid + s];
+      scratch[n + lid] += scratch[n + lid + s];
     }
     barrier(CLK_LOCAL_MEM_FENCE);
   }
   if (lid == 0)
   {
-    sums[get_group_id(0)] = scratch[0];
+    sums[2 * get_group_id(0)] = scratch[0];
+    sums[2 * get_group_id(0) + 1] = scratch[n];
   }
 }

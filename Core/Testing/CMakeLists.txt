@@ -3,6 +3,9 @@ set(core_tests
   TestGradientIndexPath.cxx
   TestLatticeConservation.cxx
   TestLatticeDiffusion.cxx
+  TestLatticeRefractiveIndex.cxx
+  TestLatticeConvergence.cxx
+  TestLatticeTwoLayer.cxx
   TestLightRays.cxx)
 create_test_sourcelist(core_test_sources RefractiveScatteringCoreTests.cxx ${core_tests})
 add_executable(RefractiveScatteringCoreTests ${core_test_sources} rsLatticeTestUtilities.h)

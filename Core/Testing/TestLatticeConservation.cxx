@@ -12,14 +12,15 @@ int TestLatticeConservation(int, char*[])
 {
   bool ok = true;
   rs::LightTransport transport;
-  for (auto mode : { rs::TransportSettings::LatticeMode::Blocked,
-         rs::TransportSettings::LatticeMode::Global })
+  for (auto mode :
+    { rs::TransportSettings::LatticeMode::Blocked, rs::TransportSettings::LatticeMode::Global })
   {
     const char* name = mode == rs::TransportSettings::LatticeMode::Blocked ? "blocked" : "global";
     char what[160];
     // a) closed box, albedo 1, one point source.
     {
-      auto m = rslt::MakeMedium(18, 14, 16, [](int, int, int, float& s, float&, float&) { s = 1.0f; });
+      auto m =
+        rslt::MakeMedium(18, 14, 16, [](int, int, int, float& s, float&, float&) { s = 1.0f; });
       std::vector<float> src(m.ss.size(), 0.0f);
       src[3 * m.index(5, 7, 9)] = 2.0f;
       src[3 * m.index(5, 7, 9) + 1] = 1.0f;
@@ -36,7 +37,8 @@ int TestLatticeConservation(int, char*[])
       }
       for (int c = 0; c < 3; ++c)
       {
-        std::snprintf(what, sizeof(what), "%s: albedo-1 reflecting box keeps its photons, ch %d", name, c);
+        std::snprintf(
+          what, sizeof(what), "%s: albedo-1 reflecting box keeps its photons, ch %d", name, c);
         ok &= rslt::Check(what, r.budget.latticeRemaining[c], src[3 * m.index(5, 7, 9) + c], 1e-4);
       }
       ok &= r.budget.latticeAbsorbed.x == 0.0 && r.budget.latticeEscaped.x == 0.0;
@@ -44,10 +46,12 @@ int TestLatticeConservation(int, char*[])
     // b) reflecting box, uniform source, homogeneous absorber with some scattering.
     {
       const float sigmaA = 0.05f;
-      auto m = rslt::MakeMedium(12, 12, 12, [&](int, int, int, float& s, float& a, float&) {
-        s = 0.5f;
-        a = sigmaA;
-      });
+      auto m = rslt::MakeMedium(12, 12, 12,
+        [&](int, int, int, float& s, float& a, float&)
+        {
+          s = 0.5f;
+          a = sigmaA;
+        });
       std::vector<float> src(m.ss.size(), 0.3f);
       rs::TransportSettings s;
       s.lattice = mode;
@@ -69,18 +73,22 @@ int TestLatticeConservation(int, char*[])
             // Voxel volume: boundary dual cells are clipped.
             const double V = (x == 0 || x == 11 ? 0.5 : 1.0) * (y == 0 || y == 11 ? 0.5 : 1.0) *
               (z == 0 || z == 11 ? 0.5 : 1.0);
-            worst = std::max(worst, std::abs(r.scatteredIrradiance[3 * i] / (0.3 / (sigmaA * V)) - 1.0));
+            worst =
+              std::max(worst, std::abs(r.scatteredIrradiance[3 * i] / (0.3 / (sigmaA * V)) - 1.0));
           }
-      std::snprintf(what, sizeof(what), "%s: uniform source in reflecting absorber, worst voxel", name);
+      std::snprintf(
+        what, sizeof(what), "%s: uniform source in reflecting absorber, worst voxel", name);
       ok &= rslt::Check(what, 1.0 + worst, 1.0, 0.01);
     }
     // c) vacuum walls, energy balance at several albedos.
     for (double albedo : { 0.5, 0.9, 0.99, 0.999 })
     {
-      auto m = rslt::MakeMedium(20, 20, 20, [&](int, int, int, float& s, float& a, float&) {
-        s = static_cast<float>(albedo);
-        a = static_cast<float>(1.0 - albedo);
-      });
+      auto m = rslt::MakeMedium(20, 20, 20,
+        [&](int, int, int, float& s, float& a, float&)
+        {
+          s = static_cast<float>(albedo);
+          a = static_cast<float>(1.0 - albedo);
+        });
       std::vector<float> src(m.ss.size(), 0.0f);
       for (int c = 0; c < 3; ++c)
       {
@@ -96,7 +104,8 @@ int TestLatticeConservation(int, char*[])
         return 1;
       }
       const rs::EnergyBudget& b = r.budget;
-      std::snprintf(what, sizeof(what), "%s albedo %.3f: injected = absorbed+escaped+remaining", name, albedo);
+      std::snprintf(
+        what, sizeof(what), "%s albedo %.3f: injected = absorbed+escaped+remaining", name, albedo);
       ok &= rslt::Check(what, b.latticeAbsorbed.x + b.latticeEscaped.x + b.latticeRemaining.x,
         b.latticeInjected.x, 0.01);
       double tally = 0.0;
@@ -109,7 +118,8 @@ int TestLatticeConservation(int, char*[])
               (z == 0 || z == 19 ? 0.5 : 1.0);
             tally += m.sa[3 * i] * r.scatteredIrradiance[3 * i] * V;
           }
-      std::snprintf(what, sizeof(what), "%s albedo %.3f: absorbed = sum(sigma_a phi V)", name, albedo);
+      std::snprintf(
+        what, sizeof(what), "%s albedo %.3f: absorbed = sum(sigma_a phi V)", name, albedo);
       ok &= rslt::Check(what, b.latticeAbsorbed.x, tally, 0.01);
       std::printf("      (%llu steps, remaining fraction %.2e, converged %d)\n",
         static_cast<unsigned long long>(r.lattice.iterations), r.lattice.remainingFraction,

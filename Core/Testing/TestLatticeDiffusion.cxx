@@ -28,10 +28,12 @@ int TestLatticeDiffusion(int, char*[])
 {
   const int N = 96, c = 48;
   const float sigmaT = 1.0f, albedo = 0.99f;
-  auto m = rslt::MakeMedium(N, N, N, [&](int, int, int, float& s, float& a, float&) {
-    s = albedo * sigmaT;
-    a = (1.0f - albedo) * sigmaT;
-  });
+  auto m = rslt::MakeMedium(N, N, N,
+    [&](int, int, int, float& s, float& a, float&)
+    {
+      s = albedo * sigmaT;
+      a = (1.0f - albedo) * sigmaT;
+    });
   std::vector<float> src(m.ss.size(), 0.0f);
   for (int ch = 0; ch < 3; ++ch)
   {

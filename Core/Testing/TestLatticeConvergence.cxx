@@ -1,0 +1,115 @@
+// Convergence (issue 3, test 5). In a finite medium the slowest diffusion mode
+// decays with the time 3 sigma_t Ld^2 / (1 + 3 pi^2 Ld^2 / L^2) (per unit
+// speed; Ld^2 = 1 / (3 sigma_a sigma_t) the diffusion length squared, L the
+// extrapolated size), so the steps to converge grow with the albedo and level
+// off. Checks: the steps grow from albedo 0.5 to 0.999; the growth from 0.99
+// to 0.999 follows the decay-time ratio within 35% (an infinite medium would
+// give 10x); the residual estimate falls geometrically; and the result at
+// albedo 0.999 with threshold 1e-3 differs from a run to 1e-7 by less than
+// 2 * 1e-3.
+#include "rsLatticeTestUtilities.h"
+
+namespace
+{
+rs::TransportResult Run(rs::LightTransport& t, double albedo, double threshold, bool& ok)
+{
+  auto m = rslt::MakeMedium(32, 32, 32,
+    [&](int, int, int, float& s, float& a, float&)
+    {
+      s = static_cast<float>(albedo);
+      a = static_cast<float>(1.0 - albedo);
+    });
+  std::vector<float> src(m.ss.size(), 0.0f);
+  for (int c = 0; c < 3; ++c)
+  {
+    src[3 * m.index(16, 16, 16) + c] = 1.0f;
+  }
+  rs::TransportSettings s;
+  s.convergenceThreshold = threshold;
+  s.maxIterations = 1000000;
+  rs::TransportResult r;
+  if (!t.RunLattice(m.volume(), src, s, r))
+  {
+    std::printf("FAIL: %s\n", t.LastError().c_str());
+    ok = false;
+  }
+  return r;
+}
+
+double DecayTime(double albedo, double L)
+{
+  const double pi = 3.14159265358979323846;
+  const double sigmaT = 1.0, sigmaA = 1.0 - albedo;
+  const double Ld2 = 1.0 / (3.0 * sigmaA * sigmaT);
+  return 3.0 * sigmaT * Ld2 / (1.0 + 3.0 * pi * pi * Ld2 / (L * L));
+}
+
+double Total(const rs::TransportResult& r)
+{
+  double t = 0.0;
+  for (std::size_t i = 0; i < r.scatteredIrradiance.size(); i += 3)
+  {
+    t += r.scatteredIrradiance[i];
+  }
+  return t;
+}
+}
+
+int TestLatticeConvergence(int, char*[])
+{
+  bool ok = true;
+  rs::LightTransport t;
+  const double L = 31.0 + 2.0 * 0.7104; // extrapolated size (vacuum walls)
+  std::vector<double> steps;
+  for (double albedo : { 0.5, 0.9, 0.99, 0.999 })
+  {
+    const rs::TransportResult r = Run(t, albedo, 1e-3, ok);
+    steps.push_back(static_cast<double>(r.lattice.iterations));
+    std::printf("albedo %.3f: %6llu steps to converge (decay time %.1f), remaining %.2e\n", albedo,
+      static_cast<unsigned long long>(r.lattice.iterations), DecayTime(albedo, L),
+      r.lattice.remainingFraction);
+    ok &= r.lattice.converged;
+  }
+  for (std::size_t i = 1; i < steps.size(); ++i)
+  {
+    if (!(steps[i] > steps[i - 1]))
+    {
+      std::printf("FAIL: steps do not grow with the albedo\n");
+      ok = false;
+    }
+  }
+  ok &= rslt::Check("step growth 0.99 -> 0.999 vs decay-time ratio", steps[3] / steps[2],
+    DecayTime(0.999, L) / DecayTime(0.99, L), 0.35);
+
+  // Geometric fall of the residual over the late launches at albedo 0.999.
+  const rs::TransportResult fine = Run(t, 0.999, 1e-7, ok);
+  const auto& h = fine.lattice.history;
+  std::vector<double> ratios;
+  for (std::size_t i = h.size() / 2; i + 1 < h.size(); ++i)
+  {
+    if (std::isfinite(h[i]) && std::isfinite(h[i + 1]) && h[i] > 0)
+    {
+      ratios.push_back(h[i + 1] / h[i]);
+    }
+  }
+  double mean = 0.0, var = 0.0;
+  for (double q : ratios)
+  {
+    mean += q / ratios.size();
+  }
+  for (double q : ratios)
+  {
+    var += (q - mean) * (q - mean) / ratios.size();
+  }
+  const bool geometric = ratios.size() >= 5 && mean < 1.0 && std::sqrt(var) < 0.05;
+  std::printf("%s residual ratio over the last %zu launches: mean %.4f, std %.4f\n",
+    geometric ? "  ok " : "FAIL:", ratios.size(), mean, std::sqrt(var));
+  ok &= geometric;
+
+  const rs::TransportResult coarse = Run(t, 0.999, 1e-3, ok);
+  const double diff = std::abs(Total(coarse) / Total(fine) - 1.0);
+  std::printf("%s threshold 1e-3 vs 1e-7 at albedo 0.999: total fluence differs by %.2e (< 2e-3)\n",
+    diff < 2e-3 ? "  ok " : "FAIL:", diff);
+  ok &= diff < 2e-3;
+  return ok ? 0 : 1;
+}
