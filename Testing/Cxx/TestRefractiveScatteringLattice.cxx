@@ -1,0 +1,135 @@
+// Multiple scattering through the whole filter (issue 3, test 3 and the
+// energy budget). The lattice is linear and time-invariant, so once converged
+// (threshold 1e-6) Blocked and Global agree within 1e-4, and so do Concurrent
+// and Sequential, at albedo 0.5 and 0.99. The budget closes: the marching's
+// entered power = absorbed + escaped + in flight + scattered, and the
+// scattered power handed to the lattice = absorbed + escaped + remaining in
+// the lattice, within 1%. Irradiance = DirectIrradiance + ScatteredIrradiance.
+#include "rsTestUtilities.h"
+#include "vtkRefractiveScatteringFilter.h"
+
+#include <algorithm>
+
+namespace
+{
+vtkSmartPointer<vtkImageData> Sphere(double albedo)
+{
+  const int n = 24;
+  const double origin[3] = { -11.5, -11.5, -11.5 };
+  return rstest::MakeVolume(n, n, n, 1.0, origin,
+    [&](int i, int j, int k, float* s, float* a, float&)
+    {
+      const double x = origin[0] + i, y = origin[1] + j, z = origin[2] + k;
+      if (x * x + y * y + z * z <= 10.0 * 10.0)
+      {
+        const float sigmaT[3] = { 0.5f, 1.0f, 2.0f };
+        for (int c = 0; c < 3; ++c)
+        {
+          s[c] = static_cast<float>(albedo) * sigmaT[c];
+          a[c] = static_cast<float>(1.0 - albedo) * sigmaT[c];
+        }
+      }
+    });
+}
+
+vtkSmartPointer<vtkImageData> Run(vtkImageData* volume, int lattice, int schedule)
+{
+  vtkNew<vtkRefractiveScatteringFilter> f;
+  f->SetInputData(volume);
+  f->SetLattice(lattice);
+  f->SetSchedule(schedule);
+  f->SetConvergenceThreshold(1e-6);
+  f->SetMaxIterations(1000000);
+  f->SetRaysPerVoxel(2);
+  f->Update();
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->ShallowCopy(f->GetOutput());
+  return out;
+}
+
+double WorstRelative(vtkDataArray* a, vtkDataArray* b)
+{
+  double peak = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+  {
+    peak = std::max(peak, std::abs(a->GetComponent(i / 3, i % 3)));
+  }
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+  {
+    const double x = a->GetComponent(i / 3, i % 3), y = b->GetComponent(i / 3, i % 3);
+    // relative where the fluence matters (above 1e-3 of the peak)
+    if (std::abs(x) > 1e-3 * peak)
+    {
+      worst = std::max(worst, std::abs(y / x - 1.0));
+    }
+  }
+  return worst;
+}
+}
+
+int TestRefractiveScatteringLattice(int, char*[])
+{
+  bool ok = true;
+  for (double albedo : { 0.5, 0.99 })
+  {
+    auto volume = Sphere(albedo);
+    auto blockedConcurrent = Run(
+      volume, vtkRefractiveScatteringFilter::BLOCKED, vtkRefractiveScatteringFilter::CONCURRENT);
+    auto global =
+      Run(volume, vtkRefractiveScatteringFilter::GLOBAL, vtkRefractiveScatteringFilter::CONCURRENT);
+    auto sequential = Run(
+      volume, vtkRefractiveScatteringFilter::BLOCKED, vtkRefractiveScatteringFilter::SEQUENTIAL);
+    vtkDataArray* ref = rstest::Array(blockedConcurrent, "ScatteredIrradiance");
+    if (!ref || !rstest::Array(global, "ScatteredIrradiance") ||
+      !rstest::Array(sequential, "ScatteredIrradiance"))
+    {
+      std::printf("ERROR: missing output\n");
+      return 1;
+    }
+    char what[128];
+    std::snprintf(what, sizeof(what), "albedo %.2f: Blocked vs Global, worst voxel", albedo);
+    ok &= rstest::Near(
+      what, 1.0 + WorstRelative(ref, rstest::Array(global, "ScatteredIrradiance")), 1.0, 1e-4);
+    std::snprintf(what, sizeof(what), "albedo %.2f: Concurrent vs Sequential, worst voxel", albedo);
+    ok &= rstest::Near(
+      what, 1.0 + WorstRelative(ref, rstest::Array(sequential, "ScatteredIrradiance")), 1.0, 1e-4);
+    std::printf(
+      "      lattice steps: blocked %.0f, global %.0f, sequential %.0f; converged %.0f %.0f %.0f\n",
+      rstest::Field(blockedConcurrent, "LatticeIterations"),
+      rstest::Field(global, "LatticeIterations"), rstest::Field(sequential, "LatticeIterations"),
+      rstest::Field(blockedConcurrent, "LatticeConverged"),
+      rstest::Field(global, "LatticeConverged"), rstest::Field(sequential, "LatticeConverged"));
+
+    vtkImageData* out = blockedConcurrent;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double entered = rstest::Field(out, "PowerEntered", c);
+      const double scattered = rstest::Field(out, "PowerScattered", c);
+      const double march = rstest::Field(out, "PowerAbsorbed", c) +
+        rstest::Field(out, "PowerEscaped", c) + rstest::Field(out, "PowerInFlight", c) + scattered;
+      const double injected = rstest::Field(out, "PowerLatticeInjected", c);
+      const double lattice = rstest::Field(out, "PowerLatticeAbsorbed", c) +
+        rstest::Field(out, "PowerLatticeEscaped", c) + rstest::Field(out, "PowerInLattice", c);
+      std::snprintf(what, sizeof(what), "albedo %.2f ch %d: marching budget closes", albedo, c);
+      ok &= rstest::Near(what, march, entered, 0.01);
+      std::snprintf(
+        what, sizeof(what), "albedo %.2f ch %d: lattice gets what was scattered", albedo, c);
+      ok &= rstest::Near(what, injected, scattered, 0.01);
+      std::snprintf(what, sizeof(what), "albedo %.2f ch %d: lattice budget closes", albedo, c);
+      ok &= rstest::Near(what, lattice, injected, 0.01);
+    }
+    vtkDataArray* total = rstest::Array(out, "Irradiance");
+    vtkDataArray* direct = rstest::Array(out, "DirectIrradiance");
+    double worst = 0.0;
+    for (vtkIdType i = 0; i < total->GetNumberOfTuples(); ++i)
+    {
+      worst = std::max(worst,
+        std::abs(total->GetComponent(i, 1) - direct->GetComponent(i, 1) - ref->GetComponent(i, 1)));
+    }
+    std::snprintf(
+      what, sizeof(what), "albedo %.2f: Irradiance = Direct + Scattered (abs. error)", albedo);
+    ok &= rstest::Near(what, 1.0 + worst, 1.0, 1e-5);
+  }
+  return ok ? 0 : 1;
+}
