@@ -37,11 +37,14 @@
  * arrays Irradiance (the scalar irradiance or fluence rate phi, the integral
  * of the radiance over the sphere, W per square world unit), DirectIrradiance
  * (carried by unscattered light) and ScatteredIrradiance (multiple
- * scattering; zero until the diffusion pass is added). Irradiance is computed
- * where light interacts with the medium (sigma_t > 0 or a varying n) and in
- * the voxels next to it; empty space farther away reads 0. Field data: the
- * rays traced, the ray-equation steps, the time of each pass and the energy
- * budget (power entered, scattered, absorbed, escaped, still in flight, and
+ * scattering: the power the rays scatter, diffused by a lattice-Boltzmann
+ * method, see Documentation/lattice-boltzmann.md). DirectIrradiance is
+ * computed where light interacts with the medium (sigma_t > 0 or a varying n)
+ * and in the voxels next to it; empty space farther away reads 0. Field data:
+ * the rays traced, the ray-equation steps, the time of each pass, the
+ * lattice's iterations, estimated remaining fraction and convergence flag,
+ * and the energy budget (power entered, scattered, absorbed, escaped, still
+ * in flight, the lattice's injected, absorbed, escaped and remaining power, and
  * the net power gained by Russian roulette), each RGB, in W.
  *
  * @warning Runs on an OpenCL 1.2 device (Device: "auto" picks the first GPU,

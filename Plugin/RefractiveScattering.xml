@@ -30,12 +30,14 @@
         Irradiance (the scalar irradiance or fluence rate, the integral of the
         radiance over the sphere, in W per square world unit), DirectIrradiance
         (carried by unscattered light) and ScatteredIrradiance (multiple
-        scattering; zero until the diffusion pass is added), and field data
-        with the rays traced, the ray-equation steps, the time of each pass and
-        the energy budget (PowerEntered, scattered, absorbed, escaped, still in
-        flight and the net power gained by Russian roulette), each RGB, in W.
-        Irradiance is computed where light interacts with the medium and in the
-        voxels next to it; empty space farther away reads 0.
+        scattering, from the lattice-Boltzmann diffusion), and field data with
+        the rays traced, the ray-equation steps, the time of each pass, the
+        lattice's iterations and convergence, and the energy budget
+        (PowerEntered, scattered, absorbed, escaped, still in flight, the net
+        power gained by Russian roulette, and the lattice's injected, absorbed,
+        escaped and remaining power), each RGB, in W. DirectIrradiance is
+        computed where light interacts with the medium and in the voxels next
+        to it; empty space farther away reads 0.
 
         Bad input (a missing or mistyped array, non-3D data, a negative or
         non-finite coefficient, n &lt; 1, no lights, lights without power) or
@@ -359,18 +361,85 @@
         </Documentation>
       </DoubleVectorProperty>
 
-      <!-- ======================================================= Advanced -->
+      <!-- ============================================ Multiple scattering -->
+      <IntVectorProperty name="MultipleScattering"
+                         label="Multiple Scattering"
+                         command="SetMultipleScattering"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Diffuse the power the light rays scatter with the lattice-Boltzmann
+          method (multiple scattering). Default: on. Off gives the direct,
+          single-scattering-source result only: ScatteredIrradiance is zero and
+          Irradiance equals DirectIrradiance.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Lattice"
+                         label="Lattice"
+                         command="SetLattice"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Blocked"/>
+          <Entry value="1" text="Global"/>
+        </EnumerationDomain>
+        <Documentation>
+          Blocked (default): the volume is split into blocks of BlockSize^3
+          voxels, each diffused in the local memory of one work-group, which
+          exchange density through interface buffers (the paper's scheme).
+          Global: one unblocked lattice over the whole volume (the reference).
+          Both converge to the same irradiance.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Schedule"
+                         label="Schedule"
+                         command="SetSchedule"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Concurrent"/>
+          <Entry value="1" text="Sequential"/>
+        </EnumerationDomain>
+        <Documentation>
+          Concurrent (default): the deposits of each marching chunk are
+          diffused while the next chunk marches, on a second OpenCL command
+          queue. Sequential: all marching first, then all diffusion. Both give
+          the same converged irradiance.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="BlockSize"
                          label="Block Size"
                          command="SetBlockSize"
                          number_of_elements="1"
                          default_values="4"
                          panel_visibility="advanced">
-        <IntRangeDomain name="range" min="1" max="32"/>
+        <IntRangeDomain name="range" min="2" max="16"/>
         <Documentation>
           b of the paper: the edge of the diffusion blocks, in voxels, in
-          [1, 32]. Default: 4. Reserved for the lattice-Boltzmann diffusion
-          pass, which is not implemented yet; currently has no effect.
+          [2, 16]. Default: 4 (6144 bytes of local memory per work-group plus
+          1536 bytes of interface per block and launch half). A block needs
+          BlockSize^3 work items and 96 BlockSize^3 bytes of local memory: the
+          device's limits are checked and reported.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="StepsPerLaunch"
+                         label="Steps Per Launch"
+                         command="SetStepsPerLaunch"
+                         number_of_elements="1"
+                         default_values="8"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="1024"/>
+        <Documentation>
+          Lattice steps run by each launch of the diffusion kernel, in
+          [1, 1024]; the convergence is checked after each launch. Default: 8,
+          as in the paper.
         </Documentation>
       </IntVectorProperty>
 
@@ -382,9 +451,12 @@
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>
-          Relative change under which the diffusion stops, in [0, 1]. Default:
-          1e-3. Reserved for the lattice-Boltzmann diffusion pass, which is not
-          implemented yet; currently has no effect.
+          The diffusion stops, after the last marching chunk, when the
+          estimated fluence still to come falls under this fraction of the
+          fluence accumulated at the monitored voxels, in [0, 1]. Default:
+          1e-3. The estimate is the geometric tail of the increments of
+          successive launches (increment r / (1 - r), r their ratio). Smaller
+          values cost more lattice steps.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -396,9 +468,9 @@
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="2147483647"/>
         <Documentation>
-          Upper bound of the diffusion iterations, in [1, 2147483647]. Default:
-          10000. Reserved for the lattice-Boltzmann diffusion pass, which is
-          not implemented yet; currently has no effect.
+          Upper bound of the lattice steps, in [1, 2147483647]. Default: 10000.
+          Reaching it before convergence gives a warning that states the
+          estimated missing fraction.
         </Documentation>
       </IntVectorProperty>
 
@@ -458,10 +530,16 @@
         <Property name="StepSize"/>
         <Property name="GradientSmoothing"/>
       </PropertyGroup>
-      <PropertyGroup label="Advanced">
+      <PropertyGroup label="Multiple scattering">
+        <Property name="MultipleScattering"/>
+        <Property name="Lattice"/>
+        <Property name="Schedule"/>
         <Property name="BlockSize"/>
+        <Property name="StepsPerLaunch"/>
         <Property name="ConvergenceThreshold"/>
         <Property name="MaxIterations"/>
+      </PropertyGroup>
+      <PropertyGroup label="Advanced">
         <Property name="Device"/>
         <Property name="RandomSeed"/>
       </PropertyGroup>

@@ -164,6 +164,8 @@ def test_defaults_and_no_fallback():
         "LightColor": [1.0, 1.0, 1.0], "LightIntensity": 1.0, "LightConeAngle": 30.0,
         "AdditionalLights": [], "RayHistoryLength": 16, "BlockSize": 4,
         "ConvergenceThreshold": 1e-3, "MaxIterations": 10000, "StepSize": 0.5,
+        "MultipleScattering": 1, "Lattice": "Blocked", "Schedule": "Concurrent",
+        "StepsPerLaunch": 8,
         "GradientSmoothing": 1.0, "RaysPerVoxel": 4.0, "Device": "auto", "RandomSeed": 0,
     }
     for name, value in expect.items():
@@ -202,9 +204,13 @@ def test_all_properties():
     f.RayHistoryLength = 8
     f.StepSize = 0.5
     f.GradientSmoothing = 1.0
+    f.MultipleScattering = 1
+    f.Lattice = "Global"
+    f.Schedule = "Sequential"
+    f.StepsPerLaunch = 4
     f.BlockSize = 4
     f.ConvergenceThreshold = 1e-3
-    f.MaxIterations = 100
+    f.MaxIterations = 100000
     f.Device = "auto"
     f.RandomSeed = 7
     check("LightType enumeration", f.GetProperty("LightType").SMProperty.GetElement(0) == 2)
@@ -219,9 +225,10 @@ def test_all_properties():
         if not check("array %s exists" % name, a is not None):
             continue
         check("array %s has 3 components" % name, a.GetNumberOfComponents() == 3)
-        if name != "ScatteredIrradiance":  # zero until the diffusion pass exists
-            check("array %s has a positive max" % name, array_max(a) > 0.0, str(array_max(a)))
+        check("array %s has a positive max" % name, array_max(a) > 0.0, str(array_max(a)))
     check("input arrays passed", out.GetPointData().GetArray("sigma_s") is not None)
+    converged = out.GetFieldData().GetArray("LatticeConverged")
+    check("lattice converged", converged is not None and converged.GetValue(0) == 1.0)
     power = out.GetFieldData().GetArray("PowerEntered")
     if check("field data PowerEntered exists", power is not None):
         check("PowerEntered > 0", array_max(power) > 0.0, str(array_max(power)))
