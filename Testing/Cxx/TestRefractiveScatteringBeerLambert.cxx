@@ -38,6 +38,7 @@ bool RunSlab(double thetaDeg, double raysPerVoxel)
   filter->KeyLightOff();
   filter->AddLight(rstest::Directional(dir, E));
   filter->SetRaysPerVoxel(raysPerVoxel);
+  filter->MultipleScatteringOff(); // the direct part only
   filter->Update();
   vtkImageData* out = filter->GetOutput();
   vtkDataArray* phi = rstest::Array(out, "DirectIrradiance");

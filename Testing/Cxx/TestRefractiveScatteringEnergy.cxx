@@ -45,7 +45,8 @@ vtkSmartPointer<vtkImageData> Sphere()
 vtkSmartPointer<vtkImageData> Run(vtkImageData* volume, double E)
 {
   const double dir[3] = { 0.2, -0.3, -1.0 };
-  return rstest::RunWithLight(volume, rstest::Directional(dir, E), 16.0);
+  // With the diffusion on, so the determinism check covers the lattice too.
+  return rstest::RunWithLight(volume, rstest::Directional(dir, E), 16.0, true);
 }
 }
 

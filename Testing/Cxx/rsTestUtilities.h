@@ -124,9 +124,10 @@ inline vtkSmartPointer<vtkLight> Positional(
 
 /** Runs the filter on `volume` lit by `light` alone; returns a copy of the output. */
 inline vtkSmartPointer<vtkImageData> RunWithLight(
-  vtkImageData* volume, vtkLight* light, double raysPerVoxel)
+  vtkImageData* volume, vtkLight* light, double raysPerVoxel, bool multipleScattering = false)
 {
   vtkNew<vtkRefractiveScatteringFilter> filter;
+  filter->SetMultipleScattering(multipleScattering);
   filter->SetInputData(volume);
   filter->KeyLightOff();
   filter->AddLight(light);
