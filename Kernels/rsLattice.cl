@@ -16,16 +16,18 @@
  * D = 1 / (3 sigma_t). At albedo 1 (a = 1) the collision conserves sum_i f_i
  * exactly. T is the transmitted fraction of a hop: (n_to / n_from)^2 towards a
  * lower index (the rest is reflected back), 1 otherwise, which makes the
- * equilibrium density proportional to n^2. Outside the grid is vacuum (n = 1):
- * the transmitted part of a hop out of the grid escapes (or, in the test-only
- * reflecting mode, everything is reflected).
+ * equilibrium density proportional to n^2. The lattice holds the medium's
+ * sites (sigma_t > 0 in some channel); outside it, in the grid's empty
+ * voxels and beyond the grid, is vacuum (n = 1): the transmitted part of a
+ * hop out of the medium escapes (or, in the test-only reflecting mode,
+ * everything is reflected).
  *
  * Fluence: the density present at a site during a step travels one hop h,
  * decaying by a, so it adds the path w sum_i f_i with w = (1 - a) / sigma_a
  * (-> h as sigma_a -> 0) and is absorbed by (1 - a) sum_i f_i = sigma_a w
  * sum_i f_i: the absorbed tally equals sum(sigma_a phi V) by construction.
  *
- * Per-site parameters (rs_lbl_params): P0 = (s_r, s_g, s_b, n),
+ * Per-site parameters (rs_lbl_params): P0 = (s_r, s_g, s_b, n; 0 for vacuum),
  * P1 = (a_r, a_g, a_b, 0), P2 = (w_r, w_g, w_b, 0) with w in h units.
  *
  * Compile-time constants (-D): RS_B (block edge b), RS_STEPS (LBL steps per
@@ -88,7 +90,9 @@ __kernel void rs_lbl_params(__global const float4* sigma_s, __global const float
   w.x = sa.x > 1e-4f ? (1.0f - a.x) / sa.x : 1.0f - 0.5f * sa.x;
   w.y = sa.y > 1e-4f ? (1.0f - a.y) / sa.y : 1.0f - 0.5f * sa.y;
   w.z = sa.z > 1e-4f ? (1.0f - a.z) / sa.z : 1.0f - 0.5f * sa.z;
-  P0[id] = (float4)(s, n[id]);
+  /* n = 0 marks a vacuum site: not part of the lattice. */
+  const int medium = tau.x > 0.0f || tau.y > 0.0f || tau.z > 0.0f;
+  P0[id] = (float4)(s, medium ? n[id] : 0.0f);
   P1[id] = (float4)(a, 0.0f);
   P2[id] = (float4)(w, 0.0f);
 }
@@ -160,16 +164,20 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
   const int count = dims.x * dims.y * dims.z;
   const int id = rs_site(r.x, r.y, r.z, dims);
   const float4 p0 = P0[id];
+  if (p0.w == 0.0f)
+  {
+    return; /* vacuum: no density ever */
+  }
   float4 fi[6];
   float4 esc = (float4)(0.0f);
   for (int i = 0; i < 6; ++i)
   {
     const int4 src = r - rs_dir(i);
     const float4 own = f_in[(size_t)(i ^ 1) * count + id]; /* heading to src */
-    if (rs_inside(src, dims))
+    const int sid = rs_inside(src, dims) ? rs_site(src.x, src.y, src.z, dims) : 0;
+    const float nsrc = rs_inside(src, dims) ? P0[sid].w : 0.0f;
+    if (nsrc > 0.0f)
     {
-      const int sid = rs_site(src.x, src.y, src.z, dims);
-      const float nsrc = P0[sid].w;
       fi[i] = rs_transmit(nsrc, p0.w) * f_in[(size_t)i * count + sid] +
         (1.0f - rs_transmit(p0.w, nsrc)) * own;
     }
@@ -216,9 +224,9 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   const int4 bi = (int4)(block % nb.x, (block / nb.x) % nb.y, block / (nb.x * nb.y), 0);
   const int4 l = (int4)(lid % RS_B, (lid / RS_B) % RS_B, lid / (RS_B * RS_B), 0);
   const int4 r = bi * RS_B + l;
-  const int active = rs_inside(r, dims);
   const int count = dims.x * dims.y * dims.z;
-  const int id = active ? rs_site(r.x, r.y, r.z, dims) : 0;
+  const int id = rs_inside(r, dims) ? rs_site(r.x, r.y, r.z, dims) : 0;
+  const int active = rs_inside(r, dims) && P0[id].w > 0.0f; /* a medium site */
 
   float4 p0 = (float4)(0.0f, 0.0f, 0.0f, 1.0f), p1 = (float4)(1.0f), p2 = (float4)(0.0f);
   float nsrc[6], tsrc[6], town[6];
@@ -240,14 +248,14 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
     const int4 src = r - c;
     const int4 ls = l - c;
     srcLocal[i] = 0;
-    if (!rs_inside(src, dims))
+    nsrc[i] = rs_inside(src, dims) ? P0[rs_site(src.x, src.y, src.z, dims)].w : 0.0f;
+    if (nsrc[i] == 0.0f)
     {
-      srcKind[i] = 2;
+      srcKind[i] = 2; /* vacuum: outside the grid or an empty voxel */
       nsrc[i] = 1.0f;
     }
     else
     {
-      nsrc[i] = active ? P0[rs_site(src.x, src.y, src.z, dims)].w : 1.0f;
       const int inBlock = ls.x >= 0 && ls.y >= 0 && ls.z >= 0 && ls.x < RS_B && ls.y < RS_B &&
         ls.z < RS_B;
       srcKind[i] = inBlock ? 0 : 1;
