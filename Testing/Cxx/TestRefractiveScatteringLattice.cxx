@@ -131,5 +131,25 @@ int TestRefractiveScatteringLattice(int, char*[])
       what, sizeof(what), "albedo %.2f: Irradiance = Direct + Scattered (abs. error)", albedo);
     ok &= rstest::Near(what, 1.0 + worst, 1.0, 1e-5);
   }
+  {
+    // Hitting MaxIterations: a warning with the missing fraction, output kept.
+    auto volume = Sphere(0.999);
+    vtkNew<vtkRefractiveScatteringFilter> f;
+    vtkNew<rstest::ErrorObserver> obs;
+    f->AddObserver(vtkCommand::WarningEvent, obs);
+    f->AddObserver(vtkCommand::ErrorEvent, obs);
+    f->SetInputData(volume);
+    f->SetMaxIterations(16);
+    f->SetRaysPerVoxel(1);
+    f->Update();
+    const bool warned = obs->Warnings.find("MaxIterations") != std::string::npos;
+    const bool flagged = rstest::Field(f->GetOutput(), "LatticeConverged") == 0.0 &&
+      rstest::Field(f->GetOutput(), "LatticeIterations") >= 16.0;
+    const bool output = rstest::Array(f->GetOutput(), "ScatteredIrradiance") != nullptr;
+    std::printf("%s MaxIterations 16 at albedo 0.999: warning %d, not converged %d, output %d\n",
+      (warned && flagged && output && obs->ErrorCount == 0) ? "  ok " : "ERROR: ", warned, flagged,
+      output);
+    ok &= warned && flagged && output && obs->ErrorCount == 0;
+  }
   return ok ? 0 : 1;
 }
