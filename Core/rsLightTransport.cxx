@@ -622,23 +622,33 @@ struct LightTransport::Internals::Lattice
   std::uint64_t steps = 0;
   cl::Buffer stage[2];
   cl::Buffer P0, P1, P2, f, fAlt, iface[2], phi, phiC, dphi, absorbed, escaped, injected, sites,
-    sums;
-  cl::Kernel kParams, kInject, kBlock, kGlobal, kMonitor;
+    sums, spill, sigmaS;
+  cl::Kernel kParams, kSpill, kInject, kClear, kBlock, kGlobal, kMonitor;
   cl::Event injectDone[2];
   std::vector<cl::Event> events; // for the device time
   int nSites = 0;
   static constexpr int MonitorGroups = 16;
   static constexpr int MonitorLocal = 64;
 
-  static std::uint64_t Bytes(std::size_t count, int B, bool global, bool active)
+  /** Device memory of the lattice on the grid g. */
+  static std::uint64_t Bytes(const Grid& g, int B, bool global, bool active)
   {
-    std::uint64_t bytes = 2 * 24 * static_cast<std::uint64_t>(count); // stages
+    const std::uint64_t count = g.numberOfPoints();
+    std::uint64_t bytes = 2 * 24 * count; // the two stages
     if (active)
     {
-      std::uint64_t blocks = 1;
-      bytes += count * (96 * (global ? 2 : 1) + 48 + 96);
-      blocks = count / (static_cast<std::uint64_t>(B) * B * B) + 1;
-      bytes += 2 * blocks * 6 * B * B * 16;
+      // f (and its double buffer), P0-P2, phi, phiC, dphi, absorbed, escaped,
+      // injected, spill.
+      bytes += count * (96 * (global ? 2 : 1) + 48 + 112);
+      if (!global)
+      {
+        std::uint64_t blocks = 1;
+        for (int a = 0; a < 3; ++a)
+        {
+          blocks *= static_cast<std::uint64_t>((g.dims[a] + B - 1) / B);
+        }
+        bytes += 2 * blocks * 6 * B * B * 16;
+      }
     }
     return bytes;
   }
@@ -684,8 +694,25 @@ struct LightTransport::Internals::Lattice
       " -DRS_REFLECT=" + (settings.reflectingBoundary ? "1" : "0");
     cl::Program& program = I->Program("rsLattice.cl", rsLatticeKernel, options);
     this->kParams = cl::Kernel(program, "rs_lbl_params");
+    this->kSpill = cl::Kernel(program, "rs_lbl_spill_weights");
     this->kInject = cl::Kernel(program, "rs_lbl_inject");
+    this->kClear = cl::Kernel(program, "rs_lbl_clear");
     this->kBlock = cl::Kernel(program, "rs_lbl_block");
+    if (this->blocked)
+    {
+      // What the compiled kernel allows can be less than the device's maximum.
+      const std::size_t wg = this->kBlock.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(I->Device);
+      const cl_ulong local = this->kBlock.getWorkGroupInfo<CL_KERNEL_LOCAL_MEM_SIZE>(I->Device);
+      if (wg < b3 || local > I->LocalMemory)
+      {
+        std::ostringstream os;
+        os << "BlockSize " << this->B << " needs work-groups of " << b3
+           << " items; the compiled lattice kernel allows " << wg << " on " << I->DeviceName
+           << " (local memory " << local << " of " << I->LocalMemory
+           << " bytes). Choose a smaller BlockSize.";
+        throw Failure(os.str());
+      }
+    }
     this->kGlobal = cl::Kernel(program, "rs_lbl_global_step");
     this->kMonitor = cl::Kernel(program, "rs_lbl_monitor");
 
@@ -697,12 +724,16 @@ struct LightTransport::Internals::Lattice
     if (!this->blocked)
     {
       this->fAlt = I->Alloc(n * 96);
+      I->Queue.enqueueFillBuffer(this->fAlt, cl_float(0), 0, n * 96);
     }
+    const std::size_t ifaceBytes = this->blocked ? this->nBlocks * 6 * this->B * this->B * 16 : 16;
     for (cl::Buffer& b : this->iface)
     {
-      b = I->Alloc(this->nBlocks * 6 * this->B * this->B * 16);
-      I->Queue.enqueueFillBuffer(b, cl_float(0), 0, this->nBlocks * 6 * this->B * this->B * 16);
+      b = I->Alloc(ifaceBytes);
+      I->Queue.enqueueFillBuffer(b, cl_float(0), 0, ifaceBytes);
     }
+    this->spill = I->Alloc(n * 16);
+    this->sigmaS = vol.sigmaS;
     this->phi = I->Alloc(n * 16);
     this->phiC = I->Alloc(n * 16);
     this->dphi = I->Alloc(n * 16);
@@ -723,6 +754,13 @@ struct LightTransport::Internals::Lattice
     this->kParams.setArg(5, this->P2);
     this->kParams.setArg(6, static_cast<cl_int>(n));
     I->Queue.enqueueNDRangeKernel(this->kParams, cl::NullRange, cl::NDRange(RoundUp(n, 64)));
+    const cl_int4 d = Int4(this->dims[0], this->dims[1], this->dims[2]);
+    this->kSpill.setArg(0, this->P0);
+    this->kSpill.setArg(1, this->sigmaS);
+    this->kSpill.setArg(2, this->spill);
+    this->kSpill.setArg(3, d);
+    I->Queue.enqueueNDRangeKernel(
+      this->kSpill, cl::NullRange, Range3(this->dims[0], this->dims[1], this->dims[2]));
 
     // Monitored sites: a strided subset (at most ~4096) of the sites where the
     // medium interacts (sigma_t > 0 in some channel).
@@ -777,16 +815,26 @@ struct LightTransport::Internals::Lattice
 
   void Inject(int p, std::vector<cl::Event> waits)
   {
-    this->kInject.setArg(0, this->stage[p]);
-    this->kInject.setArg(1, this->f);
-    this->kInject.setArg(2, this->injected);
-    this->kInject.setArg(3, static_cast<cl_int>(this->count));
-    this->kInject.setArg(4, static_cast<cl_float>(1.0 / FixedScale));
-    cl::Event e;
+    int a = 0;
+    this->kInject.setArg(a++, this->stage[p]);
+    this->kInject.setArg(a++, this->f);
+    this->kInject.setArg(a++, this->injected);
+    this->kInject.setArg(a++, this->P0);
+    this->kInject.setArg(a++, this->sigmaS);
+    this->kInject.setArg(a++, this->spill);
+    this->kInject.setArg(a++, Int4(this->dims[0], this->dims[1], this->dims[2]));
+    this->kInject.setArg(a++, static_cast<cl_float>(1.0 / FixedScale));
+    cl::Event e, c;
     I->Queue2.enqueueNDRangeKernel(this->kInject, cl::NullRange,
-      cl::NDRange(RoundUp(this->count, 64)), cl::NullRange, waits.empty() ? nullptr : &waits, &e);
-    this->injectDone[p] = e;
+      Range3(this->dims[0], this->dims[1], this->dims[2]), cl::NullRange,
+      waits.empty() ? nullptr : &waits, &e);
+    this->kClear.setArg(0, this->stage[p]);
+    this->kClear.setArg(1, static_cast<cl_int>(this->count));
+    I->Queue2.enqueueNDRangeKernel(this->kClear, cl::NullRange,
+      cl::NDRange(RoundUp(3 * this->count, 64)), cl::NullRange, nullptr, &c);
+    this->injectDone[p] = c; // the next transfer into this stage waits for the clear
     this->events.push_back(e);
+    this->events.push_back(c);
   }
 
   /** One launch: stepsPerLaunch LBL steps. */
@@ -1030,7 +1078,9 @@ LightTransport::Internals::Volume LightTransport::Internals::Prepare(const Mater
 
   const std::uint64_t need = VolumeBytes(g, vol.pad) + reserveBytes;
   const std::uint64_t limit = this->MemoryLimit(settings);
-  const std::uint64_t largest = std::max<std::uint64_t>(np * 16, n * 48 / 2);
+  // The largest single buffers: grad n (padded), the lattice densities f.
+  const std::uint64_t largest =
+    std::max<std::uint64_t>(np * 16, settings.multipleScattering ? n * 96 : n * 24);
   if (need > limit || largest > this->MaxAlloc)
   {
     std::ostringstream os;
@@ -1269,6 +1319,7 @@ void LightTransport::Internals::March(Volume& vol, const RaySet& rays, double po
     transfer.setArg(3, dummyAcc);
     transfer.setArg(4, static_cast<cl_int>(nb));
     transfer.setArg(5, static_cast<cl_float>(FixedScale));
+    transfer.setArg(6, static_cast<cl_int>(lattice && lattice->active ? 1 : 0));
 
     const cl::NDRange rayRange(RoundUp(nb, 64));
     const cl::NDRange slotRange(RoundUp(nb * static_cast<std::size_t>(hcap), 256));
@@ -1485,7 +1536,7 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
     const std::uint64_t minRays = RayBytes(hcap, 0) * 256;
     const bool global = settings.lattice == TransportSettings::LatticeMode::Global;
     const std::uint64_t latticeBytes =
-      Internals::Lattice::Bytes(n, settings.blockSize, global, settings.multipleScattering);
+      Internals::Lattice::Bytes(g, settings.blockSize, global, settings.multipleScattering);
     Internals::Volume vol =
       I.Prepare(material, settings, minRays + latticeBytes, result.initSeconds);
 
@@ -1628,8 +1679,8 @@ bool LightTransport::RunLattice(const MaterialVolume& material, const std::vecto
     TransportSettings s = settings;
     s.multipleScattering = true;
     const bool global = s.lattice == TransportSettings::LatticeMode::Global;
-    Internals::Volume vol = I.Prepare(
-      material, s, Internals::Lattice::Bytes(n, s.blockSize, global, true), result.initSeconds);
+    Internals::Volume vol = I.Prepare(material, s,
+      Internals::Lattice::Bytes(material.grid, s.blockSize, global, true), result.initSeconds);
     Internals::Lattice lattice;
     lattice.I = &I;
     lattice.Setup(vol, material, s);

@@ -97,22 +97,89 @@ __kernel void rs_lbl_params(__global const float4* sigma_s, __global const float
   P2[id] = (float4)(w, 0.0f);
 }
 
-/* Adds the scattered power staged by the transfer (64-bit fixed point) to
- * the lattice, isotropically, and to the running total; clears the stage. */
-__kernel void rs_lbl_inject(__global ulong* stage, __global float4* f, __global float4* injected,
-  int count, float inv_scale)
+inline float3 rs_staged(__global const ulong* stage, int id, float inv_scale)
 {
-  const int id = get_global_id(0);
-  if (id >= count)
+  return (float3)((float)stage[3 * id], (float)stage[3 * id + 1], (float)stage[3 * id + 2]) *
+    inv_scale;
+}
+
+/* Spill weights: the marching deposits scattered power into the voxels of
+ * the points next to the medium too (sigma_s is interpolated there), which
+ * are vacuum for the lattice. Such a point v hands its power to the medium
+ * points among its 26 neighbours, in proportion to their sigma_s:
+ * spill[v] = sum of sigma_s over those neighbours (per channel). Every corner
+ * of a cell that overlaps v's voxel is one of these neighbours, so the sum is
+ * positive wherever power was deposited. */
+__kernel void rs_lbl_spill_weights(__global const float4* P0, __global const float4* sigma_s,
+  __global float4* spill, int4 dims)
+{
+  const int4 r = (int4)(get_global_id(0), get_global_id(1), get_global_id(2), 0);
+  if (!rs_inside(r, dims))
   {
     return;
   }
-  const float3 S = (float3)((float)stage[3 * id], (float)stage[3 * id + 1],
-                     (float)stage[3 * id + 2]) *
-    inv_scale;
-  stage[3 * id] = 0;
-  stage[3 * id + 1] = 0;
-  stage[3 * id + 2] = 0;
+  const int id = rs_site(r.x, r.y, r.z, dims);
+  float4 sum = (float4)(0.0f);
+  if (P0[id].w == 0.0f)
+  {
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          const int4 q = r + (int4)(dx, dy, dz, 0);
+          if (rs_inside(q, dims))
+          {
+            const int qid = rs_site(q.x, q.y, q.z, dims);
+            if (P0[qid].w > 0.0f)
+            {
+              sum += (float4)(sigma_s[qid].xyz, 0.0f);
+            }
+          }
+        }
+  }
+  spill[id] = sum;
+}
+
+/* Adds the scattered power staged by the transfer (64-bit fixed point) to
+ * the lattice's medium sites as post-collision density, 1/6 per direction
+ * (isotropic scattering), with what the vacuum points around each site spill
+ * to it (see rs_lbl_spill_weights), and to the running total. rs_lbl_clear
+ * clears the stage afterwards (neighbours read it here). */
+__kernel void rs_lbl_inject(__global const ulong* stage, __global float4* f,
+  __global float4* injected, __global const float4* P0, __global const float4* sigma_s,
+  __global const float4* spill, int4 dims, float inv_scale)
+{
+  const int4 r = (int4)(get_global_id(0), get_global_id(1), get_global_id(2), 0);
+  if (!rs_inside(r, dims))
+  {
+    return;
+  }
+  const int count = dims.x * dims.y * dims.z;
+  const int id = rs_site(r.x, r.y, r.z, dims);
+  if (P0[id].w == 0.0f)
+  {
+    return;
+  }
+  float3 S = rs_staged(stage, id, inv_scale);
+  const float3 ss = sigma_s[id].xyz;
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+      {
+        const int4 q = r + (int4)(dx, dy, dz, 0);
+        if ((dx || dy || dz) && rs_inside(q, dims))
+        {
+          const int qid = rs_site(q.x, q.y, q.z, dims);
+          if (P0[qid].w == 0.0f)
+          {
+            const float3 w = spill[qid].xyz;
+            const float3 Sq = rs_staged(stage, qid, inv_scale);
+            S.x += w.x > 0.0f ? Sq.x * ss.x / w.x : 0.0f;
+            S.y += w.y > 0.0f ? Sq.y * ss.y / w.y : 0.0f;
+            S.z += w.z > 0.0f ? Sq.z * ss.z / w.z : 0.0f;
+          }
+        }
+      }
   if (S.x > 0.0f || S.y > 0.0f || S.z > 0.0f)
   {
     const float4 q = (float4)(S / 6.0f, 0.0f);
@@ -121,6 +188,15 @@ __kernel void rs_lbl_inject(__global ulong* stage, __global float4* f, __global 
       f[(size_t)i * count + id] += q;
     }
     injected[id] += (float4)(S, 0.0f);
+  }
+}
+
+__kernel void rs_lbl_clear(__global ulong* stage, int count)
+{
+  const int id = get_global_id(0);
+  if (id < 3 * count)
+  {
+    stage[id] = 0;
   }
 }
 
@@ -166,7 +242,11 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
   const float4 p0 = P0[id];
   if (p0.w == 0.0f)
   {
-    return; /* vacuum: no density ever */
+    for (int i = 0; i < 6; ++i)
+    {
+      f_out[(size_t)i * count + id] = (float4)(0.0f); /* vacuum: no density ever */
+    }
+    return;
   }
   float4 fi[6];
   float4 esc = (float4)(0.0f);

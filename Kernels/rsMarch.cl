@@ -247,8 +247,10 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
       break;
     }
     const float3 up = x * inv_s; /* padded index coordinates */
-    if (up.x < 0.0f || up.y < 0.0f || up.z < 0.0f || up.x > (float)cd.x || up.y > (float)cd.y ||
-      up.z > (float)cd.z)
+    /* Rays start on the padded box's faces; the tolerance keeps float rounding
+     * of a start on a far face (e.g. with anisotropic spacing) inside. */
+    if (up.x < -1e-3f || up.y < -1e-3f || up.z < -1e-3f || up.x > (float)cd.x + 1e-3f ||
+      up.y > (float)cd.y + 1e-3f || up.z > (float)cd.z + 1e-3f)
     {
       if (meta.w & RS_FLAG_ENTERED)
       {
@@ -311,7 +313,9 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
       for (int piece = 0; piece < RS_MAX_PIECES && t < t1; ++piece)
       {
         /* Voxel (dual cell) holding the start of this piece. */
-        const float3 p = ua + du * t + sgn * 1e-5f;
+        /* nudged past the face just crossed, by more than the float spacing */
+        const float3 base = ua + du * t;
+        const float3 p = base + sgn * (1e-5f + 5e-7f * fabs(base));
         const int3 j = convert_int3(clamp(floor(p + 0.5f), (float3)(0.0f), idx_hi));
         float tn = t1;
         if (du.x != 0.0f) tn = fmin(tn, (convert_float(j.x) + 0.5f * sgn.x - ua.x) / du.x);
@@ -438,7 +442,7 @@ inline void rs_add_fixed(__global ulong* acc, float value, float scale)
 /* Transfer: one work item per history slot; fixed point with `scale` units per
  * unit of (normalised) power times h. acc_* hold 3 channels per voxel. */
 __kernel void rs_transfer(__global const float4* history, __global const int* hist_count,
-  __global ulong* acc_phi, __global ulong* acc_sc, int num_rays, float scale)
+  __global ulong* acc_phi, __global ulong* acc_sc, int num_rays, float scale, int with_scatter)
 {
   const int gid = get_global_id(0);
   const int r = gid / RS_HCAP;
@@ -453,7 +457,10 @@ __kernel void rs_transfer(__global const float4* history, __global const int* hi
   rs_add_fixed(acc_phi + 3 * (size_t)vox, a.x, scale);
   rs_add_fixed(acc_phi + 3 * (size_t)vox + 1, a.y, scale);
   rs_add_fixed(acc_phi + 3 * (size_t)vox + 2, a.z, scale);
-  rs_add_fixed(acc_sc + 3 * (size_t)vox, b.x, scale);
-  rs_add_fixed(acc_sc + 3 * (size_t)vox + 1, b.y, scale);
-  rs_add_fixed(acc_sc + 3 * (size_t)vox + 2, b.z, scale);
+  if (with_scatter)
+  {
+    rs_add_fixed(acc_sc + 3 * (size_t)vox, b.x, scale);
+    rs_add_fixed(acc_sc + 3 * (size_t)vox + 1, b.y, scale);
+    rs_add_fixed(acc_sc + 3 * (size_t)vox + 2, b.z, scale);
+  }
 }

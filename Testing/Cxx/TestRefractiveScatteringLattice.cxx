@@ -118,6 +118,12 @@ int TestRefractiveScatteringLattice(int, char*[])
       ok &= rstest::Near(what, injected, scattered, 0.01);
       std::snprintf(what, sizeof(what), "albedo %.2f ch %d: lattice budget closes", albedo, c);
       ok &= rstest::Near(what, lattice, injected, 0.01);
+      // Converged to 1e-6: (almost) nothing may be left in the lattice, e.g.
+      // stranded next to the medium where the lattice does not diffuse.
+      const double left = rstest::Field(out, "PowerInLattice", c) / injected;
+      std::printf("%s albedo %.2f ch %d: %.2e of the injected power left in the lattice (< 1e-3)\n",
+        left < 1e-3 ? "  ok " : "ERROR: ", albedo, c, left);
+      ok &= left < 1e-3;
     }
     vtkDataArray* total = rstest::Array(out, "Irradiance");
     vtkDataArray* direct = rstest::Array(out, "DirectIrradiance");

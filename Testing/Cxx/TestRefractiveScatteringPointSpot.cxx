@@ -5,11 +5,14 @@
 //    voxel average of I exp(-sigma_t r) / r^2, within 2% for r >= 4 voxels.
 // 3. A spot's deposits stop at its cone: zero outside the cone (beyond one
 //    voxel's angular size), non-zero inside it.
+// 4. Directional beams into grids with anisotropic spacing bring E times the
+//    projected area of the bounds.
 #include "rsAnalytic.h"
 #include "rsTestUtilities.h"
 #include "vtkRefractiveScatteringFilter.h"
 
 #include <algorithm>
+#include <array>
 
 namespace
 {
@@ -131,6 +134,30 @@ int TestRefractiveScatteringPointSpot(int, char*[])
       (outsideLit == 0 && insideDark == 0 && inside > 1000 && outside > 1000) ? "  ok " : "ERROR: ",
       outsideLit, outside, insideDark, inside);
     ok &= outsideLit == 0 && insideDark == 0 && inside > 1000 && outside > 1000;
+  }
+  // 4. Anisotropic spacing: a directional beam straight down and an oblique
+  //    one bring E times the box's projected area into the bounds (rays start
+  //    on the far faces of the padded box too, where float rounding matters).
+  for (const double sz : { 1.3, 0.7 })
+  {
+    auto volume = rstest::MakeVolume(20, 20, 20, 1.0, std::array<double, 3>{ 0, 0, 0 }.data(),
+      [](int, int, int, float* s, float* a, float&)
+      {
+        s[0] = s[1] = s[2] = 0.1f;
+        a[0] = a[1] = a[2] = 0.1f;
+      });
+    volume->SetSpacing(1.0, 1.0, sz);
+    const double ex = 19.0, ey = 19.0, ez = 19.0 * sz;
+    for (const double tilt : { 0.0, 0.6 })
+    {
+      const double dir[3] = { tilt, 0.3 * tilt, -1.0 };
+      const double len = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + 1.0);
+      const double area = (std::abs(dir[0]) * ey * ez + std::abs(dir[1]) * ex * ez + ex * ey) / len;
+      auto out = rstest::RunWithLight(volume, rstest::Directional(dir, 2.0), 4.0);
+      char what[96];
+      std::snprintf(what, sizeof(what), "entered power, spacing z %.1f, tilt %.1f", sz, tilt);
+      ok &= rstest::Near(what, rstest::Field(out, "PowerEntered"), 2.0 * area, 0.01);
+    }
   }
   return ok ? 0 : 1;
 }
