@@ -16,6 +16,23 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(BUILD_TESTING "Build the tests" ON)
 option(RS_WARNINGS_AS_ERRORS "Treat warnings in the project's own code as errors" ON)
+option(RS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Sanitizers (Documentation/hardening.md): every target of this project
+# (core, kernels library, VTK module, plugin and its wrapping, tests, examples)
+# is compiled and linked with ASan + UBSan; UBSan findings abort. ParaView,
+# Python and PoCL are not instrumented; processes that load the plugin into an
+# uninstrumented executable (pvpython, paraview) need the ASan runtime
+# preloaded (scripts/run-sanitized-tests.sh shows how).
+if (RS_SANITIZE)
+  set(rs_sanitize_flags
+    "-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
+  string(APPEND CMAKE_C_FLAGS " ${rs_sanitize_flags}")
+  string(APPEND CMAKE_CXX_FLAGS " ${rs_sanitize_flags}")
+  string(APPEND CMAKE_EXE_LINKER_FLAGS " ${rs_sanitize_flags}")
+  string(APPEND CMAKE_SHARED_LINKER_FLAGS " ${rs_sanitize_flags}")
+  string(APPEND CMAKE_MODULE_LINKER_FLAGS " ${rs_sanitize_flags}")
+endif ()
 
 find_package(ParaView 5.11 REQUIRED
   COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)

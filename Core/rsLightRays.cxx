@@ -99,7 +99,9 @@ void AddRay(RaySet& rays, const Box& box, const glm::dvec3& o, const glm::dvec3&
   rays.powers.push_back(power);
 }
 
-RaySet DirectionalRays(const Light& light, const Box& box, double h, double rpv, Random& rng)
+/** The rays of a directional light; with `count` set, only counts the lattice cells. */
+RaySet DirectionalRays(
+  const Light& light, const Box& box, double h, double rpv, Random& rng, double* count = nullptr)
 {
   RaySet rays;
   const glm::dvec3 d = glm::normalize(light.focalPoint - light.position);
@@ -130,10 +132,21 @@ RaySet DirectionalRays(const Light& light, const Box& box, double h, double rpv,
   // Lattice offset on the voxel faces (dual-cell faces at origin + h/2 + m h).
   const double o1 = glm::dot(box.lo, e1) + 0.5 * h;
   const double o2 = glm::dot(box.lo, e2) + 0.5 * h;
-  const long i0 = static_cast<long>(std::floor((lo1 - o1) / c));
-  const long i1 = static_cast<long>(std::ceil((hi1 - o1) / c));
-  const long k0 = static_cast<long>(std::floor((lo2 - o2) / c));
-  const long k1 = static_cast<long>(std::ceil((hi2 - o2) / c));
+  const double f0 = std::floor((lo1 - o1) / c), f1 = std::ceil((hi1 - o1) / c);
+  const double g0 = std::floor((lo2 - o2) / c), g1 = std::ceil((hi2 - o2) / c);
+  if (count)
+  {
+    // From the extents, not from f1 - f0: with a tiny cell the floors lose
+    // all precision while the true count is astronomic.
+    *count = ((hi1 - lo1) / c + 2.0) * ((hi2 - lo2) / c + 2.0);
+    return rays;
+  }
+  if (!(std::abs(f0) < 1e15 && std::abs(f1) < 1e15 && std::abs(g0) < 1e15 && std::abs(g1) < 1e15))
+  {
+    return rays; // beyond any ray budget; EstimateLightRays reports it
+  }
+  const long i0 = static_cast<long>(f0), i1 = static_cast<long>(f1);
+  const long k0 = static_cast<long>(g0), k1 = static_cast<long>(g1);
   const glm::dvec3 power = light.strength() * (c * c);
   const glm::dvec3 along = glm::dot(center, d) * d;
   for (long k = k0; k < k1; ++k)
@@ -148,7 +161,9 @@ RaySet DirectionalRays(const Light& light, const Box& box, double h, double rpv,
   return rays;
 }
 
-RaySet PointRays(const Light& light, const Box& box, double h, double rpv, Random& rng)
+/** The rays of a point or spot light; with `count` set, only counts the texels. */
+RaySet PointRays(
+  const Light& light, const Box& box, double h, double rpv, Random& rng, double* count = nullptr)
 {
   RaySet rays;
   const glm::dvec3 L = light.position;
@@ -204,9 +219,9 @@ RaySet PointRays(const Light& light, const Box& box, double h, double rpv, Rando
         smax = std::min(smax, s1);
         tmin = std::max(tmin, t0);
         tmax = std::min(tmax, t1);
-        if (smin >= smax || tmin >= tmax)
+        if (!(smin < smax && tmin < tmax))
         {
-          continue;
+          continue; // (also when the projection is not finite)
         }
       }
     }
@@ -214,6 +229,11 @@ RaySet PointRays(const Light& light, const Box& box, double h, double rpv, Rando
     const long i1 = std::min(M, static_cast<long>(std::ceil((smax + 1.0) / delta)));
     const long k0 = std::max(0L, static_cast<long>(std::floor((tmin + 1.0) / delta)));
     const long k1 = std::min(M, static_cast<long>(std::ceil((tmax + 1.0) / delta)));
+    if (count)
+    {
+      *count += static_cast<double>(std::max(0L, i1 - i0)) * std::max(0L, k1 - k0);
+      continue;
+    }
     for (long k = k0; k < k1; ++k)
     {
       for (long i = i0; i < i1; ++i)
@@ -238,6 +258,21 @@ RaySet PointRays(const Light& light, const Box& box, double h, double rpv, Rando
   }
   return rays;
 }
+}
+
+double EstimateLightRays(const Light& light, const Box& box, double h, double raysPerVoxel)
+{
+  Random rng(0);
+  double count = 0.0;
+  if (light.type == Light::Type::Directional)
+  {
+    DirectionalRays(light, box, h, raysPerVoxel, rng, &count);
+  }
+  else
+  {
+    PointRays(light, box, h, raysPerVoxel, rng, &count);
+  }
+  return count;
 }
 
 RaySet GenerateLightRays(

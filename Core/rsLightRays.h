@@ -43,6 +43,12 @@ struct Box
 RaySet GenerateLightRays(
   const Light& light, const Box& box, double h, double raysPerVoxel, std::uint64_t seed);
 
+/**
+ * Upper bound of the number of rays GenerateLightRays would launch (the
+ * lattice cells or cube-map texels it visits), without generating them.
+ */
+double EstimateLightRays(const Light& light, const Box& box, double h, double raysPerVoxel);
+
 /** Exact solid angle of the cube-map patch [s0, s1] x [t0, t1] of a unit cube face. */
 double CubeFaceSolidAngle(double s0, double t0, double s1, double t1);
 

@@ -35,6 +35,12 @@ constexpr double FixedScale = 72057594037927936.0; // 2^56
 // Refractive indices above this are rejected (the fixed-step integration of
 // the ray equation is not meant for them).
 constexpr double MaxIndex = 10.0;
+// World coordinates and light strengths beyond this are rejected: the
+// arithmetic on bounds, directions and powers would overflow (found by fuzzing).
+constexpr double MaxMagnitude = 1e30;
+// At most this many light rays are launched (each costs 72 bytes on the host
+// before batching); more is an error that says how to need fewer.
+constexpr double MaxRays = 33554432.0; // 2^25
 
 struct Failure : std::runtime_error
 {
@@ -313,6 +319,10 @@ std::string ValidateMaterial(const MaterialVolume& m)
     {
       return "the grid origin must be finite";
     }
+    if (!(std::abs(g.lower()[a]) <= MaxMagnitude && std::abs(g.upper()[a]) <= MaxMagnitude))
+    {
+      return "the grid's bounds must lie within +-1e30 world units";
+    }
   }
   if (!m.sigma_s || !m.sigma_a)
   {
@@ -367,6 +377,19 @@ std::string ValidateLight(const Light& l)
   if (l.intensity < 0.0 || l.color.x < 0.0 || l.color.y < 0.0 || l.color.z < 0.0)
   {
     return "light color and intensity must be non-negative";
+  }
+  auto big = [](const glm::dvec3& v)
+  {
+    return !(std::abs(v.x) <= MaxMagnitude && std::abs(v.y) <= MaxMagnitude &&
+      std::abs(v.z) <= MaxMagnitude);
+  };
+  if (big(l.position) || big(l.focalPoint))
+  {
+    return "light position and focal point must lie within +-1e30 world units";
+  }
+  if (big(l.strength()))
+  {
+    return "light color x intensity must not exceed 1e30";
   }
   if (l.type != Light::Type::Point && glm::length(l.focalPoint - l.position) <= 0.0)
   {
@@ -1505,6 +1528,19 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
     const int pad = Padding(settings.gradientSmoothing);
     Box box{ g.lower() - static_cast<double>(pad) * g.spacing,
       g.upper() + static_cast<double>(pad) * g.spacing };
+    double estimate = 0.0;
+    for (const auto& l : lights)
+    {
+      estimate += EstimateLightRays(l, box, g.voxelSize(), settings.raysPerVoxel);
+    }
+    if (!(estimate <= MaxRays))
+    {
+      std::ostringstream os;
+      os << "the lights would launch about " << estimate << " rays, more than " << MaxRays
+         << ": lower RaysPerVoxel, use a coarser grid (the ray density follows the smallest "
+            "spacing) or move point lights closer";
+      throw Failure(os.str());
+    }
     RaySet rays;
     for (std::size_t i = 0; i < lights.size(); ++i)
     {

@@ -326,6 +326,10 @@ int vtkRefractiveScatteringFilter::RequestData(
   // Every failure below reports an error and leaves the output empty; it
   // returns 1 so that the error shown is ours, not the executive's.
   output->Initialize();
+  // VTK 9.2's pipeline leaves AbortExecute set after an abort; without this
+  // every later execution would abort too. (An abort arrives during
+  // execution, through the progress callback below.)
+  this->SetAbortExecute(0);
   if (!input)
   {
     vtkErrorMacro("The input must be a vtkImageData.");

@@ -28,3 +28,6 @@ if (RS_CLANG_FORMAT)
   add_test(NAME RefractiveScattering-Format
     COMMAND "${RS_CLANG_FORMAT}" --dry-run -Werror ${rs_format_files})
 endif ()
+
+# Aborting a long execution mid-way (Documentation/hardening.md).
+add_subdirectory(Abort)

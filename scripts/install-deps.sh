@@ -20,6 +20,9 @@ PKGS=(
   libglm-dev
   # headless rendering for tests
   xvfb xauth
+  # hardening (Documentation/hardening.md): libFuzzer (clang and its runtime),
+  # valgrind memcheck; ASan/UBSan for g++ come with libgcc-12-dev
+  clang libclang-rt-14-dev valgrind
 )
 
 missing=()

@@ -298,6 +298,28 @@ int TestRefractiveScatteringBadInput(int, char*[])
     [nan](vtkRefractiveScatteringFilter* f)
     { f->AddAdditionalLight(1, nan, 0, 10, 0, 0, 0, 1, 1, 1, 1, 90); },
     "finite");
+  // Magnitudes that would overflow (found by fuzzing), and too many rays.
+  {
+    auto v = Good();
+    v->SetOrigin(0, 0, 1e300);
+    ExpectError("grid origin 1e300", v, none, "1e30");
+  }
+  ExpectError(
+    "light position 1e200", Good(),
+    [](vtkRefractiveScatteringFilter* f)
+    {
+      f->AutoLightOff();
+      f->SetLightPosition(0, 0, 1e200);
+    },
+    "1e30");
+  ExpectError(
+    "intensity 1e308", Good(),
+    [](vtkRefractiveScatteringFilter* f) { f->SetLightIntensity(1e308); }, "1e30");
+  {
+    auto v = Good();
+    v->SetSpacing(1.0, 1.0, 1e-4); // rays follow the smallest spacing
+    ExpectError("ray count beyond 2^25", v, none, "rays, more than");
+  }
   // Devices and faults.
   ExpectError(
     "unknown device", Good(),

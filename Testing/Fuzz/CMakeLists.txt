@@ -1,0 +1,48 @@
+# libFuzzer harnesses (Documentation/hardening.md). A project of its own, built
+# with clang (-fsanitize=fuzzer,address,undefined) by scripts/build-fuzzers.sh:
+#   cmake -S Testing/Fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++
+# The core's sources are compiled into the fuzzer with the same
+# instrumentation (the main build uses g++, whose sanitizer runtime cannot be
+# mixed with clang's); the core itself is not changed.
+cmake_minimum_required(VERSION 3.16)
+project(RefractiveScatteringFuzz LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "libFuzzer needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+endif ()
+if (NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif ()
+
+get_filename_component(rs_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+find_package(OpenCL REQUIRED)
+find_package(glm REQUIRED)
+if (NOT TARGET glm::glm)
+  add_library(glm::glm INTERFACE IMPORTED)
+  set_target_properties(glm::glm PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${GLM_INCLUDE_DIRS}")
+endif ()
+
+# The kernels, embedded as in Kernels/CMakeLists.txt (every Kernels/*.cl).
+include("${rs_root}/cmake/rsEncodeKernel.cmake")
+file(GLOB rs_kernel_files CONFIGURE_DEPENDS "${rs_root}/Kernels/*.cl")
+set(rs_kernel_sources)
+foreach (file IN LISTS rs_kernel_files)
+  get_filename_component(kernel "${file}" NAME_WE)
+  rs_encode_kernel(INPUT "${file}" NAME "${kernel}Kernel" SOURCE_OUTPUT source HEADER_OUTPUT header)
+  list(APPEND rs_kernel_sources "${source}" "${header}")
+endforeach ()
+
+set(rs_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+  -fno-omit-frame-pointer)
+file(GLOB rs_core_sources CONFIGURE_DEPENDS "${rs_root}/Core/*.cxx")
+
+add_executable(FuzzMaterialValidation FuzzMaterialValidation.cxx ${rs_core_sources}
+  ${rs_kernel_sources})
+target_include_directories(FuzzMaterialValidation PRIVATE "${rs_root}/Core"
+  "${CMAKE_CURRENT_BINARY_DIR}")
+target_link_libraries(FuzzMaterialValidation PRIVATE glm::glm OpenCL::OpenCL)
+target_compile_options(FuzzMaterialValidation PRIVATE ${rs_fuzz_flags} -Wall -Wextra
+  -Wno-ignored-attributes)
+target_link_options(FuzzMaterialValidation PRIVATE ${rs_fuzz_flags})

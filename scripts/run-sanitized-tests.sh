@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# The test suite a second time, built with AddressSanitizer and
+# UndefinedBehaviorSanitizer (RS_SANITIZE=ON) into ./build-asan, then a short
+# libFuzzer run. Documentation/hardening.md explains every option below.
+#
+#   bash scripts/run-sanitized-tests.sh            # all of it
+#   RS_FUZZ_RUNS=0 bash scripts/run-sanitized-tests.sh   # without the fuzz run
+#
+# Any sanitizer report fails the run: halt_on_error makes the process exit
+# non-zero, and the tests' FAIL_REGULAR_EXPRESSION matches "AddressSanitizer".
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${RS_ASAN_BUILD:-$root/build-asan}"
+start=$SECONDS
+
+bash "$root/scripts/install-deps.sh"
+mkdir -p "$build"
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRS_SANITIZE=ON \
+  > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
+cmake --build "$build" --parallel "$(nproc)"
+echo "run-sanitized-tests: built in $((SECONDS - start)) s"
+
+# A fresh PoCL kernel cache: every OpenCL program is compiled by PoCL in this
+# run (so its LLVM runs inside the sanitized processes), whatever ran before.
+export POCL_CACHE_DIR="$build/pocl-cache"
+rm -rf "$POCL_CACHE_DIR"
+mkdir -p "$POCL_CACHE_DIR"
+
+# UBSan: stop at the first finding, with a stack (the code is also built with
+# -fno-sanitize-recover=undefined, so a finding aborts the process).
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+# The pvpython, ParaView-GUI and example-pvpython tests load the plugin into
+# uninstrumented executables; all other tests run instrumented executables.
+python_tests="Python|pvpython|GUI"
+
+# 1. Instrumented executables (core, filter and abort tests, the C++ example,
+#    format and no-VTK checks), with leak detection: leaks inside PoCL/LLVM
+#    are suppressed (Testing/Sanitizers/lsan.supp), the project's are errors.
+cd "$build"
+ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1" \
+LSAN_OPTIONS="suppressions=$root/Testing/Sanitizers/lsan.supp:print_suppressions=0" \
+  ctest --output-on-failure --timeout 600 -E "$python_tests"
+
+# 2. pvpython and paraview: the ASan runtime must come first in the library
+#    list, so it is preloaded (the plugin links it, but an executable that
+#    does not would load it too late). Leak detection is off: at exit these
+#    processes leak ~3 MB of Python, MPI (pmix, hwloc), loguru and ParaView
+#    Remoting objects, none of it allocated by the plugin (which the C++
+#    tests above check for leaks).
+LD_PRELOAD="$(gcc -print-file-name=libasan.so)" \
+ASAN_OPTIONS="halt_on_error=1:detect_leaks=0" \
+  ctest --output-on-failure --timeout 600 -R "$python_tests"
+echo "run-sanitized-tests: sanitized tests passed after $((SECONDS - start)) s"
+
+# 3. A short fuzz run of the material-validation harness (libFuzzer, clang),
+#    seeded with the reproducers of the known findings (Testing/Fuzz/known).
+runs="${RS_FUZZ_RUNS:-100000}"
+if [ "$runs" != 0 ]; then
+  RS_FUZZ_BUILD="$root/build-fuzz" bash "$root/scripts/build-fuzzers.sh"
+  corpus="$root/build-fuzz/corpus-ci"
+  mkdir -p "$corpus"
+  (cd "$root/build-fuzz" && ./FuzzMaterialValidation -runs="$runs" -seed=1 -print_final_stats=1 \
+    -rss_limit_mb=2048 -timeout=25 "$corpus" "$root/Testing/Fuzz/known" 2>&1 | grep -E "DONE|^stat::|ERROR|runtime error|==[0-9]+==")
+  echo "run-sanitized-tests: fuzzing done after $((SECONDS - start)) s"
+fi
+echo "run-sanitized-tests: OK ($((SECONDS - start)) s)"
