@@ -332,6 +332,38 @@ int TestRefractiveScatteringBadInput(int, char*[])
   ExpectError("volume beyond device memory (capped)", Good(), none, "out of device memory");
   unsetenv("RS_TEST_DEVICE_MEMORY_CAP");
 
+  // Out-of-range settings are clamped to the documented ranges (the XML
+  // domains are the same) and the filter runs.
+  {
+    vtkNew<vtkRefractiveScatteringFilter> f;
+    f->SetRayHistoryLength(0);
+    f->SetBlockSize(100);
+    f->SetStepSize(-1.0);
+    f->SetGradientSmoothing(1e9);
+    f->SetRaysPerVoxel(0.0);
+    f->SetConvergenceThreshold(-1.0);
+    f->SetMaxIterations(-5);
+    f->SetStepsPerLaunch(0);
+    f->SetLightConeAngle(500.0);
+    const bool clamped = f->GetRayHistoryLength() == 1 && f->GetBlockSize() == 16 &&
+      f->GetStepSize() == 0.01 && f->GetGradientSmoothing() == 16.0 &&
+      f->GetRaysPerVoxel() == 0.01 && f->GetConvergenceThreshold() == 0.0 &&
+      f->GetMaxIterations() == 1 && f->GetStepsPerLaunch() == 1 && f->GetLightConeAngle() == 90.0;
+    std::printf("%s out-of-range settings clamp to [1, 16, 0.01, 16, 0.01, 0, 1, 1, 90]\n",
+      clamped ? "  ok " : "ERROR: ");
+    (clamped ? passed : failedCount)++;
+  }
+  ExpectSuccess("clamped k, step, smoothing, density", Good(),
+    [](vtkRefractiveScatteringFilter* f)
+    {
+      f->SetRayHistoryLength(0);
+      f->SetStepSize(100.0);
+      f->SetGradientSmoothing(-3.0);
+      f->SetRaysPerVoxel(1e9);
+      f->SetMaxIterations(0);
+      f->SetStepsPerLaunch(5000);
+    });
+
   // Valid variants, and recovery after failures with one filter object.
   ExpectSuccess("float RGB (after failures)", Good(), none);
   ExpectSuccess("double arrays", WithArray(Filled<vtkDoubleArray>("sigma_s", 3, np, 0.3)), none);
