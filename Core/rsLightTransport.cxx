@@ -1484,6 +1484,12 @@ std::string ValidateSettings(const TransportSettings& s)
   }
   return std::string();
 }
+
+std::string ValidateSettingsAndMaterial(const TransportSettings& s, const MaterialVolume& m)
+{
+  const std::string err = ValidateSettings(s);
+  return err.empty() ? ValidateMaterial(m) : err;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -1497,11 +1503,7 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
   result = TransportResult();
   try
   {
-    std::string err = ValidateSettings(settings);
-    if (err.empty())
-    {
-      err = ValidateMaterial(material);
-    }
+    std::string err = ValidateSettingsAndMaterial(settings, material);
     if (!err.empty())
     {
       throw Failure(err);
@@ -1682,11 +1684,7 @@ bool LightTransport::RunLattice(const MaterialVolume& material, const std::vecto
   result = TransportResult();
   try
   {
-    std::string err = ValidateSettings(settings);
-    if (err.empty())
-    {
-      err = ValidateMaterial(material);
-    }
+    std::string err = ValidateSettingsAndMaterial(settings, material);
     const std::size_t n = material.grid.numberOfPoints();
     if (err.empty() && source.size() != 3 * n)
     {
@@ -1751,11 +1749,7 @@ bool LightTransport::TracePaths(const MaterialVolume& material,
   paths.assign(origins.size(), {});
   try
   {
-    std::string err = ValidateSettings(settings);
-    if (err.empty())
-    {
-      err = ValidateMaterial(material);
-    }
+    std::string err = ValidateSettingsAndMaterial(settings, material);
     if (!err.empty())
     {
       throw Failure(err);
