@@ -37,11 +37,7 @@ endif ()
 find_package(ParaView 5.11 REQUIRED
   COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
 find_package(OpenCL REQUIRED)
-find_package(glm REQUIRED)
-if (NOT TARGET glm::glm)
-  add_library(glm::glm INTERFACE IMPORTED)
-  set_target_properties(glm::glm PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${GLM_INCLUDE_DIRS}")
-endif ()
+include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/rsFindGLM.cmake")
 
 include(CTest)
 enable_testing()

@@ -70,9 +70,7 @@ int TestLatticeConservation(int, char*[])
           for (int x = 0; x < 12; ++x)
           {
             const std::size_t i = m.index(x, y, z);
-            // Voxel volume: boundary dual cells are clipped.
-            const double V = (x == 0 || x == 11 ? 0.5 : 1.0) * (y == 0 || y == 11 ? 0.5 : 1.0) *
-              (z == 0 || z == 11 ? 0.5 : 1.0);
+            const double V = rslt::VoxelVolume(m, x, y, z);
             worst =
               std::max(worst, std::abs(r.scatteredIrradiance[3 * i] / (0.3 / (sigmaA * V)) - 1.0));
           }
@@ -83,17 +81,8 @@ int TestLatticeConservation(int, char*[])
     // c) vacuum walls, energy balance at several albedos.
     for (double albedo : { 0.5, 0.9, 0.99, 0.999 })
     {
-      auto m = rslt::MakeMedium(20, 20, 20,
-        [&](int, int, int, float& s, float& a, float&)
-        {
-          s = static_cast<float>(albedo);
-          a = static_cast<float>(1.0 - albedo);
-        });
-      std::vector<float> src(m.ss.size(), 0.0f);
-      for (int c = 0; c < 3; ++c)
-      {
-        src[3 * m.index(10, 9, 8) + c] = 1.0f;
-      }
+      const auto m = rslt::HomogeneousCube(20, albedo);
+      const std::vector<float> src = rslt::PointSource(m, 10, 9, 8);
       rs::TransportSettings s;
       s.lattice = mode;
       s.convergenceThreshold = 1e-4;
@@ -114,8 +103,7 @@ int TestLatticeConservation(int, char*[])
           for (int x = 0; x < 20; ++x)
           {
             const std::size_t i = m.index(x, y, z);
-            const double V = (x == 0 || x == 19 ? 0.5 : 1.0) * (y == 0 || y == 19 ? 0.5 : 1.0) *
-              (z == 0 || z == 19 ? 0.5 : 1.0);
+            const double V = rslt::VoxelVolume(m, x, y, z);
             tally += m.sa[3 * i] * r.scatteredIrradiance[3 * i] * V;
           }
       std::snprintf(

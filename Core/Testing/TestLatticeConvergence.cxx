@@ -13,17 +13,8 @@ namespace
 {
 rs::TransportResult Run(rs::LightTransport& t, double albedo, double threshold, bool& ok)
 {
-  auto m = rslt::MakeMedium(32, 32, 32,
-    [&](int, int, int, float& s, float& a, float&)
-    {
-      s = static_cast<float>(albedo);
-      a = static_cast<float>(1.0 - albedo);
-    });
-  std::vector<float> src(m.ss.size(), 0.0f);
-  for (int c = 0; c < 3; ++c)
-  {
-    src[3 * m.index(16, 16, 16) + c] = 1.0f;
-  }
+  const auto m = rslt::HomogeneousCube(32, albedo);
+  const std::vector<float> src = rslt::PointSource(m, 16, 16, 16);
   rs::TransportSettings s;
   s.convergenceThreshold = threshold;
   s.maxIterations = 1000000;

@@ -68,6 +68,40 @@ inline Medium MakeMedium(
   return m;
 }
 
+/** Homogeneous cube of n^3 voxels, sigma_t = 1 per voxel at the given albedo. */
+inline Medium HomogeneousCube(int n, double albedo)
+{
+  return MakeMedium(n, n, n,
+    [&](int, int, int, float& s, float& a, float&)
+    {
+      s = static_cast<float>(albedo);
+      a = static_cast<float>(1.0 - albedo);
+    });
+}
+
+/** A source of 1 W per channel at one site. */
+inline std::vector<float> PointSource(const Medium& m, int x, int y, int z)
+{
+  std::vector<float> src(m.ss.size(), 0.0f);
+  for (int c = 0; c < 3; ++c)
+  {
+    src[3 * m.index(x, y, z) + c] = 1.0f;
+  }
+  return src;
+}
+
+/** Volume of the voxel (dual cell) of site (x, y, z), clipped to the bounds (spacing 1). */
+inline double VoxelVolume(const Medium& m, int x, int y, int z)
+{
+  const int p[3] = { x, y, z };
+  double v = 1.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    v *= (p[a] == 0 || p[a] == m.grid.dims[a] - 1) ? 0.5 : 1.0;
+  }
+  return v;
+}
+
 inline bool Check(const char* what, double measured, double expected, double tol)
 {
   const double rel = std::abs(measured / expected - 1.0);

@@ -18,11 +18,7 @@ endif ()
 
 get_filename_component(rs_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 find_package(OpenCL REQUIRED)
-find_package(glm REQUIRED)
-if (NOT TARGET glm::glm)
-  add_library(glm::glm INTERFACE IMPORTED)
-  set_target_properties(glm::glm PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${GLM_INCLUDE_DIRS}")
-endif ()
+include("${rs_root}/cmake/rsFindGLM.cmake")
 
 # The kernels, embedded as in Kernels/CMakeLists.txt (every Kernels/*.cl).
 include("${rs_root}/cmake/rsEncodeKernel.cmake")
