@@ -7,7 +7,9 @@ add_library(RefractiveScatteringCore STATIC
   rsLightRays.h
   rsLightTransport.cxx
   rsLightTransport.h
-  rsScene.h)
+  rsScene.h
+  rsView.cxx
+  rsView.h)
 target_include_directories(RefractiveScatteringCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(RefractiveScatteringCore
   PUBLIC glm::glm
