@@ -435,6 +435,19 @@ struct LightTransport::Internals
 
   struct Lattice;
 
+  /** The ground plane's deposit map on the device (rs_plane_deposit). */
+  struct PlaneArgs
+  {
+    cl::Buffer acc; // 3 fixed-point channels per texel
+    cl_float4 o, n, u, v, map;
+    cl_int2 dims;
+  };
+
+  // The volume prepared by the last Run() or Render(), reused by Render()
+  // when TransportSettings::materialVersion and the signature match.
+  std::unique_ptr<Volume> Cached;
+  std::string CachedSignature;
+
   void EnsureDevice(const TransportSettings& settings)
   {
     const Candidate c = Select(settings.device);
@@ -530,8 +543,8 @@ struct LightTransport::Internals
    * and the scattered power into the lattice's stage buffers when given.
    */
   void March(Volume& vol, const RaySet& rays, double powerNorm, const TransportSettings& settings,
-    std::uint64_t memoryLeft, cl::Buffer* accPhi, Lattice* lattice, int pathMax,
-    std::vector<std::vector<glm::dvec3>>* paths, TransportResult& result,
+    std::uint64_t memoryLeft, cl::Buffer* accPhi, Lattice* lattice, const PlaneArgs* plane,
+    int pathMax, std::vector<std::vector<glm::dvec3>>* paths, TransportResult& result,
     const ProgressCallback& progress, const ChunkCallback& chunk);
 };
 
@@ -610,6 +623,89 @@ bool Interacts(const MaterialVolume& m, std::size_t i)
 }
 
 /** Volume of the dual cell of point (x, y, z), clipped to the points' bounds. */
+/** What the prepared volume depends on, for reusing it (TransportSettings::materialVersion). */
+std::string VolumeSignature(
+  const MaterialVolume& m, const TransportSettings& s, const std::string& deviceKey)
+{
+  std::ostringstream os;
+  os.precision(17);
+  os << deviceKey << '|' << s.materialVersion << '|' << m.grid.dims[0] << ',' << m.grid.dims[1]
+     << ',' << m.grid.dims[2] << '|' << m.grid.origin.x << ',' << m.grid.origin.y << ','
+     << m.grid.origin.z << '|' << m.grid.spacing.x << ',' << m.grid.spacing.y << ','
+     << m.grid.spacing.z << '|' << s.gradientSmoothing << '|' << static_cast<const void*>(m.sigma_s)
+     << static_cast<const void*>(m.sigma_a) << static_cast<const void*>(m.n);
+  return os.str();
+}
+
+/**
+ * The ground plane's deposit map: a rectangle on the plane covering where the
+ * rays of `lights` through `box` land (the box corners projected along the
+ * light rays, and orthogonally), grown by a quarter of its size for light
+ * refracted outwards, limited to 4 box diagonals around the box's foot, with
+ * texels of the voxel size h (coarser when it would exceed 1024 per side).
+ */
+PlaneIrradiance PlaneMapGeometry(
+  const GroundPlane& plane, const std::vector<Light>& lights, const Box& box, double h)
+{
+  PlaneIrradiance map;
+  const glm::dvec3 N = plane.unitNormal(), U = plane.axisU(), V = plane.axisV();
+  double lo[2] = { std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity() };
+  double hi[2] = { -lo[0], -lo[1] };
+  auto add = [&](const glm::dvec3& p)
+  {
+    const glm::dvec3 r = p - plane.origin;
+    const double a = glm::dot(r, U), b = glm::dot(r, V);
+    lo[0] = std::min(lo[0], a);
+    lo[1] = std::min(lo[1], b);
+    hi[0] = std::max(hi[0], a);
+    hi[1] = std::max(hi[1], b);
+  };
+  bool any = false;
+  for (int i = 0; i < 8; ++i)
+  {
+    const glm::dvec3 c(
+      (i & 1) ? box.hi.x : box.lo.x, (i & 2) ? box.hi.y : box.lo.y, (i & 4) ? box.hi.z : box.lo.z);
+    add(c - glm::dot(c - plane.origin, N) * N);
+    for (const Light& l : lights)
+    {
+      const glm::dvec3 d = l.type == Light::Type::Directional
+        ? glm::normalize(l.focalPoint - l.position)
+        : glm::normalize(c - l.position);
+      const double dn = glm::dot(d, N);
+      if (dn < 0.0)
+      {
+        const double t = glm::dot(plane.origin - c, N) / dn;
+        if (t > 0.0)
+        {
+          add(c + t * d);
+          any = true;
+        }
+      }
+    }
+  }
+  if (!any)
+  {
+    return map; // no light ray can reach the plane's front
+  }
+  const glm::dvec3 foot = 0.5 * (box.lo + box.hi);
+  const glm::dvec3 fr = foot - plane.origin;
+  const double fc[2] = { glm::dot(fr, U), glm::dot(fr, V) };
+  const double limit = 4.0 * glm::length(box.hi - box.lo);
+  const double grow = 0.25 * std::max(hi[0] - lo[0], hi[1] - lo[1]) + 2.0 * h;
+  for (int a = 0; a < 2; ++a)
+  {
+    lo[a] = std::max(lo[a] - grow, fc[a] - limit);
+    hi[a] = std::min(hi[a] + grow, fc[a] + limit);
+  }
+  const double size = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+  map.texel = std::max(h, size / 1024.0);
+  map.nu = std::max(1, static_cast<int>(std::ceil((hi[0] - lo[0]) / map.texel)));
+  map.nv = std::max(1, static_cast<int>(std::ceil((hi[1] - lo[1]) / map.texel)));
+  map.origin = plane.origin + lo[0] * U + lo[1] * V;
+  return map;
+}
+
 double VoxelVolume(const Grid& g, int x, int y, int z)
 {
   const int p[3] = { x, y, z };
@@ -1231,8 +1327,8 @@ LightTransport::Internals::Volume LightTransport::Internals::Prepare(const Mater
 //------------------------------------------------------------------------------
 void LightTransport::Internals::March(Volume& vol, const RaySet& rays, double powerNorm,
   const TransportSettings& settings, std::uint64_t memoryLeft, cl::Buffer* accPhi, Lattice* lattice,
-  int pathMax, std::vector<std::vector<glm::dvec3>>* paths, TransportResult& result,
-  const ProgressCallback& progress, const ChunkCallback& chunk)
+  const PlaneArgs* plane, int pathMax, std::vector<std::vector<glm::dvec3>>* paths,
+  TransportResult& result, const ProgressCallback& progress, const ChunkCallback& chunk)
 {
   const int k = settings.rayHistoryLength;
   const int maxPieces = MaxPieces(settings.stepSize);
@@ -1335,6 +1431,17 @@ void LightTransport::Internals::March(Volume& vol, const RaySet& rays, double po
     march.setArg(a++, dims);
     march.setArg(a++, vol.pad);
     march.setArg(a++, spacing);
+    const cl_float4 off = Float4(0, 0, 0, 0);
+    march.setArg(a++, plane ? plane->acc : dummyAcc);
+    march.setArg(a++, plane ? plane->o : off);
+    march.setArg(a++, plane ? plane->n : off);
+    march.setArg(a++, plane ? plane->u : off);
+    march.setArg(a++, plane ? plane->v : off);
+    march.setArg(a++, plane ? plane->map : Float4(0, 0, 1, 0));
+    cl_int2 noDims;
+    noDims.s[0] = noDims.s[1] = 0;
+    march.setArg(a++, plane ? plane->dims : noDims);
+    march.setArg(a++, static_cast<cl_float>(FixedScale));
 
     transfer.setArg(0, hist);
     transfer.setArg(1, count);
@@ -1592,8 +1699,51 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
     {
       marchProgress = [&progress, share](double p) { return progress(share * p); };
     }
-    I.March(vol, rays, powerNorm, settings, left, &accPhi, &lattice, 0, nullptr, result,
-      marchProgress, chunk);
+    // Ground plane: the deposit map covers where the lights' rays can land.
+    std::unique_ptr<Internals::PlaneArgs> planeArgs;
+    if (settings.plane.enabled)
+    {
+      result.plane = PlaneMapGeometry(settings.plane, lights, box, g.voxelSize());
+      if (result.plane.nu > 0)
+      {
+        planeArgs.reset(new Internals::PlaneArgs);
+        const std::size_t texels = static_cast<std::size_t>(result.plane.nu) * result.plane.nv;
+        planeArgs->acc = I.Alloc(texels * 24);
+        I.Queue.enqueueFillBuffer(planeArgs->acc, cl_ulong(0), 0, texels * 24);
+        const GroundPlane& gp = settings.plane;
+        const glm::dvec3 o = (gp.origin - vol.originPad) / vol.h;
+        const glm::dvec3 N = gp.unitNormal(), U = gp.axisU(), V = gp.axisV();
+        const glm::dvec3 rel = result.plane.origin - gp.origin;
+        planeArgs->o = Float4(o.x, o.y, o.z, 1.0);
+        planeArgs->n = Float4(N.x, N.y, N.z);
+        planeArgs->u = Float4(U.x, U.y, U.z);
+        planeArgs->v = Float4(V.x, V.y, V.z);
+        planeArgs->map = Float4(
+          glm::dot(rel, U) / vol.h, glm::dot(rel, V) / vol.h, result.plane.texel / vol.h, 0.0);
+        planeArgs->dims.s[0] = result.plane.nu;
+        planeArgs->dims.s[1] = result.plane.nv;
+      }
+    }
+    I.March(vol, rays, powerNorm, settings, left, &accPhi, &lattice, planeArgs.get(), 0, nullptr,
+      result, marchProgress, chunk);
+    if (planeArgs)
+    {
+      const std::size_t texels = static_cast<std::size_t>(result.plane.nu) * result.plane.nv;
+      std::vector<cl_ulong> acc(3 * texels);
+      I.Queue.enqueueReadBuffer(planeArgs->acc, CL_TRUE, 0, texels * 24, acc.data());
+      result.plane.irradiance.resize(3 * texels);
+      const double toPower = powerNorm / FixedScale;
+      const double area = result.plane.texel * result.plane.texel;
+      for (std::size_t t = 0; t < texels; ++t)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          const double P = static_cast<double>(acc[3 * t + c]) * toPower;
+          result.plane.deposited[c] += P;
+          result.plane.irradiance[3 * t + c] = static_cast<float>(P / area);
+        }
+      }
+    }
 
     std::vector<cl_ulong> phi(3 * n);
     I.Queue.enqueueReadBuffer(accPhi, CL_TRUE, 0, n * 24, phi.data());
@@ -1609,6 +1759,12 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
     else
     {
       result.scatteredIrradiance.assign(3 * n, 0.0f);
+    }
+
+    if (settings.materialVersion != 0)
+    {
+      I.Cached.reset(new Internals::Volume(vol));
+      I.CachedSignature = VolumeSignature(material, settings, I.DeviceKey);
     }
 
     // Fluence = power-weighted path / voxel volume (dual cells, clipped to the bounds).
@@ -1766,8 +1922,8 @@ bool LightTransport::TracePaths(const MaterialVolume& material,
     }
     const std::uint64_t limit = I.MemoryLimit(settings);
     const std::uint64_t used = VolumeBytes(material.grid, vol.pad);
-    I.March(vol, rays, 1.0, settings, limit > used ? limit - used : 0, nullptr, nullptr, maxSteps,
-      &paths, result, {}, {});
+    I.March(vol, rays, 1.0, settings, limit > used ? limit - used : 0, nullptr, nullptr, nullptr,
+      maxSteps, &paths, result, {}, {});
   }
   catch (const Failure& f)
   {
@@ -1778,6 +1934,297 @@ bool LightTransport::TracePaths(const MaterialVolume& material,
     I.Error = std::string("OpenCL call ") + e.what() + " failed: " + ClErrorName(e.err());
   }
   return I.Error.empty();
+}
+
+//------------------------------------------------------------------------------
+bool LightTransport::Render(const MaterialVolume& material, const std::vector<float>& irradiance,
+  const std::vector<Light>& lights, const PlaneIrradiance& plane, const TransportSettings& settings,
+  const ViewSettings& view, ViewResult& result, const ProgressCallback& progress)
+{
+  const auto start = std::chrono::steady_clock::now();
+  Internals& I = *this->Impl;
+  I.Error.clear();
+  result = ViewResult();
+  try
+  {
+    std::string err = ValidateSettingsAndMaterial(settings, material);
+    if (err.empty())
+    {
+      err = ValidateView(view);
+    }
+    for (std::size_t l = 0; err.empty() && l < lights.size(); ++l)
+    {
+      err = ValidateLight(lights[l]);
+    }
+    const Grid& g = material.grid;
+    const std::size_t n = g.numberOfPoints();
+    if (err.empty() && irradiance.size() != 3 * n)
+    {
+      err = "the irradiance volume does not match the material grid";
+    }
+    const std::size_t texels =
+      static_cast<std::size_t>(std::max(plane.nu, 0)) * std::max(plane.nv, 0);
+    if (err.empty() && view.plane.enabled && plane.irradiance.size() != 3 * texels)
+    {
+      err = "the ground plane's irradiance map does not match its size";
+    }
+    if (!err.empty())
+    {
+      throw Failure(err);
+    }
+    I.EnsureDevice(settings);
+    cl::CommandQueue& q = I.Queue;
+
+    // The prepared volume: reused when the material is the one of the last run.
+    const std::string signature = VolumeSignature(material, settings, I.DeviceKey);
+    Internals::Volume vol;
+    if (settings.materialVersion != 0 && I.Cached && I.CachedSignature == signature)
+    {
+      vol = *I.Cached;
+    }
+    else
+    {
+      double initSeconds = 0.0;
+      vol = I.Prepare(material, settings, 32 * n, initSeconds);
+      if (settings.materialVersion != 0)
+      {
+        I.Cached.reset(new Internals::Volume(vol));
+        I.CachedSignature = signature;
+      }
+    }
+
+    // sigma_t and the in-scattering source S = sigma_s phi / (4 pi n^2), per h.
+    const double h = vol.h;
+    std::vector<cl_float4> st(n), src(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double ni = material.n ? material.n[i] : 1.0;
+      const double k = h / (4.0 * 3.14159265358979323846 * ni * ni);
+      st[i] = Float4(h * (material.sigma_s[3 * i] + material.sigma_a[3 * i]),
+        h * (material.sigma_s[3 * i + 1] + material.sigma_a[3 * i + 1]),
+        h * (material.sigma_s[3 * i + 2] + material.sigma_a[3 * i + 2]));
+      src[i] = Float4(k * material.sigma_s[3 * i] * irradiance[3 * i],
+        k * material.sigma_s[3 * i + 1] * irradiance[3 * i + 1],
+        k * material.sigma_s[3 * i + 2] * irradiance[3 * i + 2]);
+    }
+    const int W = view.camera.width, H = view.camera.height;
+    const std::size_t pixels = static_cast<std::size_t>(W) * H;
+    const std::uint64_t need = n * 32 + pixels * (view.exitDirections ? 52 : 36) + texels * 16;
+    const std::uint64_t limit = I.MemoryLimit(settings);
+    const std::uint64_t used = VolumeBytes(g, vol.pad);
+    if (used + need > limit)
+    {
+      std::ostringstream os;
+      os << "out of device memory: the view pass needs " << (used + need) / 1048576.0 << " MiB on "
+         << I.DeviceName << ", which offers " << limit / 1048576.0 << " MiB";
+      throw Failure(os.str());
+    }
+    cl::Buffer bSt = I.Alloc(n * 16, CL_MEM_READ_ONLY), bSrc = I.Alloc(n * 16, CL_MEM_READ_ONLY);
+    q.enqueueWriteBuffer(bSt, CL_FALSE, 0, n * 16, st.data());
+    q.enqueueWriteBuffer(bSrc, CL_FALSE, 0, n * 16, src.data());
+
+    // Camera, plane, environment and lights in kernel units (h, from the padded origin).
+    auto K = [&](const glm::dvec3& p) { return (p - vol.originPad) / h; };
+    const Camera& cam = view.camera;
+    const glm::dvec3 f = glm::normalize(cam.focalPoint - cam.position);
+    const glm::dvec3 r = glm::normalize(glm::cross(f, cam.viewUp));
+    const glm::dvec3 u = glm::cross(r, f);
+    std::vector<cl_float4> P(13 + 4 * lights.size(), Float4(0, 0, 0, 0));
+    const glm::dvec3 cp = K(cam.position);
+    P[0] = Float4(cp.x, cp.y, cp.z, cam.parallelProjection ? 1.0 : 0.0);
+    P[1] = Float4(f.x, f.y, f.z, std::tan(0.5 * cam.viewAngle * 3.14159265358979323846 / 180.0));
+    P[2] = Float4(r.x, r.y, r.z, cam.parallelScale / h);
+    P[3] = Float4(u.x, u.y, u.z, static_cast<double>(W) / H);
+    const GroundPlane& gp = view.plane;
+    if (gp.enabled)
+    {
+      const glm::dvec3 o = K(gp.origin), N = gp.unitNormal(), U = gp.axisU(), V = gp.axisV();
+      P[4] = Float4(o.x, o.y, o.z, 1.0);
+      P[5] = Float4(N.x, N.y, N.z, gp.checkerboard ? 1.0 : 0.0);
+      P[6] = Float4(U.x, U.y, U.z, gp.checkerSize / h);
+      P[7] = Float4(V.x, V.y, V.z, gp.checkerDarkFactor);
+      P[8] = Float4(gp.albedo.x, gp.albedo.y, gp.albedo.z);
+      const glm::dvec3 rel = plane.origin - gp.origin;
+      P[9] = Float4(glm::dot(rel, U) / h, glm::dot(rel, V) / h, plane.texel / h, h);
+    }
+    else
+    {
+      P[9] = Float4(0, 0, 1, h);
+    }
+    const EnvironmentMap* env =
+      view.environment && !view.environment->empty() ? view.environment : nullptr;
+    if (env)
+    {
+      const glm::dvec3 eu = glm::normalize(env->up);
+      const glm::dvec3 er = glm::normalize(env->right - glm::dot(env->right, eu) * eu);
+      const glm::dvec3 ef = glm::cross(eu, er);
+      P[10] = Float4(eu.x, eu.y, eu.z, 1.0);
+      P[11] = Float4(er.x, er.y, er.z);
+      P[12] = Float4(ef.x, ef.y, ef.z);
+    }
+    for (std::size_t l = 0; l < lights.size(); ++l)
+    {
+      const Light& L = lights[l];
+      const double type =
+        L.type == Light::Type::Directional ? 0.0 : (L.type == Light::Type::Point ? 1.0 : 2.0);
+      const glm::dvec3 pos = K(L.position);
+      const glm::dvec3 dir = glm::length(L.focalPoint - L.position) > 0.0
+        ? glm::normalize(L.focalPoint - L.position)
+        : glm::dvec3(0.0, 0.0, -1.0);
+      const glm::dvec3 E = L.strength();
+      P[13 + 4 * l] = Float4(type, std::cos(L.coneAngle * 3.14159265358979323846 / 180.0), 0, 0);
+      P[14 + 4 * l] = Float4(pos.x, pos.y, pos.z);
+      P[15 + 4 * l] = Float4(dir.x, dir.y, dir.z);
+      P[16 + 4 * l] = Float4(E.x, E.y, E.z);
+    }
+    cl::Buffer bP = I.Alloc(P.size() * 16, CL_MEM_READ_ONLY);
+    q.enqueueWriteBuffer(bP, CL_FALSE, 0, P.size() * 16, P.data());
+
+    std::vector<cl_float4> planeE(std::max<std::size_t>(texels, 1), Float4(0, 0, 0));
+    for (std::size_t t = 0; gp.enabled && t < texels; ++t)
+    {
+      planeE[t] =
+        Float4(plane.irradiance[3 * t], plane.irradiance[3 * t + 1], plane.irradiance[3 * t + 2]);
+    }
+    cl::Buffer bPlane = I.Alloc(planeE.size() * 16, CL_MEM_READ_ONLY);
+    q.enqueueWriteBuffer(bPlane, CL_FALSE, 0, planeE.size() * 16, planeE.data());
+    const std::size_t envPixels = env ? static_cast<std::size_t>(env->width) * env->height : 1;
+    std::vector<cl_float4> envData(envPixels, Float4(0, 0, 0));
+    for (std::size_t t = 0; env && t < envPixels; ++t)
+    {
+      envData[t] = Float4(env->radiance[3 * t], env->radiance[3 * t + 1], env->radiance[3 * t + 2]);
+    }
+    cl::Buffer bEnv = I.Alloc(envPixels * 16, CL_MEM_READ_ONLY);
+    q.enqueueWriteBuffer(bEnv, CL_FALSE, 0, envPixels * 16, envData.data());
+
+    cl::Buffer bRad = I.Alloc(pixels * 16), bT = I.Alloc(pixels * 16);
+    cl::Buffer bExit = I.Alloc(view.exitDirections ? pixels * 16 : 16);
+    cl::Buffer bSteps = I.Alloc(pixels * 4);
+
+    std::string options = I.BuildOptions(settings);
+    const int k = settings.rayHistoryLength;
+    const int maxPieces = MaxPieces(settings.stepSize);
+    options += " -DRS_K=" + std::to_string(k) + " -DRS_HCAP=" + std::to_string(k + maxPieces + 1) +
+      " -DRS_MAX_PIECES=" + std::to_string(maxPieces) +
+      " -DRS_STEP=" + FloatLiteral(settings.stepSize) +
+      " -DRS_ROULETTE=" + FloatLiteral(RouletteThreshold);
+    cl::Program& program = I.Program("rsMarch.cl", rsMarchKernel, options);
+    cl::Kernel kv(program, "rs_view");
+    const int maxSteps = static_cast<int>(
+      std::min(1e9, 16.0 * (vol.pd[0] + vol.pd[1] + vol.pd[2]) / settings.stepSize));
+    cl_int4 image = Int4(W, H, cam.samplesPerPixel);
+    image.s[3] = static_cast<cl_int>(Hash32(settings.seed));
+    cl_int4 counts =
+      Int4(gp.enabled ? plane.nu : 0, gp.enabled ? plane.nv : 0, static_cast<int>(lights.size()));
+    counts.s[3] = maxSteps;
+    cl_int2 envDims;
+    envDims.s[0] = env ? env->width : 1;
+    envDims.s[1] = env ? env->height : 1;
+    int a = 0;
+    kv.setArg(a++, vol.gradN);
+    kv.setArg(a++, bSt);
+    kv.setArg(a++, bSrc);
+    kv.setArg(a++, vol.cellOcc);
+    kv.setArg(a++, vol.brickOcc);
+    kv.setArg(a++, bPlane);
+    kv.setArg(a++, bEnv);
+    kv.setArg(a++, bP);
+    kv.setArg(a++, bRad);
+    kv.setArg(a++, bT);
+    kv.setArg(a++, bExit);
+    kv.setArg(a++, bSteps);
+    kv.setArg(a++, Int4(vol.dims[0], vol.dims[1], vol.dims[2]));
+    kv.setArg(a++, vol.pad);
+    kv.setArg(a++, Float4(vol.spacingK.x, vol.spacingK.y, vol.spacingK.z));
+    kv.setArg(a++, image);
+    kv.setArg(a++, counts);
+    kv.setArg(a++, envDims);
+    const int rowArg = a;
+    // Bands of rows, so that progress is reported and an abort stops promptly.
+    const int rows = std::max(1, std::min(H, static_cast<int>(65536 / std::max(W, 1))));
+    for (int row0 = 0; row0 < H; row0 += rows)
+    {
+      kv.setArg(rowArg, row0);
+      kv.setArg(rowArg + 1, rows);
+      kv.setArg(rowArg + 2, static_cast<cl_int>(view.exitDirections ? 1 : 0));
+      cl::Event e;
+      q.enqueueNDRangeKernel(kv, cl::NullRange,
+        cl::NDRange(RoundUp(static_cast<std::size_t>(W), 8),
+          RoundUp(static_cast<std::size_t>(std::min(rows, H - row0)), 8)),
+        cl::NDRange(8, 8), nullptr, &e);
+      e.wait();
+      result.seconds += EventSeconds(e);
+      if (progress && !progress(std::min(1.0, static_cast<double>(row0 + rows) / H)))
+      {
+        throw Failure("aborted");
+      }
+    }
+    std::vector<cl_float4> rad(pixels), tr(pixels), ex(view.exitDirections ? pixels : 0);
+    std::vector<cl_uint> steps(pixels);
+    q.enqueueReadBuffer(bRad, CL_FALSE, 0, pixels * 16, rad.data());
+    q.enqueueReadBuffer(bT, CL_FALSE, 0, pixels * 16, tr.data());
+    if (view.exitDirections)
+    {
+      q.enqueueReadBuffer(bExit, CL_FALSE, 0, pixels * 16, ex.data());
+    }
+    q.enqueueReadBuffer(bSteps, CL_TRUE, 0, pixels * 4, steps.data());
+    result.radiance.resize(3 * pixels);
+    result.transmittance.resize(3 * pixels);
+    result.exitDirection.resize(view.exitDirections ? 3 * pixels : 0);
+    for (std::size_t p = 0; p < pixels; ++p)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        result.radiance[3 * p + c] = rad[p].s[c];
+        result.transmittance[3 * p + c] = tr[p].s[c];
+        if (view.exitDirections)
+        {
+          result.exitDirection[3 * p + c] = ex[p].s[c];
+        }
+      }
+      result.steps += steps[p];
+    }
+  }
+  catch (const Failure& f)
+  {
+    I.Error = f.what();
+  }
+  catch (const cl::Error& e)
+  {
+    const cl_int code = e.err();
+    if (code == CL_MEM_OBJECT_ALLOCATION_FAILURE || code == CL_OUT_OF_RESOURCES ||
+      code == CL_OUT_OF_HOST_MEMORY || code == CL_INVALID_BUFFER_SIZE)
+    {
+      I.Error = std::string("out of device memory (") + e.what() + ": " + ClErrorName(code) + ")";
+    }
+    else
+    {
+      I.Error = std::string("OpenCL call ") + e.what() + " failed: " + ClErrorName(code);
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    I.Error = "out of host memory";
+  }
+  if (!I.Error.empty())
+  {
+    try
+    {
+      if (I.Queue())
+      {
+        I.Queue.finish();
+      }
+    }
+    catch (const cl::Error&)
+    {
+      I.DeviceKey.clear();
+    }
+    result = ViewResult();
+    return false;
+  }
+  result.totalSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return true;
 }
 
 }

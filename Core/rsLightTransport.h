@@ -18,6 +18,7 @@
 #define rsLightTransport_h
 
 #include "rsScene.h"
+#include "rsView.h"
 
 #include <cstdint>
 #include <functional>
@@ -60,6 +61,19 @@ struct TransportSettings
   bool reflectingBoundary = false; //!< walls reflect instead of letting density escape
   int fixedSteps = 0;              //!< > 0: run exactly this many LBL steps (no convergence test)
 
+  /**
+   * Ground plane (geometry only: enabled, origin, normal): light rays leaving
+   * the medium continue straight to it and deposit their power into
+   * TransportResult::plane (the view pass shades it).
+   */
+  GroundPlane plane;
+  /**
+   * Identifies the material's contents for Render(): the same non-zero value
+   * as in the previous Run() or Render() on the same arrays reuses the
+   * prepared volume on the device (the Init pass is skipped). 0: no reuse.
+   */
+  std::uint64_t materialVersion = 0;
+
   // Test-only fault injection (also from the environment, see the .cxx):
   std::uint64_t deviceMemoryCap = 0; //!< pretend the device has only this many bytes (0: off)
   std::string extraBuildOptions;     //!< appended to the kernels' build options
@@ -100,6 +114,7 @@ struct TransportResult
   std::vector<float> latticeDensity;      //!< test support: final lattice density per site (W)
   EnergyBudget budget;
   LatticeStats lattice;
+  PlaneIrradiance plane; //!< deposits on the ground plane (empty without one)
   std::uint64_t raysTraced = 0;
   std::uint64_t steps = 0;      //!< ray-equation steps of all rays
   std::uint64_t chunks = 0;     //!< marching launches
@@ -153,6 +168,17 @@ public:
    */
   bool RunLattice(const MaterialVolume& material, const std::vector<float>& source,
     const TransportSettings& settings, TransportResult& result);
+
+  /**
+   * The view pass: renders the image of the material volume lit by `lights`
+   * whose irradiance volume (3 floats per point, W / unit^2, e.g. direct +
+   * scattered of a Run()) is given, with the ground plane's deposits `plane`
+   * from the same Run() (see rsView.h for the conventions).
+   */
+  bool Render(const MaterialVolume& material, const std::vector<float>& irradiance,
+    const std::vector<Light>& lights, const PlaneIrradiance& plane,
+    const TransportSettings& settings, const ViewSettings& view, ViewResult& result,
+    const ProgressCallback& progress = {});
 
   const std::string& LastError() const;
 

@@ -101,8 +101,8 @@ std::vector<Light> EnvironmentLights(const EnvironmentMap& env, int count,
     for (int i = 0; i < env.width; ++i)
     {
       const double lon = ((i + 0.5) / env.width - 0.5) * 2.0 * Pi;
-      const glm::dvec3 d = std::cos(latc) * (std::sin(lon) * right + std::cos(lon) * forward) +
-        std::sin(latc) * up;
+      const glm::dvec3 d =
+        std::cos(latc) * (std::sin(lon) * right + std::cos(lon) * forward) + std::sin(latc) * up;
       int best = 0;
       double bestDot = -2.0;
       for (int k = 0; k < count; ++k)

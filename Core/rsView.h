@@ -138,14 +138,16 @@ struct ViewResult
 {
   std::vector<float> radiance;      //!< 3 floats per pixel, W / (unit^2 sr)
   std::vector<float> transmittance; //!< 3 floats per pixel: of the medium along the ray
-  std::vector<float> exitDirection; //!< 3 floats per pixel (test support): direction after the medium
-  std::uint64_t steps = 0;          //!< ray-equation steps of all view rays
-  double seconds = 0.0;             //!< view kernel (device time)
-  double totalSeconds = 0.0;        //!< wall clock of the view pass
+  std::vector<float>
+    exitDirection;           //!< 3 floats per pixel (test support): direction after the medium
+  std::uint64_t steps = 0;   //!< ray-equation steps of all view rays
+  double seconds = 0.0;      //!< view kernel (device time)
+  double totalSeconds = 0.0; //!< wall clock of the view pass
 };
 
 /** Ray of the pixel sample at screen position (sx, sy) (see the file comment). */
-void CameraRay(const Camera& camera, double sx, double sy, glm::dvec3& origin, glm::dvec3& direction);
+void CameraRay(
+  const Camera& camera, double sx, double sy, glm::dvec3& origin, glm::dvec3& direction);
 
 /** Radiance of the environment in direction d (bilinear, as the view pass). */
 glm::dvec3 EnvironmentRadiance(const EnvironmentMap& env, const glm::dvec3& d);

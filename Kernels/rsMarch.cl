@@ -1,6 +1,7 @@
 /*
- * Marching pass (Bernabei et al. 2012, Sec. III-B, Fig. 4) and the transfer of
- * the ray history into the irradiance volume.
+ * Marching pass (Bernabei et al. 2012, Sec. III-B, Fig. 4), the transfer of
+ * the ray history into the irradiance volume, and the view pass (Sec. III-D,
+ * rs_view at the end), which marches camera rays with the same ray equation.
  *
  * One work item per light ray. Positions x are in voxel units h (the smallest
  * grid spacing), measured from the first point of the padded grid; the padded
@@ -15,7 +16,11 @@
  *   x += delta v / n,  v += delta grad n.
  * v is scaled by n so that x advances by the arc length delta per step and v
  * changes by the plain gradient; in a layered medium the component of v across
- * grad n (= n cos theta, Snell's invariant) is then conserved exactly.
+ * grad n (= n cos theta, Snell's invariant) is then conserved exactly. The
+ * exact equation also keeps |v| = n; the explicit step lets |v| drift by
+ * O(delta) through steep index changes (a ray crossing a smoothed interface
+ * then leaves in a wrong direction), so after each step v is rescaled to the
+ * index at the new point, to first order n + grad n . dx.
  *
  * Attenuation. sigma_t = sigma_s + sigma_a is taken constant on each piece of
  * a step inside one voxel (sampled trilinearly at the piece midpoint), and the
@@ -158,6 +163,85 @@ inline int rs_clip(float3 a, float3 b, float3 lo, float3 hi, float* t0, float* t
   return s0 < s1;
 }
 
+#ifdef cl_khr_int64_base_atomics
+#pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
+inline void rs_add_fixed(__global ulong* acc, float value, float scale)
+{
+  const ulong q = convert_ulong_sat_rte(value * scale);
+  if (q)
+  {
+    atom_add((volatile __global ulong*)acc, q);
+  }
+}
+#else
+/* 64-bit add from two 32-bit atomics (little-endian words): exact, and the
+ * carries make the total independent of the order of the additions. */
+inline void rs_add_fixed(__global ulong* acc, float value, float scale)
+{
+  const ulong q = convert_ulong_sat_rte(value * scale);
+  if (q)
+  {
+    volatile __global uint* w = (volatile __global uint*)acc;
+    const uint lo = (uint)q;
+    uint hi = (uint)(q >> 32);
+    const uint old = atomic_add(w, lo);
+    if (old + lo < old)
+    {
+      hi += 1u;
+    }
+    if (hi)
+    {
+      atomic_add(w + 1, hi);
+    }
+  }
+}
+#endif
+
+
+/* Ground plane (view pass, Sec. III-D): a ray leaving the padded box continues
+ * straight; where it reaches the plane from its front side its power is
+ * splatted bilinearly into the plane's irradiance map (texel centres at
+ * (a + 1/2) texel along U, V from the map's corner), in fixed point. plane_o.w
+ * > 0 enables it; plane_map = (corner along U, corner along V, texel, 0), all
+ * in h units. */
+inline void rs_plane_deposit(float3 x, float3 d, float3 P, __global ulong* plane_acc,
+  float4 plane_o, float4 plane_n, float4 plane_u, float4 plane_v, float4 plane_map,
+  int2 plane_dims, float scale)
+{
+  const float dn = dot(d, plane_n.xyz);
+  if (plane_o.w <= 0.0f || dn >= 0.0f)
+  {
+    return; /* no plane, or moving away from its front side */
+  }
+  const float t = dot(plane_o.xyz - x, plane_n.xyz) / dn;
+  if (!(t > 0.0f))
+  {
+    return;
+  }
+  const float3 rel = x + t * d - plane_o.xyz;
+  const float a = (dot(rel, plane_u.xyz) - plane_map.x) / plane_map.z - 0.5f;
+  const float b = (dot(rel, plane_v.xyz) - plane_map.y) / plane_map.z - 0.5f;
+  if (!(a > -1.0f && b > -1.0f && a < (float)plane_dims.x && b < (float)plane_dims.y))
+  {
+    return; /* off the map */
+  }
+  const int a0 = (int)floor(a), b0 = (int)floor(b);
+  const float ta = a - (float)a0, tb = b - (float)b0;
+  for (int k = 0; k < 4; ++k)
+  {
+    const int ia = a0 + (k & 1), ib = b0 + (k >> 1);
+    if (ia < 0 || ib < 0 || ia >= plane_dims.x || ib >= plane_dims.y)
+    {
+      continue;
+    }
+    const float w = ((k & 1) ? ta : 1.0f - ta) * ((k >> 1) ? tb : 1.0f - tb);
+    __global ulong* acc = plane_acc + 3 * ((size_t)ia + (size_t)plane_dims.x * ib);
+    rs_add_fixed(acc, w * P.x, scale);
+    rs_add_fixed(acc + 1, w * P.y, scale);
+    rs_add_fixed(acc + 2, w * P.z, scale);
+  }
+}
+
 /* The pending history entry of a ray: one voxel visit being accumulated. */
 typedef struct
 {
@@ -186,7 +270,8 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
   __global const float4* sigma_a, __global const float4* grad_n, __global const uchar* flag,
   __global const uchar* cell_occ, __global const uchar* brick_occ, __global int* alive_count,
   __global float4* path_out, int path_max, int max_steps, int num_rays, int4 dims, int pad,
-  float4 spacing)
+  float4 spacing, __global ulong* plane_acc, float4 plane_o, float4 plane_n, float4 plane_u,
+  float4 plane_v, float4 plane_map, int2 plane_dims, float plane_scale)
 {
   const int r = get_global_id(0);
   if (r >= num_rays)
@@ -256,6 +341,8 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
       {
         escaped += P; /* rays that never entered the medium's bounds are not tallied */
       }
+      rs_plane_deposit(x, normalize(v), P, plane_acc, plane_o, plane_n, plane_u, plane_v,
+        plane_map, plane_dims, plane_scale);
       P = (float3)(0.0f);
       meta.y = RS_ESCAPED;
       break;
@@ -292,6 +379,8 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
       }
       x1 = x + dx;
       v += RS_STEP * g.xyz;
+      /* Keep |v| = n(x1) (first order: n + grad n . dx), see the file comment. */
+      v = normalize(v) * (g.w + dot(g.xyz, dx));
       bend = 1;
       meta.z += 1u;
     }
@@ -405,39 +494,6 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
   }
 }
 
-#ifdef cl_khr_int64_base_atomics
-#pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
-inline void rs_add_fixed(__global ulong* acc, float value, float scale)
-{
-  const ulong q = convert_ulong_sat_rte(value * scale);
-  if (q)
-  {
-    atom_add((volatile __global ulong*)acc, q);
-  }
-}
-#else
-/* 64-bit add from two 32-bit atomics (little-endian words): exact, and the
- * carries make the total independent of the order of the additions. */
-inline void rs_add_fixed(__global ulong* acc, float value, float scale)
-{
-  const ulong q = convert_ulong_sat_rte(value * scale);
-  if (q)
-  {
-    volatile __global uint* w = (volatile __global uint*)acc;
-    const uint lo = (uint)q;
-    uint hi = (uint)(q >> 32);
-    const uint old = atomic_add(w, lo);
-    if (old + lo < old)
-    {
-      hi += 1u;
-    }
-    if (hi)
-    {
-      atomic_add(w + 1, hi);
-    }
-  }
-}
-#endif
 
 /* Transfer: one work item per history slot; fixed point with `scale` units per
  * unit of (normalised) power times h. acc_* hold 3 channels per voxel. */
@@ -463,4 +519,388 @@ __kernel void rs_transfer(__global const float4* history, __global const int* hi
     rs_add_fixed(acc_sc + 3 * (size_t)vox + 1, b.y, scale);
     rs_add_fixed(acc_sc + 3 * (size_t)vox + 2, b.z, scale);
   }
+}
+
+/*
+ * View pass (paper Sec. III-D): one work item per pixel marches camera rays
+ * with the same ray equation as the light rays, so they bend in
+ * gradient-index media. Along a ray the basic radiance L / n^2 is conserved
+ * except for extinction and in-scattering,
+ *   d(L / n^2) / ds = -sigma_t L / n^2 + sigma_s phi / (4 pi n^2),
+ * phi the irradiance volume and the phase function isotropic. Per straight
+ * piece of length l (one step clipped to the material box), with sigma_t and
+ * the source S = sigma_s phi / (4 pi n^2) sampled at its midpoint:
+ *   L += T S (1 - exp(-sigma_t l)) / sigma_t,   T *= exp(-sigma_t l).
+ * Leaving the padded box the ray goes straight to the ground plane (Lambertian,
+ * radiance albedo / pi times its irradiance) or to the environment.
+ *
+ * The plane's irradiance is what the light rays deposited on it after leaving
+ * the medium (plane_E, bilinear) plus, from each light whose straight path to
+ * the point misses the launch box (the padded box), the unobstructed E cos
+ * theta: light crossing the box is exactly the launched rays, so transmitted,
+ * refracted and focused light (caustics) is counted once.
+ *
+ * Units: positions in h (as rs_march); sigma_t and S per h; radiance in W /
+ * (world unit^2 sr). view[] holds the camera, plane, environment frame and
+ * lights (index constants below).
+ */
+#define RS_V_CAM_POS 0   /* xyz, w: 1 = parallel projection */
+#define RS_V_CAM_FWD 1   /* xyz, w: tan(view angle / 2) */
+#define RS_V_CAM_RIGHT 2 /* xyz, w: parallel scale (h) */
+#define RS_V_CAM_UP 3    /* xyz, w: aspect = width / height */
+#define RS_V_PLANE_O 4   /* xyz, w: 1 = plane enabled */
+#define RS_V_PLANE_N 5   /* xyz, w: 1 = checkerboard */
+#define RS_V_PLANE_U 6   /* xyz, w: checker size (h) */
+#define RS_V_PLANE_V 7   /* xyz, w: dark-square factor */
+#define RS_V_ALBEDO 8    /* xyz */
+#define RS_V_PLANE_MAP 9 /* corner along U, corner along V, texel (h), h (world units) */
+#define RS_V_ENV_UP 10   /* xyz, w: 1 = environment map */
+#define RS_V_ENV_RIGHT 11
+#define RS_V_ENV_FWD 12
+#define RS_V_LIGHTS 13 /* 4 per light: (type, cos cone, 0, 0), position, direction, strength */
+
+#define RS_PI 3.14159265358979f
+
+/* Entry and exit parameters of the line o + t d through the box [lo, hi]. */
+inline int rs_slab(float3 o, float3 d, float3 lo, float3 hi, float* t0, float* t1)
+{
+  float a = -FLT_MAX, b = FLT_MAX;
+  for (int c = 0; c < 3; ++c)
+  {
+    const float oc = c == 0 ? o.x : (c == 1 ? o.y : o.z);
+    const float dc = c == 0 ? d.x : (c == 1 ? d.y : d.z);
+    const float lc = c == 0 ? lo.x : (c == 1 ? lo.y : lo.z);
+    const float hc = c == 0 ? hi.x : (c == 1 ? hi.y : hi.z);
+    if (dc == 0.0f)
+    {
+      if (oc < lc || oc > hc)
+      {
+        return 0;
+      }
+      continue;
+    }
+    float ta = (lc - oc) / dc, tb = (hc - oc) / dc;
+    if (ta > tb)
+    {
+      const float tmp = ta;
+      ta = tb;
+      tb = tmp;
+    }
+    a = fmax(a, ta);
+    b = fmin(b, tb);
+  }
+  *t0 = a;
+  *t1 = b;
+  return a < b;
+}
+
+/* Distance along (o, d) to the plane's front side, or -1 (none, or its back). */
+inline float rs_plane_hit(float3 o, float3 d, __global const float4* view, int* front)
+{
+  const float4 po = view[RS_V_PLANE_O];
+  const float3 n = view[RS_V_PLANE_N].xyz;
+  *front = 0;
+  if (po.w <= 0.0f)
+  {
+    return -1.0f;
+  }
+  const float dn = dot(d, n);
+  if (dn == 0.0f)
+  {
+    return -1.0f;
+  }
+  const float t = dot(po.xyz - o, n) / dn;
+  if (!(t > 0.0f))
+  {
+    return -1.0f;
+  }
+  *front = dn < 0.0f;
+  return t;
+}
+
+/* Irradiance of the ground plane at p (W / world unit^2). */
+inline float3 rs_plane_irradiance(float3 p, __global const float4* view,
+  __global const float4* plane_E, int4 counts, float3 box_hi)
+{
+  const float3 po = view[RS_V_PLANE_O].xyz;
+  const float3 n = view[RS_V_PLANE_N].xyz;
+  const float4 map = view[RS_V_PLANE_MAP];
+  const float3 rel = p - po;
+  float3 E = (float3)(0.0f);
+  /* Deposits of the light rays (bilinear between texel centres, zero outside). */
+  const float a = (dot(rel, view[RS_V_PLANE_U].xyz) - map.x) / map.z - 0.5f;
+  const float b = (dot(rel, view[RS_V_PLANE_V].xyz) - map.y) / map.z - 0.5f;
+  if (a > -1.0f && b > -1.0f && a < (float)counts.x && b < (float)counts.y)
+  {
+    const int a0 = (int)floor(a), b0 = (int)floor(b);
+    const float ta = a - (float)a0, tb = b - (float)b0;
+    for (int k = 0; k < 4; ++k)
+    {
+      const int ia = a0 + (k & 1), ib = b0 + (k >> 1);
+      if (ia >= 0 && ib >= 0 && ia < counts.x && ib < counts.y)
+      {
+        const float w = ((k & 1) ? ta : 1.0f - ta) * ((k >> 1) ? tb : 1.0f - tb);
+        E += w * plane_E[ia + counts.x * ib].xyz;
+      }
+    }
+  }
+  /* Unobstructed light: paths that miss the launch box. */
+  const float h = map.w;
+  for (int i = 0; i < counts.z; ++i)
+  {
+    __global const float4* L = view + RS_V_LIGHTS + 4 * i;
+    const float3 strength = L[3].xyz;
+    float t0, t1;
+    if (L[0].x == 0.0f)
+    {
+      /* directional: irradiance across the beam, travelling along L[2] */
+      const float3 l = L[2].xyz;
+      const float c = -dot(l, n);
+      if (c > 0.0f && !(rs_slab(p, -l, (float3)(0.0f), box_hi, &t0, &t1) && t1 > 0.0f))
+      {
+        E += strength * c;
+      }
+    }
+    else
+    {
+      /* point or spot: radiant intensity, 1 / r^2 in world units */
+      const float3 w = L[1].xyz - p;
+      const float r = length(w);
+      const float3 wl = w / r;
+      const float c = dot(wl, n);
+      if (c <= 0.0f || (L[0].x == 2.0f && dot(-wl, L[2].xyz) < L[0].y))
+      {
+        continue;
+      }
+      if (rs_slab(p, wl, (float3)(0.0f), box_hi, &t0, &t1) && t1 > 0.0f && t0 < r)
+      {
+        continue;
+      }
+      E += strength * c / (r * r * h * h);
+    }
+  }
+  return E;
+}
+
+/* Radiance of the environment towards d (bilinear, wrapping in u). */
+inline float3 rs_environment(float3 d, __global const float4* view, __global const float4* env,
+  int2 env_dims)
+{
+  if (view[RS_V_ENV_UP].w <= 0.0f)
+  {
+    return (float3)(0.0f);
+  }
+  const float W = (float)env_dims.x, H = (float)env_dims.y;
+  const float u =
+    0.5f + atan2(dot(d, view[RS_V_ENV_RIGHT].xyz), dot(d, view[RS_V_ENV_FWD].xyz)) / (2.0f * RS_PI);
+  const float v = 0.5f + asin(clamp(dot(d, view[RS_V_ENV_UP].xyz), -1.0f, 1.0f)) / RS_PI;
+  const float x = u * W - 0.5f;
+  const float y = clamp(v * H - 0.5f, 0.0f, H - 1.0f);
+  const int x0 = (int)floor(x);
+  const int y0 = min((int)floor(y), max(env_dims.y - 2, 0));
+  const float tx = x - (float)x0;
+  const float ty = env_dims.y > 1 ? y - (float)y0 : 0.0f;
+  const int xa = ((x0 % env_dims.x) + env_dims.x) % env_dims.x;
+  const int xb = (xa + 1) % env_dims.x;
+  const int ya = y0, yb = min(y0 + 1, env_dims.y - 1);
+  const float3 c00 = env[xa + env_dims.x * ya].xyz, c10 = env[xb + env_dims.x * ya].xyz;
+  const float3 c01 = env[xa + env_dims.x * yb].xyz, c11 = env[xb + env_dims.x * yb].xyz;
+  return mix(mix(c00, c10, tx), mix(c01, c11, tx), ty);
+}
+
+/* Hash of a pixel and sample for the sample offsets. */
+inline uint rs_hash(uint x)
+{
+  x ^= x >> 16;
+  x *= 0x7feb352du;
+  x ^= x >> 15;
+  x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
+}
+
+__kernel void rs_view(__global const float4* grad_n, __global const float4* sigma_t,
+  __global const float4* source, __global const uchar* cell_occ, __global const uchar* brick_occ,
+  __global const float4* plane_E, __global const float4* env, __global const float4* view,
+  __global float4* radiance, __global float4* transmit, __global float4* exit_dir,
+  __global uint* steps_out, int4 dims, int pad, float4 spacing, int4 image, int4 counts,
+  int2 env_dims, int row0, int rows, int want_exit)
+{
+  const int i = get_global_id(0);
+  const int j = row0 + (int)get_global_id(1);
+  if (i >= image.x || j >= row0 + rows || j >= image.y)
+  {
+    return;
+  }
+  const int4 pd = (int4)(dims.x + 2 * pad, dims.y + 2 * pad, dims.z + 2 * pad, 0);
+  const int4 cd = (int4)(pd.x - 1, pd.y - 1, pd.z - 1, 0);
+  const int4 bd = (int4)((cd.x + RS_BRICK - 1) / RS_BRICK, (cd.y + RS_BRICK - 1) / RS_BRICK,
+    (cd.z + RS_BRICK - 1) / RS_BRICK, 0);
+  const float3 s = spacing.xyz;
+  const float3 inv_s = (float3)(1.0f) / s;
+  const float3 pad_hi = convert_float3(cd.xyz) * s;
+  const float3 mat_lo = (float3)((float)pad) * s;
+  const float3 mat_hi = (convert_float3(dims.xyz) + (float)(pad - 1)) * s;
+  const int max_steps = counts.w;
+
+  const float4 cp = view[RS_V_CAM_POS], cf = view[RS_V_CAM_FWD];
+  const float4 cr = view[RS_V_CAM_RIGHT], cu = view[RS_V_CAM_UP];
+  const int spp = image.z;
+  const uint pixel = (uint)i + (uint)image.x * (uint)j;
+  const uint h0 = rs_hash(pixel ^ rs_hash((uint)image.w));
+  const float r1 = (float)(h0 >> 8) * (1.0f / 16777216.0f);
+  const float r2 = (float)(rs_hash(h0) >> 8) * (1.0f / 16777216.0f);
+
+  float3 L_sum = (float3)(0.0f), T_sum = (float3)(0.0f), d_sum = (float3)(0.0f);
+  uint nsteps = 0;
+  for (int k = 0; k < spp; ++k)
+  {
+    /* Sample offset in the pixel: its centre, or an R2 sequence rotated per pixel. */
+    float ox = 0.5f, oy = 0.5f;
+    if (spp > 1)
+    {
+      ox = r1 + 0.7548776662f * (float)k;
+      oy = r2 + 0.5698402910f * (float)k;
+      ox -= floor(ox);
+      oy -= floor(oy);
+    }
+    const float sx = (2.0f * ((float)i + ox) / (float)image.x - 1.0f) * cu.w;
+    const float sy = 2.0f * ((float)j + oy) / (float)image.y - 1.0f;
+    float3 o, d;
+    if (cp.w > 0.0f)
+    {
+      o = cp.xyz + cr.w * (sx * cr.xyz + sy * cu.xyz);
+      d = cf.xyz;
+    }
+    else
+    {
+      o = cp.xyz;
+      d = normalize(cf.xyz + cf.w * (sx * cr.xyz + sy * cu.xyz));
+    }
+
+    float3 Lb = (float3)(0.0f); /* basic radiance L / n^2 gathered so far */
+    float3 T = (float3)(1.0f);
+    float n_cam2 = 1.0f;
+    int front = 0;
+    float tp = rs_plane_hit(o, d, view, &front);
+    float tb0, tb1;
+    if (rs_slab(o, d, (float3)(0.0f), pad_hi, &tb0, &tb1) && tb1 > 0.0f &&
+      (tp < 0.0f || tp > fmax(tb0, 0.0f)))
+    {
+      float3 x = o + fmax(tb0, 0.0f) * d;
+      const float n0 = rs_trilinear(grad_n, x * inv_s, pd).w;
+      if (tb0 <= 0.0f)
+      {
+        n_cam2 = n0 * n0; /* the camera sits inside the medium */
+      }
+      float3 v = d * n0;
+      int iter = 0;
+      while (iter < max_steps)
+      {
+        const float3 up = x * inv_s;
+        if (up.x < -1e-3f || up.y < -1e-3f || up.z < -1e-3f || up.x > (float)cd.x + 1e-3f ||
+          up.y > (float)cd.y + 1e-3f || up.z > (float)cd.z + 1e-3f)
+        {
+          break;
+        }
+        ++iter;
+        const int3 c = clamp(convert_int3(floor(up)), (int3)(0), cd.xyz - 1);
+        const int3 b = c / RS_BRICK;
+        const float3 dir = normalize(v);
+        float3 x1;
+        if (!brick_occ[rs_lin3(b, bd)])
+        {
+          const float3 lo = convert_float3(b * RS_BRICK) * s;
+          const float3 hi = convert_float3(min((b + 1) * RS_BRICK, cd.xyz)) * s;
+          x1 = x + (rs_exit_t(x, dir, lo, hi) + RS_SKIP_EPS) * dir;
+        }
+        else if (!cell_occ[rs_lin3(c, cd)])
+        {
+          const float3 lo = convert_float3(c) * s;
+          const float3 hi = convert_float3(c + 1) * s;
+          x1 = x + (rs_exit_t(x, dir, lo, hi) + RS_SKIP_EPS) * dir;
+        }
+        else
+        {
+          /* The ray equation, as for the light rays. */
+          const float4 g = rs_trilinear(grad_n, up, pd);
+          float3 dx = (RS_STEP / g.w) * v;
+          const float len = length(dx);
+          if (len > 2.0f * RS_STEP)
+          {
+            dx *= 2.0f * RS_STEP / len;
+          }
+          x1 = x + dx;
+          v += RS_STEP * g.xyz;
+          v = normalize(v) * (g.w + dot(g.xyz, dx)); /* |v| = n, see the file comment */
+          ++nsteps;
+        }
+        float t0, t1;
+        if (rs_clip(x, x1, mat_lo, mat_hi, &t0, &t1))
+        {
+          const float l = (t1 - t0) * length(x1 - x);
+          const float3 um = (x + (x1 - x) * (0.5f * (t0 + t1))) * inv_s - (float)pad;
+          const float3 st = rs_trilinear(sigma_t, um, dims).xyz;
+          const float3 S = rs_trilinear(source, um, dims).xyz;
+          const float3 tau = st * l;
+          const float3 Tp = exp(-tau);
+          float3 w;
+          w.x = tau.x > 1e-3f ? (1.0f - Tp.x) / st.x : l * (1.0f - 0.5f * tau.x);
+          w.y = tau.y > 1e-3f ? (1.0f - Tp.y) / st.y : l * (1.0f - 0.5f * tau.y);
+          w.z = tau.z > 1e-3f ? (1.0f - Tp.z) / st.z : l * (1.0f - 0.5f * tau.z);
+          Lb += T * S * w;
+          T *= Tp;
+        }
+        x = x1;
+        if (fmax(T.x, fmax(T.y, T.z)) < 1e-7f)
+        {
+          T = (float3)(0.0f); /* opaque: nothing behind shows */
+          break;
+        }
+      }
+      o = x;
+      d = normalize(v);
+      tp = rs_plane_hit(o, d, view, &front);
+    }
+    if (fmax(T.x, fmax(T.y, T.z)) > 0.0f)
+    {
+      if (tp > 0.0f)
+      {
+        if (front)
+        {
+          const float3 p = o + tp * d;
+          float3 albedo = view[RS_V_ALBEDO].xyz;
+          if (view[RS_V_PLANE_N].w > 0.0f)
+          {
+            const float3 rel = p - view[RS_V_PLANE_O].xyz;
+            const float size = view[RS_V_PLANE_U].w;
+            const int ia = (int)floor(dot(rel, view[RS_V_PLANE_U].xyz) / size);
+            const int ib = (int)floor(dot(rel, view[RS_V_PLANE_V].xyz) / size);
+            if ((ia + ib) & 1)
+            {
+              albedo *= view[RS_V_PLANE_V].w;
+            }
+          }
+          Lb += T * (albedo / RS_PI) * rs_plane_irradiance(p, view, plane_E, counts, pad_hi);
+        }
+        /* the plane's back is black */
+      }
+      else
+      {
+        Lb += T * rs_environment(d, view, env, env_dims);
+      }
+    }
+    L_sum += n_cam2 * Lb;
+    T_sum += T;
+    d_sum += d;
+  }
+  const float inv = 1.0f / (float)spp;
+  const size_t out = (size_t)pixel;
+  radiance[out] = (float4)(L_sum * inv, 0.0f);
+  transmit[out] = (float4)(T_sum * inv, 0.0f);
+  if (want_exit)
+  {
+    exit_dir[out] = (float4)(d_sum * inv, 0.0f);
+  }
+  steps_out[out] = nsteps;
 }

@@ -6,7 +6,8 @@ set(core_tests
   TestLatticeRefractiveIndex.cxx
   TestLatticeConvergence.cxx
   TestLatticeTwoLayer.cxx
-  TestLightRays.cxx)
+  TestLightRays.cxx
+  TestViewPass.cxx)
 create_test_sourcelist(core_test_sources RefractiveScatteringCoreTests.cxx ${core_tests})
 add_executable(RefractiveScatteringCoreTests ${core_test_sources} rsLatticeTestUtilities.h)
 target_link_libraries(RefractiveScatteringCoreTests PRIVATE RefractiveScatteringCore)
