@@ -288,6 +288,11 @@ std::uint32_t Hash32(std::uint64_t x)
 }
 
 //------------------------------------------------------------------------------
+int SmoothingPadding(double gradientSmoothing)
+{
+  return static_cast<int>(std::ceil(3.0 * gradientSmoothing)) + 2;
+}
+
 std::string ListDevices()
 {
   std::ostringstream os;
@@ -552,7 +557,7 @@ namespace
 {
 int Padding(double smoothing)
 {
-  return static_cast<int>(std::ceil(3.0 * smoothing)) + 2;
+  return SmoothingPadding(smoothing);
 }
 
 std::vector<float> GaussianWeights(double sigma)

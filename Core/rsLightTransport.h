@@ -134,6 +134,13 @@ using ChunkCallback = std::function<void(std::uint64_t)>;
 /** Human-readable list of the OpenCL devices found, one per line ("p:d name (type)"). */
 std::string ListDevices();
 
+/**
+ * Points of vacuum the Init pass adds around the grid on each side for the
+ * smoothing of n: the light rays are launched into, and the view pass
+ * marches through, the grid's bounds grown by this many spacings.
+ */
+int SmoothingPadding(double gradientSmoothing);
+
 /** Checks a material volume; returns an empty string when valid, else the reason. */
 std::string ValidateMaterial(const MaterialVolume& material);
 /** Checks a light; returns an empty string when valid, else the reason. */

@@ -1,11 +1,15 @@
 #include "vtkRefractiveScatteringFilter.h"
 
+#include "vtkAlgorithmOutput.h"
+#include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkImageReader2.h"
+#include "vtkImageReader2Factory.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkLight.h"
@@ -16,11 +20,15 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 
 #include "rsLightTransport.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -31,7 +39,20 @@ struct vtkRefractiveScatteringFilter::vtkInternals
 {
   std::vector<vtkSmartPointer<vtkLight>> Lights;
   std::vector<std::array<double, 12>> AdditionalLights;
+  vtkSmartPointer<vtkCamera> Camera;
   rs::LightTransport Transport; // keeps the OpenCL context and programs
+
+  // The material of the last execution (kept so that the core can reuse the
+  // volume it prepared on the device) and what it was read from.
+  std::string MaterialKey;
+  std::uint64_t MaterialVersion = 0;
+  std::vector<float> SigmaS, SigmaA, Index;
+  bool HaveIndex = false;
+
+  // The light pass of the last execution and everything it depends on.
+  std::string LightKey;
+  rs::TransportResult Light;
+  std::vector<float> Irradiance; // direct + scattered
 };
 
 namespace
@@ -199,6 +220,8 @@ vtkRefractiveScatteringFilter::vtkRefractiveScatteringFilter()
   this->SetAbsorptionArrayName("sigma_a");
   this->SetRefractiveIndexArrayName("n");
   this->SetDevice("auto");
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
 }
 
 //------------------------------------------------------------------------------
@@ -208,6 +231,7 @@ vtkRefractiveScatteringFilter::~vtkRefractiveScatteringFilter()
   this->SetAbsorptionArrayName(nullptr);
   this->SetRefractiveIndexArrayName(nullptr);
   this->SetDevice(nullptr);
+  this->SetEnvironmentFileName(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -295,21 +319,167 @@ vtkMTimeType vtkRefractiveScatteringFilter::GetMTime()
   {
     t = std::max(t, l->GetMTime());
   }
+  if (this->Internals->Camera)
+  {
+    t = std::max(t, this->Internals->Camera->GetMTime());
+  }
   return t;
+}
+
+//------------------------------------------------------------------------------
+void vtkRefractiveScatteringFilter::SetCamera(vtkCamera* camera)
+{
+  if (this->Internals->Camera != camera)
+  {
+    this->Internals->Camera = camera;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkCamera* vtkRefractiveScatteringFilter::GetCamera() const
+{
+  return this->Internals->Camera;
+}
+
+//------------------------------------------------------------------------------
+void vtkRefractiveScatteringFilter::SetEnvironmentData(vtkDataObject* image)
+{
+  this->SetInputData(1, image);
+}
+
+//------------------------------------------------------------------------------
+void vtkRefractiveScatteringFilter::SetEnvironmentConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+//------------------------------------------------------------------------------
+int vtkRefractiveScatteringFilter::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkRefractiveScatteringFilter::RequestInformation(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestInformation(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  // Port 1, the image, has its own extent: ImageSize x 1 pixels of spacing 1.
+  vtkInformation* imageInfo = outputVector->GetInformationObject(1);
+  const int extent[6] = { 0, std::max(this->ImageSize[0], 1) - 1, 0,
+    std::max(this->ImageSize[1], 1) - 1, 0, 0 };
+  const double origin[3] = { 0.0, 0.0, 0.0 }, spacing[3] = { 1.0, 1.0, 1.0 };
+  imageInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  imageInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  imageInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  imageInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  return 1;
 }
 
 //------------------------------------------------------------------------------
 int vtkRefractiveScatteringFilter::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  // Light transport needs the whole volume, whatever piece is asked for.
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  // Light transport needs the whole volume (and environment), whatever
+  // piece or image is asked for.
+  for (int port = 0; port < 2; ++port)
   {
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
+    {
+      vtkInformation* inInfo = inputVector[port]->GetInformationObject(i);
+      if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+      {
+        inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+          inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+      }
+    }
   }
   return 1;
+}
+
+namespace
+{
+/** sRGB transfer curve of a linear value in [0, 1]. */
+double SRGB(double c)
+{
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+
+/** Inverse sRGB transfer curve. */
+double LinearFromSRGB(double c)
+{
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+/**
+ * Converts an equirectangular image (point scalars, 1, 3 or 4 components) to
+ * radiance. Float pixels are taken as radiance, integer pixels are sRGB
+ * decoded to [0, 1]; both are scaled by `scale`.
+ */
+bool EnvironmentFromImage(
+  vtkImageData* image, double scale, rs::EnvironmentMap& env, std::string& error)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  if (!scalars && image->GetPointData()->GetNumberOfArrays() > 0)
+  {
+    scalars = image->GetPointData()->GetArray(0);
+  }
+  if (!scalars || dims[0] < 1 || dims[1] < 1 || dims[2] != 1)
+  {
+    error = "the environment map must be a 2D image with point scalars";
+    return false;
+  }
+  const int nc = scalars->GetNumberOfComponents();
+  if (nc != 1 && nc != 3 && nc != 4)
+  {
+    error = "the environment map's scalars must have 1, 3 or 4 components";
+    return false;
+  }
+  const bool integer = scalars->GetDataType() != VTK_FLOAT && scalars->GetDataType() != VTK_DOUBLE;
+  const double range = integer ? scalars->GetDataTypeMax() : 1.0;
+  env.width = dims[0];
+  env.height = dims[1];
+  env.radiance.resize(3 * static_cast<std::size_t>(dims[0]) * dims[1]);
+  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      double v = scalars->GetComponent(i, nc == 1 ? 0 : c);
+      if (integer)
+      {
+        v = LinearFromSRGB(std::min(std::max(v / range, 0.0), 1.0));
+      }
+      v *= scale;
+      if (!(v >= 0.0 && v <= 1e30))
+      {
+        error = "the environment map holds a negative or non-finite radiance";
+        return false;
+      }
+      env.radiance[3 * i + c] = static_cast<float>(v);
+    }
+  }
+  return true;
+}
+
+/** Appends a light's values to a cache key. */
+void AppendLightKey(std::ostringstream& os, const rs::Light& l)
+{
+  os << static_cast<int>(l.type) << ',' << l.position.x << ',' << l.position.y << ','
+     << l.position.z << ',' << l.focalPoint.x << ',' << l.focalPoint.y << ',' << l.focalPoint.z
+     << ',' << l.color.x << ',' << l.color.y << ',' << l.color.z << ',' << l.intensity << ','
+     << l.coneAngle << ';';
+}
 }
 
 //------------------------------------------------------------------------------
@@ -318,18 +488,24 @@ int vtkRefractiveScatteringFilter::RequestData(
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
-  if (!output)
+  vtkImageData* image = vtkImageData::GetData(outputVector, 1);
+  vtkImageData* envInput = inputVector[1]->GetNumberOfInformationObjects() > 0
+    ? vtkImageData::GetData(inputVector[1], 0)
+    : nullptr;
+  if (!output || !image)
   {
     vtkErrorMacro("No image output.");
     return 1;
   }
-  // Every failure below reports an error and leaves the output empty; it
+  // Every failure below reports an error and leaves the outputs empty; it
   // returns 1 so that the error shown is ours, not the executive's.
   output->Initialize();
+  image->Initialize();
   // VTK 9.2's pipeline leaves AbortExecute set after an abort; without this
   // every later execution would abort too. (An abort arrives during
   // execution, through the progress callback below.)
   this->SetAbortExecute(0);
+  vtkInternals& I = *this->Internals;
   if (!input)
   {
     vtkErrorMacro("The input must be a vtkImageData.");
@@ -350,34 +526,46 @@ int vtkRefractiveScatteringFilter::RequestData(
                   "volume onto an axis-aligned grid first.");
     return 1;
   }
-
-  // Material arrays.
-  std::vector<float> sigmaS, sigmaA, index;
-  std::string error;
-  bool missing = false;
   if (!this->ScatteringArrayName || !*this->ScatteringArrayName || !this->AbsorptionArrayName ||
     !*this->AbsorptionArrayName)
   {
     vtkErrorMacro("Both the Scattering and the Absorption arrays must be named.");
     return 1;
   }
-  if (!FetchArray(
-        input, this->ScatteringArrayName, "Scattering (sigma_s)", 3, sigmaS, error, missing) ||
-    !FetchArray(
-      input, this->AbsorptionArrayName, "Absorption (sigma_a)", 3, sigmaA, error, missing))
+
+  // Material arrays: read again only when the input or the array names changed.
+  std::string materialKey;
   {
-    vtkErrorMacro("Bad input: " << error << ".");
-    return 1;
+    std::ostringstream os;
+    os << static_cast<const void*>(input) << '|' << input->GetMTime() << '|'
+       << this->ScatteringArrayName << '|' << this->AbsorptionArrayName << '|'
+       << (this->RefractiveIndexArrayName ? this->RefractiveIndexArrayName : "");
+    materialKey = os.str();
   }
-  bool haveIndex = false;
-  if (this->RefractiveIndexArrayName && *this->RefractiveIndexArrayName)
+  if (materialKey != I.MaterialKey)
   {
-    haveIndex = FetchArray(
-      input, this->RefractiveIndexArrayName, "RefractiveIndex (n)", 1, index, error, missing);
-    if (!haveIndex && !missing)
+    I.MaterialKey.clear();
+    I.LightKey.clear();
+    std::string error;
+    bool missing = false;
+    if (!FetchArray(
+          input, this->ScatteringArrayName, "Scattering (sigma_s)", 3, I.SigmaS, error, missing) ||
+      !FetchArray(
+        input, this->AbsorptionArrayName, "Absorption (sigma_a)", 3, I.SigmaA, error, missing))
     {
       vtkErrorMacro("Bad input: " << error << ".");
       return 1;
+    }
+    I.HaveIndex = false;
+    if (this->RefractiveIndexArrayName && *this->RefractiveIndexArrayName)
+    {
+      I.HaveIndex = FetchArray(
+        input, this->RefractiveIndexArrayName, "RefractiveIndex (n)", 1, I.Index, error, missing);
+      if (!I.HaveIndex && !missing)
+      {
+        vtkErrorMacro("Bad input: " << error << ".");
+        return 1;
+      }
     }
   }
 
@@ -394,15 +582,23 @@ int vtkRefractiveScatteringFilter::RequestData(
     material.grid.origin[a] = origin[a] + extent[2 * a] * spacing[a];
     material.grid.spacing[a] = spacing[a];
   }
-  material.sigma_s = sigmaS.data();
-  material.sigma_a = sigmaA.data();
-  material.n = haveIndex ? index.data() : nullptr;
-  const std::string materialError = rs::ValidateMaterial(material);
-  if (!materialError.empty())
+  material.sigma_s = I.SigmaS.data();
+  material.sigma_a = I.SigmaA.data();
+  material.n = I.HaveIndex ? I.Index.data() : nullptr;
+  if (materialKey != I.MaterialKey)
   {
-    vtkErrorMacro("Bad input: " << materialError << ".");
-    return 1;
+    const std::string materialError = rs::ValidateMaterial(material);
+    if (!materialError.empty())
+    {
+      vtkErrorMacro("Bad input: " << materialError << ".");
+      return 1;
+    }
+    I.MaterialKey = materialKey;
+    ++I.MaterialVersion;
   }
+  const glm::dvec3 lo = material.grid.lower(), hi = material.grid.upper();
+  const glm::dvec3 center = 0.5 * (lo + hi);
+  const double diagonal = glm::length(hi - lo);
 
   // Lights: the key light, the vtkLights, the additional lights.
   std::vector<rs::Light> lights;
@@ -412,9 +608,6 @@ int vtkRefractiveScatteringFilter::RequestData(
       this->LightColor, this->LightIntensity, this->LightConeAngle);
     if (this->AutoLight)
     {
-      const glm::dvec3 lo = material.grid.lower(), hi = material.grid.upper();
-      const glm::dvec3 center = 0.5 * (lo + hi);
-      const double diagonal = glm::length(hi - lo);
       const glm::dvec3 u = glm::normalize(glm::dvec3(0.3, 0.4, 1.0));
       key.focalPoint = center;
       if (key.type == rs::Light::Type::Directional)
@@ -430,7 +623,7 @@ int vtkRefractiveScatteringFilter::RequestData(
     }
     lights.push_back(key);
   }
-  for (const auto& l : this->Internals->Lights)
+  for (const auto& l : I.Lights)
   {
     if (l->GetLightType() != VTK_LIGHT_TYPE_SCENE_LIGHT)
     {
@@ -453,7 +646,7 @@ int vtkRefractiveScatteringFilter::RequestData(
     r.coneAngle = l->GetConeAngle();
     lights.push_back(r);
   }
-  for (const auto& a : this->Internals->AdditionalLights)
+  for (const auto& a : I.AdditionalLights)
   {
     const int type = static_cast<int>(std::lround(a[0]));
     if (type < DIRECTIONAL || type > SPOT)
@@ -464,11 +657,6 @@ int vtkRefractiveScatteringFilter::RequestData(
     }
     lights.push_back(FromParameters(type, &a[1], &a[4], &a[7], a[10], a[11]));
   }
-  if (lights.empty())
-  {
-    vtkErrorMacro("There are no lights: turn KeyLight on or add lights.");
-    return 1;
-  }
   for (std::size_t i = 0; i < lights.size(); ++i)
   {
     const std::string e = rs::ValidateLight(lights[i]);
@@ -477,6 +665,94 @@ int vtkRefractiveScatteringFilter::RequestData(
       vtkErrorMacro("Bad light " << i << ": " << e << ".");
       return 1;
     }
+  }
+
+  // The ground plane.
+  const int pad = rs::SmoothingPadding(this->GradientSmoothing);
+  rs::GroundPlane plane;
+  plane.enabled = this->GroundPlane;
+  plane.normal =
+    glm::dvec3(this->GroundPlaneNormal[0], this->GroundPlaneNormal[1], this->GroundPlaneNormal[2]);
+  plane.origin =
+    glm::dvec3(this->GroundPlaneOrigin[0], this->GroundPlaneOrigin[1], this->GroundPlaneOrigin[2]);
+  plane.albedo =
+    glm::dvec3(this->GroundPlaneAlbedo[0], this->GroundPlaneAlbedo[1], this->GroundPlaneAlbedo[2]);
+  plane.checkerboard = this->Checkerboard;
+  plane.checkerSize = this->CheckerSize;
+  if (plane.enabled)
+  {
+    if (!(glm::length(plane.normal) > 0.0) || !std::isfinite(glm::length(plane.normal)))
+    {
+      vtkErrorMacro("The ground plane's normal must be a finite, non-zero vector.");
+      return 1;
+    }
+    const glm::dvec3 N = plane.unitNormal();
+    const glm::dvec3 margin = static_cast<double>(pad + 1) * material.grid.spacing;
+    double lowest = std::numeric_limits<double>::infinity(), below = lowest;
+    for (int c = 0; c < 8; ++c)
+    {
+      const glm::dvec3 corner((c & 1) ? hi.x + margin.x : lo.x - margin.x,
+        (c & 2) ? hi.y + margin.y : lo.y - margin.y, (c & 4) ? hi.z + margin.z : lo.z - margin.z);
+      lowest = std::min(lowest, glm::dot(corner, N));
+      below = std::min(below, glm::dot(corner - plane.origin, N));
+    }
+    if (this->AutoGroundPlane)
+    {
+      plane.origin = center + (lowest - glm::dot(center, N)) * N;
+    }
+    else if (below < 0.0)
+    {
+      vtkWarningMacro("The ground plane cuts the volume's bounds (grown by the index-smoothing "
+                      "margin): inside them it is neither seen nor lit.");
+    }
+  }
+
+  // The environment map, and the directional lights it becomes.
+  rs::EnvironmentMap env;
+  if (envInput || (this->EnvironmentFileName && *this->EnvironmentFileName))
+  {
+    vtkSmartPointer<vtkImageData> envImage = envInput;
+    if (!envImage)
+    {
+      vtkSmartPointer<vtkImageReader2> reader;
+      reader.TakeReference(vtkImageReader2Factory::CreateImageReader2(this->EnvironmentFileName));
+      if (!reader)
+      {
+        vtkErrorMacro("Cannot read the environment map '" << this->EnvironmentFileName
+                                                          << "': no image reader for it.");
+        return 1;
+      }
+      reader->SetFileName(this->EnvironmentFileName);
+      reader->Update();
+      envImage = reader->GetOutput();
+      if (reader->GetErrorCode() != 0 || !envImage || envImage->GetNumberOfPoints() == 0)
+      {
+        vtkErrorMacro("Cannot read the environment map '" << this->EnvironmentFileName << "'.");
+        return 1;
+      }
+    }
+    std::string error;
+    if (!EnvironmentFromImage(envImage, this->EnvironmentScale, env, error))
+    {
+      vtkErrorMacro("Bad environment map: " << error << ".");
+      return 1;
+    }
+    env.up = glm::dvec3(this->EnvironmentUp[0], this->EnvironmentUp[1], this->EnvironmentUp[2]);
+    env.right =
+      glm::dvec3(this->EnvironmentRight[0], this->EnvironmentRight[1], this->EnvironmentRight[2]);
+    if (!(glm::length(glm::cross(env.up, env.right)) > 0.0))
+    {
+      vtkErrorMacro("EnvironmentUp and EnvironmentRight must be non-zero and not parallel.");
+      return 1;
+    }
+    const std::vector<rs::Light> envLights = rs::EnvironmentLights(
+      env, this->EnvironmentLightSamples, center, 0.5 * diagonal, plane.enabled ? &plane : nullptr);
+    lights.insert(lights.end(), envLights.begin(), envLights.end());
+  }
+  if (lights.empty())
+  {
+    vtkErrorMacro("There are no lights: turn KeyLight on, add lights or an environment map.");
+    return 1;
   }
 
   rs::TransportSettings settings;
@@ -495,51 +771,168 @@ int vtkRefractiveScatteringFilter::RequestData(
   settings.stepsPerLaunch = this->StepsPerLaunch;
   settings.convergenceThreshold = this->ConvergenceThreshold;
   settings.maxIterations = this->MaxIterations;
+  settings.plane = plane;
+  settings.materialVersion = I.MaterialVersion;
 
-  rs::TransportResult result;
-  auto progress = [this](double p)
+  // Everything the irradiance volume depends on; the same key reuses it.
+  std::string lightKey;
   {
-    this->UpdateProgress(p);
-    return !this->CheckAbort();
-  };
-  if (!this->Internals->Transport.Run(material, lights, settings, result, progress))
-  {
-    output->Initialize();
-    if (this->GetAbortExecute())
+    std::ostringstream os;
+    os.precision(17);
+    os << materialKey << '|' << settings.rayHistoryLength << ',' << settings.stepSize << ','
+       << settings.gradientSmoothing << ',' << settings.raysPerVoxel << ',' << settings.device
+       << ',' << settings.seed << ',' << settings.multipleScattering << ','
+       << static_cast<int>(settings.lattice) << ',' << static_cast<int>(settings.schedule) << ','
+       << settings.blockSize << ',' << settings.stepsPerLaunch << ','
+       << settings.convergenceThreshold << ',' << settings.maxIterations << '|';
+    for (const auto& l : lights)
     {
-      vtkWarningMacro("Light transport aborted; the output is empty.");
-      return 1;
+      AppendLightKey(os, l);
     }
-    vtkErrorMacro("Light transport failed: " << this->Internals->Transport.LastError());
-    return 1;
+    if (plane.enabled)
+    {
+      os << "plane " << plane.origin.x << ',' << plane.origin.y << ',' << plane.origin.z << ','
+         << plane.normal.x << ',' << plane.normal.y << ',' << plane.normal.z;
+    }
+    lightKey = os.str();
   }
 
-  // Output: the input's geometry and arrays, plus the irradiance.
+  const bool reuse = lightKey == I.LightKey;
+  const double share = reuse ? 0.0 : (this->RenderImage ? 0.8 : 1.0);
+  if (!reuse)
+  {
+    I.LightKey.clear();
+    auto progress = [this, share](double p)
+    {
+      this->UpdateProgress(share * p);
+      return !this->CheckAbort();
+    };
+    if (!I.Transport.Run(material, lights, settings, I.Light, progress))
+    {
+      output->Initialize();
+      if (this->GetAbortExecute())
+      {
+        vtkWarningMacro("Light transport aborted; the output is empty.");
+        return 1;
+      }
+      vtkErrorMacro("Light transport failed: " << I.Transport.LastError());
+      return 1;
+    }
+    I.Irradiance = I.Light.directIrradiance;
+    for (std::size_t i = 0; i < I.Irradiance.size(); ++i)
+    {
+      I.Irradiance[i] += I.Light.scatteredIrradiance[i];
+    }
+    I.LightKey = lightKey;
+    if (this->MultipleScattering && !I.Light.lattice.converged)
+    {
+      vtkWarningMacro("The diffusion stopped at MaxIterations ("
+        << this->MaxIterations << " steps) before converging: an estimated "
+        << I.Light.lattice.remainingFraction
+        << " of the scattered fluence is missing. Raise MaxIterations or ConvergenceThreshold.");
+    }
+  }
+  const rs::TransportResult& result = I.Light;
+
+  // The view pass.
+  rs::ViewResult view;
+  double exposure = this->Exposure;
+  rs::ViewSettings vs;
+  if (this->RenderImage)
+  {
+    rs::Camera& cam = vs.camera;
+    if (I.Camera)
+    {
+      const double* p = I.Camera->GetPosition();
+      const double* f = I.Camera->GetFocalPoint();
+      const double* u = I.Camera->GetViewUp();
+      cam.position = glm::dvec3(p[0], p[1], p[2]);
+      cam.focalPoint = glm::dvec3(f[0], f[1], f[2]);
+      cam.viewUp = glm::dvec3(u[0], u[1], u[2]);
+      cam.viewAngle = I.Camera->GetViewAngle();
+      cam.parallelProjection = I.Camera->GetParallelProjection() != 0;
+      cam.parallelScale = I.Camera->GetParallelScale();
+    }
+    else
+    {
+      cam.position =
+        glm::dvec3(this->CameraPosition[0], this->CameraPosition[1], this->CameraPosition[2]);
+      cam.focalPoint =
+        glm::dvec3(this->CameraFocalPoint[0], this->CameraFocalPoint[1], this->CameraFocalPoint[2]);
+      cam.viewUp = glm::dvec3(this->CameraViewUp[0], this->CameraViewUp[1], this->CameraViewUp[2]);
+      cam.viewAngle = this->CameraViewAngle;
+      cam.parallelProjection = this->CameraParallelProjection;
+      cam.parallelScale = this->CameraParallelScale;
+      if (this->AutoCamera)
+      {
+        glm::dvec3 dir = cam.position - cam.focalPoint;
+        dir = glm::length(dir) > 0.0 && std::isfinite(glm::length(dir)) ? glm::normalize(dir)
+                                                                        : glm::dvec3(0, 0, 1);
+        const double radius = std::max(0.5 * diagonal, 1e-30);
+        const double distance = radius / std::sin(0.5 * glm::radians(cam.viewAngle));
+        cam.focalPoint = center;
+        cam.position = center + distance * dir;
+        cam.parallelScale = radius;
+      }
+    }
+    cam.width = this->ImageSize[0];
+    cam.height = this->ImageSize[1];
+    cam.samplesPerPixel = this->SamplesPerPixel;
+    vs.plane = plane;
+    vs.environment = env.empty() ? nullptr : &env;
+    auto progress = [this, share](double p)
+    {
+      this->UpdateProgress(share + (1.0 - share) * p);
+      return !this->CheckAbort();
+    };
+    if (!I.Transport.Render(
+          material, I.Irradiance, lights, result.plane, settings, vs, view, progress))
+    {
+      output->Initialize();
+      if (this->GetAbortExecute())
+      {
+        vtkWarningMacro("The view pass was aborted; the output is empty.");
+        return 1;
+      }
+      vtkErrorMacro("View pass failed: " << I.Transport.LastError());
+      return 1;
+    }
+    if (this->AutoExposure)
+    {
+      std::vector<float> bright;
+      for (std::size_t p = 0; p < view.radiance.size() / 3; ++p)
+      {
+        const float m = std::max(
+          view.radiance[3 * p], std::max(view.radiance[3 * p + 1], view.radiance[3 * p + 2]));
+        if (m > 0.0f)
+        {
+          bright.push_back(m);
+        }
+      }
+      exposure = 1.0;
+      if (!bright.empty())
+      {
+        const std::size_t k = std::min(bright.size() - 1, bright.size() * 995 / 1000);
+        std::nth_element(bright.begin(), bright.begin() + k, bright.end());
+        exposure = std::log(10.0) / bright[k];
+      }
+    }
+  }
+
+  // Output 0: the input's geometry and arrays, plus the irradiance.
   output->CopyStructure(input);
   output->GetPointData()->PassData(input->GetPointData());
   output->GetCellData()->PassData(input->GetCellData());
-  const std::size_t n = static_cast<std::size_t>(input->GetNumberOfPoints());
-  std::vector<float> total(result.directIrradiance);
-  for (std::size_t i = 0; i < 3 * n; ++i)
-  {
-    total[i] += result.scatteredIrradiance[i];
-  }
-  output->GetPointData()->AddArray(PointArray("Irradiance", total));
+  output->GetPointData()->AddArray(PointArray("Irradiance", I.Irradiance));
   output->GetPointData()->AddArray(PointArray("DirectIrradiance", result.directIrradiance));
   output->GetPointData()->AddArray(PointArray("ScatteredIrradiance", result.scatteredIrradiance));
-  if (this->MultipleScattering && !result.lattice.converged)
-  {
-    vtkWarningMacro("The diffusion stopped at MaxIterations ("
-      << this->MaxIterations << " steps) before converging: an estimated "
-      << result.lattice.remainingFraction
-      << " of the scattered fluence is missing. Raise MaxIterations or ConvergenceThreshold.");
-  }
 
   vtkNew<vtkFieldData> fd;
   if (input->GetFieldData())
   {
     fd->ShallowCopy(input->GetFieldData());
   }
+  fd->AddArray(FieldScalar("IrradianceReused", reuse ? 1.0 : 0.0));
   fd->AddArray(FieldScalar("RaysTraced", static_cast<double>(result.raysTraced)));
   fd->AddArray(FieldScalar("MarchingSteps", static_cast<double>(result.steps)));
   fd->AddArray(FieldScalar("MarchingChunks", static_cast<double>(result.chunks)));
@@ -558,10 +951,12 @@ int vtkRefractiveScatteringFilter::RequestData(
   fd->AddArray(FieldArray("PowerLatticeAbsorbed", result.budget.latticeAbsorbed));
   fd->AddArray(FieldArray("PowerLatticeEscaped", result.budget.latticeEscaped));
   fd->AddArray(FieldArray("PowerInLattice", result.budget.latticeRemaining));
+  fd->AddArray(FieldArray("PowerOnGroundPlane", result.plane.deposited));
   fd->AddArray(FieldScalar("LatticeIterations", static_cast<double>(result.lattice.iterations)));
   fd->AddArray(FieldScalar("LatticeRemainingFraction", result.lattice.remainingFraction));
   fd->AddArray(FieldScalar("LatticeConverged", result.lattice.converged ? 1.0 : 0.0));
   fd->AddArray(FieldScalar("LatticeSeconds", result.lattice.seconds));
+  fd->AddArray(FieldScalar("ViewSeconds", view.seconds));
   vtkNew<vtkStringArray> device;
   device->SetName("Device");
   device->InsertNextValue(result.deviceName);
@@ -572,6 +967,42 @@ int vtkRefractiveScatteringFilter::RequestData(
   {
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
       input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()));
+  }
+
+  // Output 1: the image.
+  if (this->RenderImage)
+  {
+    const int W = vs.camera.width, H = vs.camera.height;
+    image->SetExtent(0, W - 1, 0, H - 1, 0, 0);
+    image->SetOrigin(0.0, 0.0, 0.0);
+    image->SetSpacing(1.0, 1.0, 1.0);
+    vtkSmartPointer<vtkFloatArray> radiance = PointArray("Radiance", view.radiance);
+    vtkNew<vtkUnsignedCharArray> color;
+    color->SetName("Color");
+    color->SetNumberOfComponents(3);
+    color->SetNumberOfTuples(static_cast<vtkIdType>(W) * H);
+    unsigned char* c = color->GetPointer(0);
+    for (std::size_t i = 0; i < view.radiance.size(); ++i)
+    {
+      const double t = 1.0 - std::exp(-exposure * static_cast<double>(view.radiance[i]));
+      c[i] = static_cast<unsigned char>(std::lround(255.0 * SRGB(std::min(std::max(t, 0.0), 1.0))));
+    }
+    image->GetPointData()->AddArray(radiance);
+    image->GetPointData()->AddArray(PointArray("Transmittance", view.transmittance));
+    image->GetPointData()->SetScalars(color);
+    vtkNew<vtkFieldData> ifd;
+    ifd->AddArray(FieldScalar("IrradianceReused", reuse ? 1.0 : 0.0));
+    ifd->AddArray(FieldScalar("Exposure", exposure));
+    ifd->AddArray(FieldScalar("ViewSeconds", view.seconds));
+    ifd->AddArray(FieldScalar("ViewTotalSeconds", view.totalSeconds));
+    ifd->AddArray(FieldScalar("ViewSteps", static_cast<double>(view.steps)));
+    ifd->AddArray(FieldScalar(
+      "PixelsPerSecond", view.seconds > 0.0 ? static_cast<double>(W) * H / view.seconds : 0.0));
+    const glm::dvec3& cp = vs.camera.position;
+    const glm::dvec3& cf = vs.camera.focalPoint;
+    ifd->AddArray(FieldArray("CameraPosition", cp));
+    ifd->AddArray(FieldArray("CameraFocalPoint", cf));
+    image->SetFieldData(ifd);
   }
   return 1;
 }
@@ -611,4 +1042,40 @@ void vtkRefractiveScatteringFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RaysPerVoxel: " << this->RaysPerVoxel << "\n";
   os << indent << "Device: " << str(this->Device) << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
+  auto vec = [&os](const double* v) -> std::ostream&
+  { return os << "(" << v[0] << ", " << v[1] << ", " << v[2] << ")\n"; };
+  os << indent << "RenderImage: " << (this->RenderImage ? "On" : "Off") << "\n";
+  os << indent << "Camera: " << (this->Internals->Camera ? "set" : "(none)") << "\n";
+  os << indent << "CameraPosition: ";
+  vec(this->CameraPosition);
+  os << indent << "CameraFocalPoint: ";
+  vec(this->CameraFocalPoint);
+  os << indent << "CameraViewUp: ";
+  vec(this->CameraViewUp);
+  os << indent << "CameraViewAngle: " << this->CameraViewAngle << "\n";
+  os << indent << "CameraParallelProjection: " << (this->CameraParallelProjection ? "On" : "Off")
+     << "\n";
+  os << indent << "CameraParallelScale: " << this->CameraParallelScale << "\n";
+  os << indent << "AutoCamera: " << (this->AutoCamera ? "On" : "Off") << "\n";
+  os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1] << "\n";
+  os << indent << "SamplesPerPixel: " << this->SamplesPerPixel << "\n";
+  os << indent << "AutoExposure: " << (this->AutoExposure ? "On" : "Off") << "\n";
+  os << indent << "Exposure: " << this->Exposure << "\n";
+  os << indent << "GroundPlane: " << (this->GroundPlane ? "On" : "Off") << "\n";
+  os << indent << "AutoGroundPlane: " << (this->AutoGroundPlane ? "On" : "Off") << "\n";
+  os << indent << "GroundPlaneOrigin: ";
+  vec(this->GroundPlaneOrigin);
+  os << indent << "GroundPlaneNormal: ";
+  vec(this->GroundPlaneNormal);
+  os << indent << "GroundPlaneAlbedo: ";
+  vec(this->GroundPlaneAlbedo);
+  os << indent << "Checkerboard: " << (this->Checkerboard ? "On" : "Off") << "\n";
+  os << indent << "CheckerSize: " << this->CheckerSize << "\n";
+  os << indent << "EnvironmentFileName: " << str(this->EnvironmentFileName) << "\n";
+  os << indent << "EnvironmentScale: " << this->EnvironmentScale << "\n";
+  os << indent << "EnvironmentLightSamples: " << this->EnvironmentLightSamples << "\n";
+  os << indent << "EnvironmentUp: ";
+  vec(this->EnvironmentUp);
+  os << indent << "EnvironmentRight: ";
+  vec(this->EnvironmentRight);
 }

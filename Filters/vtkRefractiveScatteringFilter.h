@@ -47,6 +47,19 @@
  * in flight, the lattice's injected, absorbed, escaped and remaining power, and
  * the net power gained by Russian roulette), each RGB, in W.
  *
+ * Output port 1 (the view pass, paper Sec. III-D): an image of ImageSize[0] x
+ * ImageSize[1] x 1 points, pixel (0, 0) at the lower left, with the point
+ * arrays Radiance (float RGB, linear, W / (world unit^2 sr): the radiance
+ * reaching the camera through each pixel), Color (unsigned char RGB, tone
+ * mapped, see AutoExposure) and Transmittance (float RGB, of the medium along
+ * the camera ray). Camera rays march with the same ray equation as the light
+ * rays, so they refract; they integrate the basic radiance L / n^2 (conserved
+ * along rays) with the in-scattered sigma_s Irradiance / (4 pi n^2) of an
+ * isotropic phase function, then continue straight to the optional ground
+ * plane or the environment. Changing only the camera, the image settings,
+ * the exposure or the plane's shading reuses the irradiance volume: only the
+ * view pass runs (field data IrradianceReused = 1, ViewSeconds).
+ *
  * @warning Runs on an OpenCL 1.2 device (Device: "auto" picks the first GPU,
  * else the first device; the environment variable RS_OPENCL_DEVICE overrides
  * it). Bad input (missing or mistyped arrays, non-3D data, negative or
@@ -64,6 +77,7 @@
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
 
+class vtkCamera;
 class vtkLight;
 
 class VTKREFRACTIVESCATTERINGFILTERS_EXPORT vtkRefractiveScatteringFilter : public vtkImageAlgorithm
@@ -297,6 +311,174 @@ public:
   vtkGetMacro(RandomSeed, int);
   ///@}
 
+  ///@{
+  /**
+   * Render the image on output port 1 (the view pass). Default: on. Off
+   * leaves port 1 empty and skips the view pass.
+   */
+  vtkSetMacro(RenderImage, bool);
+  vtkGetMacro(RenderImage, bool);
+  vtkBooleanMacro(RenderImage, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The camera of the view pass, with vtkCamera's meaning (Position,
+   * FocalPoint, ViewUp orthogonalised, ViewAngle = vertical field of view in
+   * degrees, ParallelProjection with ParallelScale = half the image height).
+   * When set it is used as given (AutoCamera does not apply) and its
+   * modification time is watched. Default: none (the Camera* settings below).
+   */
+  void SetCamera(vtkCamera* camera);
+  vtkCamera* GetCamera() const;
+  ///@}
+
+  ///@{
+  /**
+   * Camera settings used when no vtkCamera is set. Defaults: position
+   * (0, -3, 1.5), focal point (0, 0, 0), view-up (0, 0, 1), view angle 30
+   * degrees, perspective, parallel scale 1.
+   */
+  vtkSetVector3Macro(CameraPosition, double);
+  vtkGetVector3Macro(CameraPosition, double);
+  vtkSetVector3Macro(CameraFocalPoint, double);
+  vtkGetVector3Macro(CameraFocalPoint, double);
+  vtkSetVector3Macro(CameraViewUp, double);
+  vtkGetVector3Macro(CameraViewUp, double);
+  vtkSetClampMacro(CameraViewAngle, double, 0.01, 179.0);
+  vtkGetMacro(CameraViewAngle, double);
+  vtkSetMacro(CameraParallelProjection, bool);
+  vtkGetMacro(CameraParallelProjection, bool);
+  vtkBooleanMacro(CameraParallelProjection, bool);
+  vtkSetClampMacro(CameraParallelScale, double, 1e-30, VTK_DOUBLE_MAX);
+  vtkGetMacro(CameraParallelScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * Frame the whole volume, as vtkRenderer::ResetCamera does: keep the view
+   * direction (CameraPosition - CameraFocalPoint) and view-up, aim at the
+   * centre of the data bounds and back off until the bounds' sphere fits the
+   * vertical field of view (or set the parallel scale to its radius).
+   * Default: on. Off: the camera settings are used as given.
+   */
+  vtkSetMacro(AutoCamera, bool);
+  vtkGetMacro(AutoCamera, bool);
+  vtkBooleanMacro(AutoCamera, bool);
+  ///@}
+
+  ///@{
+  /** Image width and height in pixels, each in [1, 16384]. Default: 1024 x 1024. */
+  vtkSetVector2Macro(ImageSize, int);
+  vtkGetVector2Macro(ImageSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Camera rays per pixel, spread over the pixel's square (box filter) for
+   * antialiased silhouettes; 1 traces the pixel centre. Default: 1.
+   */
+  vtkSetClampMacro(SamplesPerPixel, int, 1, 4096);
+  vtkGetMacro(SamplesPerPixel, int);
+  ///@}
+
+  ///@{
+  /**
+   * Tone mapping of Radiance into the Color array: per channel
+   *   Color = 255 sRGB(1 - exp(-Exposure L)),
+   * sRGB the standard transfer curve. With AutoExposure (default on) the
+   * exposure is chosen per image so that the 99.5th percentile of the
+   * pixels' brightest channel maps to 0.9 (Exposure = ln 10 / L_99.5), and
+   * the exposure used is in the image's field data; off, Exposure (default
+   * 1, in square world units sr / W) is used.
+   */
+  vtkSetMacro(AutoExposure, bool);
+  vtkGetMacro(AutoExposure, bool);
+  vtkBooleanMacro(AutoExposure, bool);
+  vtkSetClampMacro(Exposure, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Exposure, double);
+  ///@}
+
+  ///@{
+  /**
+   * An infinite Lambertian ground plane below the volume. Default: off. Its
+   * irradiance is what the light rays deposit on it after leaving the
+   * medium (transmitted, refracted and focused light: shadows and caustics)
+   * plus E cos(theta) from every light whose straight path misses the
+   * volume's bounds; its radiance is albedo / pi times that. Only its front
+   * (the side the normal points to) is lit; its back is black. Multiply
+   * scattered light leaving the medium does not light it, and it does not
+   * light the medium.
+   */
+  vtkSetMacro(GroundPlane, bool);
+  vtkGetMacro(GroundPlane, bool);
+  vtkBooleanMacro(GroundPlane, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Place the ground plane under the volume (default on): through the point
+   * of the bounds lowest along the normal, moved down by the index-smoothing
+   * margin and one voxel, so the volume stands on it. Off: GroundPlaneOrigin.
+   */
+  vtkSetMacro(AutoGroundPlane, bool);
+  vtkGetMacro(AutoGroundPlane, bool);
+  vtkBooleanMacro(AutoGroundPlane, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Ground plane point, normal, albedo (RGB, each in [0, 1]), checkerboard
+   * and its square size (world units; dark squares have a quarter of the
+   * albedo). Defaults: (0, 0, 0), (0, 0, 1), (0.8, 0.8, 0.8), off, 1. The
+   * plane should not cut the volume's bounds (a warning says so): inside
+   * them it is neither seen nor lit.
+   */
+  vtkSetVector3Macro(GroundPlaneOrigin, double);
+  vtkGetVector3Macro(GroundPlaneOrigin, double);
+  vtkSetVector3Macro(GroundPlaneNormal, double);
+  vtkGetVector3Macro(GroundPlaneNormal, double);
+  vtkSetVector3Macro(GroundPlaneAlbedo, double);
+  vtkGetVector3Macro(GroundPlaneAlbedo, double);
+  vtkSetMacro(Checkerboard, bool);
+  vtkGetMacro(Checkerboard, bool);
+  vtkBooleanMacro(Checkerboard, bool);
+  vtkSetClampMacro(CheckerSize, double, 1e-30, VTK_DOUBLE_MAX);
+  vtkGetMacro(CheckerSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * Environment map: an equirectangular image (any format VTK's image
+   * readers know by extension: .hdr, .png, .jpg, .tif, ...), or a
+   * vtkImageData on input port 1, which takes precedence. Float pixels are
+   * radiance (W / (world unit^2 sr)); 8- and 16-bit pixels are decoded from
+   * sRGB to [0, 1]. Both are multiplied by EnvironmentScale (default 1).
+   * Escaping camera rays see it (the background is black without one), and
+   * it lights the medium and the ground plane through
+   * EnvironmentLightSamples directional lights of equal solid angle (default
+   * 32; 0: background only), each carrying the environment's power nearest
+   * to its direction; with a ground plane, directions below it are dropped.
+   * The mapping of directions to pixels follows EnvironmentUp (default
+   * (0, 1, 0)) and EnvironmentRight (default (1, 0, 0)): the image centre is
+   * up x right, its top row is up (Core/rsView.h). Default file: none.
+   */
+  vtkSetStringMacro(EnvironmentFileName);
+  vtkGetStringMacro(EnvironmentFileName);
+  vtkSetClampMacro(EnvironmentScale, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(EnvironmentScale, double);
+  vtkSetClampMacro(EnvironmentLightSamples, int, 0, 4096);
+  vtkGetMacro(EnvironmentLightSamples, int);
+  vtkSetVector3Macro(EnvironmentUp, double);
+  vtkGetVector3Macro(EnvironmentUp, double);
+  vtkSetVector3Macro(EnvironmentRight, double);
+  vtkGetVector3Macro(EnvironmentRight, double);
+  ///@}
+
+  /** The environment map as a vtkImageData on input port 1 (optional). */
+  void SetEnvironmentData(vtkDataObject* image);
+  void SetEnvironmentConnection(vtkAlgorithmOutput* output);
+
   /** The OpenCL devices found, one per line ("P:D name (type)"). */
   static std::string GetAvailableDevices();
 
@@ -307,6 +489,8 @@ protected:
   vtkRefractiveScatteringFilter();
   ~vtkRefractiveScatteringFilter() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -334,6 +518,30 @@ protected:
   double RaysPerVoxel = 4.0;          // ray density
   char* Device = nullptr;             // OpenCL device choice
   int RandomSeed = 0;                 // jitter / roulette seed
+  bool RenderImage = true;            // the view pass on port 1
+  double CameraPosition[3] = { 0.0, -3.0, 1.5 };
+  double CameraFocalPoint[3] = { 0.0, 0.0, 0.0 };
+  double CameraViewUp[3] = { 0.0, 0.0, 1.0 };
+  double CameraViewAngle = 30.0;
+  bool CameraParallelProjection = false;
+  double CameraParallelScale = 1.0;
+  bool AutoCamera = true;
+  int ImageSize[2] = { 1024, 1024 };
+  int SamplesPerPixel = 1;
+  bool AutoExposure = true;
+  double Exposure = 1.0;
+  bool GroundPlane = false;
+  bool AutoGroundPlane = true;
+  double GroundPlaneOrigin[3] = { 0.0, 0.0, 0.0 };
+  double GroundPlaneNormal[3] = { 0.0, 0.0, 1.0 };
+  double GroundPlaneAlbedo[3] = { 0.8, 0.8, 0.8 };
+  bool Checkerboard = false;
+  double CheckerSize = 1.0;
+  char* EnvironmentFileName = nullptr;
+  double EnvironmentScale = 1.0;
+  int EnvironmentLightSamples = 32;
+  double EnvironmentUp[3] = { 0.0, 1.0, 0.0 };
+  double EnvironmentRight[3] = { 1.0, 0.0, 0.0 };
 
 private:
   vtkRefractiveScatteringFilter(const vtkRefractiveScatteringFilter&) = delete;

@@ -71,6 +71,29 @@
         </Documentation>
       </InputProperty>
 
+      <InputProperty name="Environment"
+                     port_index="1"
+                     command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Documentation>
+          Optional: an equirectangular environment map as a 2D image with
+          point scalars (float: radiance; 8/16-bit: sRGB decoded to [0, 1]),
+          taking precedence over Environment File. Default: none.
+        </Documentation>
+        <Hints>
+          <Optional/>
+        </Hints>
+      </InputProperty>
+
+      <OutputPort name="Irradiance" index="0" id="irradiance"/>
+      <OutputPort name="Image" index="1" id="image"/>
+
       <!-- ================================================ Material arrays -->
       <!-- The NoDefault hints keep the XML defaults ("sigma_s", "sigma_a",
            "n"): without them ParaView would replace a default name that the
@@ -506,6 +529,288 @@
       </IntVectorProperty>
 
       <!-- ================================================= Property groups -->
+      <!-- ================================================ View pass -->
+      <IntVectorProperty name="RenderImage"
+                         label="Render Image"
+                         command="SetRenderImage"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Render the image on output port 1 (Image) with the view pass:
+          camera rays that refract like the light rays and gather the
+          in-scattered light. Default: on. Off leaves the Image port empty.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AutoCamera"
+                         label="Auto Camera"
+                         command="SetAutoCamera"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Frame the whole volume as Reset Camera does: keep the view
+          direction (Camera Position minus Camera Focal Point) and view-up,
+          aim at the centre of the bounds and back off until the bounds'
+          sphere fits the view angle. Default: on. Off: the camera properties
+          are used as given.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CameraPosition"
+                            label="Camera Position"
+                            command="SetCameraPosition"
+                            number_of_elements="3"
+                            default_values="0 -3 1.5">
+        <Documentation>
+          Camera position (world). Default: (0, -3, 1.5). With Auto Camera
+          only the direction from the focal point to it is used.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CameraFocalPoint"
+                            label="Camera Focal Point"
+                            command="SetCameraFocalPoint"
+                            number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>
+          The point the camera looks at (world). Default: (0, 0, 0).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CameraViewUp"
+                            label="Camera View Up"
+                            command="SetCameraViewUp"
+                            number_of_elements="3"
+                            default_values="0 0 1">
+        <Documentation>
+          The camera's up direction, orthogonalised against the view
+          direction. Default: (0, 0, 1).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CameraViewAngle"
+                            label="Camera View Angle"
+                            command="SetCameraViewAngle"
+                            number_of_elements="1"
+                            default_values="30">
+        <DoubleRangeDomain name="range" min="0.01" max="179"/>
+        <Documentation>
+          Vertical field of view in degrees, as vtkCamera's ViewAngle.
+          Default: 30.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CameraParallelProjection"
+                         label="Camera Parallel Projection"
+                         command="SetCameraParallelProjection"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Orthographic camera: parallel rays. Default: off.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CameraParallelScale"
+                            label="Camera Parallel Scale"
+                            command="SetCameraParallelScale"
+                            number_of_elements="1"
+                            default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-30"/>
+        <Documentation>
+          Half the image height in world units for the parallel projection
+          (Auto Camera sets it to the bounds' radius). Default: 1.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ImageSize"
+                         label="Image Size"
+                         command="SetImageSize"
+                         number_of_elements="2"
+                         default_values="1024 1024">
+        <IntRangeDomain name="range" min="1 1" max="16384 16384"/>
+        <Documentation>
+          Width and height of the image in pixels. Default: 1024 x 1024. The
+          view pass's time grows with the pixel count.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SamplesPerPixel"
+                         label="Samples Per Pixel"
+                         command="SetSamplesPerPixel"
+                         number_of_elements="1"
+                         default_values="1">
+        <IntRangeDomain name="range" min="1" max="4096"/>
+        <Documentation>
+          Camera rays per pixel, spread over the pixel (box filter) for smooth
+          silhouettes; 1 traces the pixel centre. Default: 1. Time grows in
+          proportion.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AutoExposure"
+                         label="Auto Exposure"
+                         command="SetAutoExposure"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Choose the exposure per image so that the 99.5th percentile of the
+          pixels' brightest channel maps to 0.9 before the sRGB curve
+          (Exposure = ln 10 / L). Default: on. The exposure used is in the
+          image's field data (Exposure).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Exposure"
+                            command="SetExposure"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Exposure of the Color array when Auto Exposure is off: Color = 255
+          sRGB(1 - exp(-Exposure Radiance)) per channel, with Radiance in W /
+          (world unit^2 sr). Default: 1. Radiance itself does not depend on it.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <!-- ================================================ Ground plane -->
+      <IntVectorProperty name="GroundPlane"
+                         label="Ground Plane"
+                         command="SetGroundPlane"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          An infinite Lambertian plane below the volume, lit by the light
+          rays that leave the medium (shadows, refracted light, caustics) and
+          by the light that misses the volume. Default: off. Multiply
+          scattered light leaving the medium does not light it.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AutoGroundPlane"
+                         label="Auto Ground Plane"
+                         command="SetAutoGroundPlane"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Put the plane just under the volume's bounds (and the index
+          smoothing margin) along its normal. Default: on. Off: Ground Plane
+          Origin is used.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GroundPlaneOrigin"
+                            label="Ground Plane Origin"
+                            command="SetGroundPlaneOrigin"
+                            number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>
+          A point of the plane (world), used when Auto Ground Plane is off.
+          Default: (0, 0, 0). The plane should not cut the volume's bounds.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GroundPlaneNormal"
+                            label="Ground Plane Normal"
+                            command="SetGroundPlaneNormal"
+                            number_of_elements="3"
+                            default_values="0 0 1">
+        <Documentation>
+          The plane's normal, pointing to its lit side (towards the volume).
+          Default: (0, 0, 1).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GroundPlaneAlbedo"
+                            label="Ground Plane Albedo"
+                            command="SetGroundPlaneAlbedo"
+                            number_of_elements="3"
+                            default_values="0.8 0.8 0.8">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
+        <Documentation>
+          Diffuse reflectance (RGB, each in [0, 1]); the plane's radiance is
+          albedo / pi times its irradiance. Default: (0.8, 0.8, 0.8).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Checkerboard"
+                         command="SetCheckerboard"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Checkerboard the plane: dark squares have a quarter of the albedo.
+          Default: off.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CheckerSize"
+                            label="Checker Size"
+                            command="SetCheckerSize"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="1e-30"/>
+        <Documentation>
+          Edge of the checkerboard's squares in world units. Default: 1.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <!-- ================================================ Environment -->
+      <StringVectorProperty name="EnvironmentFileName"
+                            label="Environment File"
+                            command="SetEnvironmentFileName"
+                            number_of_elements="1"
+                            default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>
+          An equirectangular environment map read with VTK's image readers
+          (.hdr, .png, .jpg, .tif, ...). Escaping camera rays see it (black
+          without one) and it lights the scene through Environment Light
+          Samples directional lights. Default: none.
+        </Documentation>
+        <Hints>
+          <FileChooser extensions="hdr png jpg jpeg tif tiff pnm bmp"
+                       file_description="Environment maps"/>
+        </Hints>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="EnvironmentScale"
+                            label="Environment Scale"
+                            command="SetEnvironmentScale"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Multiplies the environment's pixels to give radiance in W / (world
+          unit^2 sr). Default: 1.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="EnvironmentLightSamples"
+                         label="Environment Light Samples"
+                         command="SetEnvironmentLightSamples"
+                         number_of_elements="1"
+                         default_values="32">
+        <IntRangeDomain name="range" min="0" max="4096"/>
+        <Documentation>
+          Directional lights of equal solid angle that carry the environment's
+          light into the medium and onto the ground plane (each takes the
+          power of the pixels nearest to its direction; with a ground plane
+          those below it are dropped). Default: 32; 0: background only. Each
+          costs as much as a key light.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="EnvironmentUp"
+                            label="Environment Up"
+                            command="SetEnvironmentUp"
+                            number_of_elements="3"
+                            default_values="0 1 0"
+                            panel_visibility="advanced">
+        <Documentation>
+          World direction of the environment image's top row. Default:
+          (0, 1, 0).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EnvironmentRight"
+                            label="Environment Right"
+                            command="SetEnvironmentRight"
+                            number_of_elements="3"
+                            default_values="1 0 0"
+                            panel_visibility="advanced">
+        <Documentation>
+          World direction a quarter turn right of the image centre (the
+          centre is Up x Right). Default: (1, 0, 0).
+        </Documentation>
+      </DoubleVectorProperty>
+
       <PropertyGroup label="Material arrays">
         <Property name="Scattering"/>
         <Property name="Absorption"/>
@@ -538,6 +843,36 @@
         <Property name="StepsPerLaunch"/>
         <Property name="ConvergenceThreshold"/>
         <Property name="MaxIterations"/>
+      </PropertyGroup>
+      <PropertyGroup label="Camera">
+        <Property name="RenderImage"/>
+        <Property name="AutoCamera"/>
+        <Property name="CameraPosition"/>
+        <Property name="CameraFocalPoint"/>
+        <Property name="CameraViewUp"/>
+        <Property name="CameraViewAngle"/>
+        <Property name="CameraParallelProjection"/>
+        <Property name="CameraParallelScale"/>
+        <Property name="ImageSize"/>
+        <Property name="SamplesPerPixel"/>
+        <Property name="AutoExposure"/>
+        <Property name="Exposure"/>
+      </PropertyGroup>
+      <PropertyGroup label="Ground plane">
+        <Property name="GroundPlane"/>
+        <Property name="AutoGroundPlane"/>
+        <Property name="GroundPlaneOrigin"/>
+        <Property name="GroundPlaneNormal"/>
+        <Property name="GroundPlaneAlbedo"/>
+        <Property name="Checkerboard"/>
+        <Property name="CheckerSize"/>
+      </PropertyGroup>
+      <PropertyGroup label="Environment">
+        <Property name="EnvironmentFileName"/>
+        <Property name="EnvironmentScale"/>
+        <Property name="EnvironmentLightSamples"/>
+        <Property name="EnvironmentUp"/>
+        <Property name="EnvironmentRight"/>
       </PropertyGroup>
       <PropertyGroup label="Advanced">
         <Property name="Device"/>

@@ -1,4 +1,4 @@
 add_executable(RefractiveScatteringExample RefractiveScatteringExample.cxx)
 target_link_libraries(RefractiveScatteringExample PRIVATE
-  RefractiveScattering::Filters VTK::IOXML VTK::CommonDataModel VTK::RenderingCore)
+  RefractiveScattering::Filters VTK::IOXML VTK::IOImage VTK::CommonDataModel VTK::RenderingCore)
 target_compile_options(RefractiveScatteringExample PRIVATE ${rs_warning_flags})

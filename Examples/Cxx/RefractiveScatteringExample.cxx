@@ -9,6 +9,7 @@
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
+#include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkRefractiveScatteringFilter.h"
 #include "vtkStringArray.h"
@@ -93,6 +94,8 @@ int main(int argc, char* argv[])
   filter->SetInputData(volume);
   filter->KeyLightOff();
   filter->AddLight(sun);
+  // The view pass: a 512 x 512 image from the default oblique camera.
+  filter->SetImageSize(512, 512);
   filter->Update();
   vtkImageData* out = filter->GetOutput();
   if (!out->GetPointData()->GetArray("Irradiance"))
@@ -110,6 +113,17 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "could not write %s\n", path.c_str());
     return 1;
   }
+
+  // The rendered image (port 1) as PNG, next to the volume.
+  vtkImageData* picture = vtkImageData::SafeDownCast(filter->GetOutputDataObject(1));
+  const std::string png = path.substr(0, path.rfind('.')) + ".png";
+  vtkNew<vtkPNGWriter> pngWriter;
+  pngWriter->SetInputData(picture);
+  pngWriter->SetFileName(png.c_str());
+  pngWriter->Write();
+  std::printf("view pass %.3f s (%.0f pixels/s); wrote the image to %s\n",
+    picture->GetFieldData()->GetArray("ViewSeconds")->GetTuple1(0),
+    picture->GetFieldData()->GetArray("PixelsPerSecond")->GetTuple1(0), png.c_str());
 
   vtkFieldData* fd = out->GetFieldData();
   auto v3 = [fd](const char* name) { return fd->GetArray(name)->GetTuple3(0); };

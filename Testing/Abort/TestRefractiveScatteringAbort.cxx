@@ -129,6 +129,8 @@ int TestRefractiveScatteringAbort(int, char*[])
     });
 
   vtkNew<vtkRefractiveScatteringFilter> filter;
+
+  filter->RenderImageOff(); // the irradiance volume only
   Configure(filter, volume);
   vtkNew<rstest::ErrorObserver> messages;
   filter->AddObserver(vtkCommand::ErrorEvent, messages);
@@ -202,6 +204,7 @@ int TestRefractiveScatteringAbort(int, char*[])
 
   // 3. The same as a fresh filter's output, bit for bit.
   vtkNew<vtkRefractiveScatteringFilter> fresh;
+  fresh->RenderImageOff(); // the irradiance volume only
   Configure(fresh, volume);
   fresh->Update();
   vtkDataArray* ref = fresh->GetOutput()->GetPointData()->GetArray("Irradiance");

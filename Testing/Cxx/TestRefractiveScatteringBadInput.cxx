@@ -83,6 +83,7 @@ Outcome Run(vtkDataObject* input, const std::function<void(vtkRefractiveScatteri
   if (!filter)
   {
     filter = vtkSmartPointer<vtkRefractiveScatteringFilter>::New();
+    filter->RenderImageOff(); // the irradiance volume only
   }
   vtkNew<rstest::ErrorObserver> obs;
   filter->AddObserver(vtkCommand::ErrorEvent, obs);
@@ -336,6 +337,7 @@ int TestRefractiveScatteringBadInput(int, char*[])
   // domains are the same) and the filter runs.
   {
     vtkNew<vtkRefractiveScatteringFilter> f;
+    f->RenderImageOff(); // the irradiance volume only
     f->SetRayHistoryLength(0);
     f->SetBlockSize(100);
     f->SetStepSize(-1.0);
@@ -377,6 +379,7 @@ int TestRefractiveScatteringBadInput(int, char*[])
   }
   {
     vtkNew<vtkRefractiveScatteringFilter> same;
+    same->RenderImageOff(); // the irradiance volume only
     setenv("RS_TEST_DEVICE_MEMORY_CAP", "200000", 1);
     const Outcome a = Run(Good(), none, same);
     unsetenv("RS_TEST_DEVICE_MEMORY_CAP");
@@ -390,6 +393,7 @@ int TestRefractiveScatteringBadInput(int, char*[])
     auto v = Good();
     v->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), 2.5);
     vtkNew<vtkRefractiveScatteringFilter> f;
+    f->RenderImageOff(); // the irradiance volume only
     f->SetInputData(v);
     f->Update();
     vtkInformation* info = f->GetOutput()->GetInformation();

@@ -34,6 +34,7 @@ bool RunSlab(double thetaDeg, double raysPerVoxel)
   const double dir[3] = { std::sin(theta), 0.0, -std::cos(theta) };
   const double E = 2.0;
   vtkNew<vtkRefractiveScatteringFilter> filter;
+  filter->RenderImageOff(); // the irradiance volume only
   filter->SetInputData(volume);
   filter->KeyLightOff();
   filter->AddLight(rstest::Directional(dir, E));

@@ -35,6 +35,7 @@ vtkSmartPointer<vtkImageData> Sphere(double albedo)
 vtkSmartPointer<vtkImageData> Run(vtkImageData* volume, int lattice, int schedule)
 {
   vtkNew<vtkRefractiveScatteringFilter> f;
+  f->RenderImageOff(); // the irradiance volume only
   f->SetInputData(volume);
   f->SetLattice(lattice);
   f->SetSchedule(schedule);
@@ -141,6 +142,7 @@ int TestRefractiveScatteringLattice(int, char*[])
     // Hitting MaxIterations: a warning with the missing fraction, output kept.
     auto volume = Sphere(0.999);
     vtkNew<vtkRefractiveScatteringFilter> f;
+    f->RenderImageOff(); // the irradiance volume only
     vtkNew<rstest::ErrorObserver> obs;
     f->AddObserver(vtkCommand::WarningEvent, obs);
     f->AddObserver(vtkCommand::ErrorEvent, obs);

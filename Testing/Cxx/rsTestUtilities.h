@@ -127,6 +127,7 @@ inline vtkSmartPointer<vtkImageData> RunWithLight(
   vtkImageData* volume, vtkLight* light, double raysPerVoxel, bool multipleScattering = false)
 {
   vtkNew<vtkRefractiveScatteringFilter> filter;
+  filter->RenderImageOff(); // the irradiance volume only
   filter->SetMultipleScattering(multipleScattering);
   filter->SetInputData(volume);
   filter->KeyLightOff();

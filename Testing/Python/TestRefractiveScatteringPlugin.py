@@ -149,7 +149,7 @@ def test_defaults_and_no_fallback():
         ("sigma_a", 3, lambda i, c: 0.1),
     ], active="other")
     reader = open_volume(path)
-    f = RefractiveScattering(Input=reader)
+    f = RefractiveScattering(Input=reader, RenderImage=0)
     available = list(f.GetProperty("Scattering").Available)
     check("array domain lists the input's arrays", "other" in available, str(available))
     check("Scattering keeps its default 'sigma_s'", f.Scattering == "sigma_s", repr(f.Scattering))
@@ -184,7 +184,7 @@ def test_defaults_and_no_fallback():
 
 def test_all_properties():
     reader = open_volume(write_volume("good.vti", arrays=good_arrays()))
-    f = RefractiveScattering(Input=reader)
+    f = RefractiveScattering(Input=reader, RenderImage=0)
     f.Scattering = "sigma_s"
     f.Absorption = "sigma_a"
     f.RefractiveIndex = "n"
@@ -242,7 +242,7 @@ def test_all_properties():
     Delete(f)
 
     # Defaults only, and RefractiveIndex "None" (then n = 1).
-    f = RefractiveScattering(Input=reader)
+    f = RefractiveScattering(Input=reader, RenderImage=0)
     f.RefractiveIndex = "None"
     out, err = run(f)
     a = out.GetPointData().GetArray("Irradiance")
@@ -254,7 +254,7 @@ def test_all_properties():
 
 def bad_case(label, arrays, expected, dims=(16, 16, 16), setup=None):
     reader = open_volume(write_volume(label.replace(" ", "_") + ".vti", dims=dims, arrays=arrays))
-    f = RefractiveScattering(Input=reader)
+    f = RefractiveScattering(Input=reader, RenderImage=0)
     if setup:
         setup(f)
     out, err = run(f)
