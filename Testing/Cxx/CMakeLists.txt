@@ -6,7 +6,8 @@ set(filter_tests
   TestRefractiveScatteringPointSpot.cxx
   TestRefractiveScatteringBadInput.cxx
   TestRefractiveScatteringNoDevice.cxx
-  TestRefractiveScatteringLattice.cxx)
+  TestRefractiveScatteringLattice.cxx
+  TestRefractiveScatteringView.cxx)
 create_test_sourcelist(filter_test_sources RefractiveScatteringFilterTests.cxx ${filter_tests})
 add_executable(RefractiveScatteringFilterTests ${filter_test_sources} rsTestUtilities.h)
 target_link_libraries(RefractiveScatteringFilterTests PRIVATE
