@@ -528,8 +528,9 @@ __kernel void rs_transfer(__global const float4* history, __global const int* hi
  * except for extinction and in-scattering,
  *   d(L / n^2) / ds = -sigma_t L / n^2 + sigma_s phi / (4 pi n^2),
  * phi the irradiance volume and the phase function isotropic. Per straight
- * piece of length l (one step clipped to the material box), with sigma_t and
- * the source S = sigma_s phi / (4 pi n^2) sampled at its midpoint:
+ * piece of length l (a step clipped to the material box and split at the grid
+ * planes, where the trilinear fields have kinks), with sigma_t and the source
+ * S = sigma_s phi / (4 pi n^2) sampled at its midpoint:
  *   L += T S (1 - exp(-sigma_t l)) / sigma_t,   T *= exp(-sigma_t l).
  * Leaving the padded box the ray goes straight to the ground plane (Lambertian,
  * radiance albedo / pi times its irradiance) or to the environment.
@@ -838,18 +839,43 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
         float t0, t1;
         if (rs_clip(x, x1, mat_lo, mat_hi, &t0, &t1))
         {
-          const float l = (t1 - t0) * length(x1 - x);
-          const float3 um = (x + (x1 - x) * (0.5f * (t0 + t1))) * inv_s - (float)pad;
-          const float3 st = rs_trilinear(sigma_t, um, dims).xyz;
-          const float3 S = rs_trilinear(source, um, dims).xyz;
-          const float3 tau = st * l;
-          const float3 Tp = exp(-tau);
-          float3 w;
-          w.x = tau.x > 1e-3f ? (1.0f - Tp.x) / st.x : l * (1.0f - 0.5f * tau.x);
-          w.y = tau.y > 1e-3f ? (1.0f - Tp.y) / st.y : l * (1.0f - 0.5f * tau.y);
-          w.z = tau.z > 1e-3f ? (1.0f - Tp.z) / st.z : l * (1.0f - 0.5f * tau.z);
-          Lb += T * S * w;
-          T *= Tp;
+          /* Pieces between the grid planes, where the trilinear fields are
+           * smooth, so that the midpoint samples do not straddle a kink. */
+          const float L = length(x1 - x);
+          const float3 ua = x * inv_s - (float)pad;
+          const float3 du = x1 * inv_s - (float)pad - ua;
+          const float3 sgn = sign(du);
+          float t = t0;
+          for (int piece = 0; piece < RS_MAX_PIECES && t < t1; ++piece)
+          {
+            const float3 base = ua + du * t;
+            const float3 p = base + sgn * (1e-5f + 5e-7f * fabs(base));
+            float tn = t1;
+            if (du.x != 0.0f) tn = fmin(tn, ((du.x > 0.0f ? floor(p.x) + 1.0f : ceil(p.x) - 1.0f) - ua.x) / du.x);
+            if (du.y != 0.0f) tn = fmin(tn, ((du.y > 0.0f ? floor(p.y) + 1.0f : ceil(p.y) - 1.0f) - ua.y) / du.y);
+            if (du.z != 0.0f) tn = fmin(tn, ((du.z > 0.0f ? floor(p.z) + 1.0f : ceil(p.z) - 1.0f) - ua.z) / du.z);
+            if (piece == RS_MAX_PIECES - 1)
+            {
+              tn = t1;
+            }
+            tn = fmax(tn, t);
+            const float l = (tn - t) * L;
+            if (l > 0.0f)
+            {
+              const float3 um = ua + du * (0.5f * (t + tn));
+              const float3 st = rs_trilinear(sigma_t, um, dims).xyz;
+              const float3 S = rs_trilinear(source, um, dims).xyz;
+              const float3 tau = st * l;
+              const float3 Tp = exp(-tau);
+              float3 w;
+              w.x = tau.x > 1e-3f ? (1.0f - Tp.x) / st.x : l * (1.0f - 0.5f * tau.x);
+              w.y = tau.y > 1e-3f ? (1.0f - Tp.y) / st.y : l * (1.0f - 0.5f * tau.y);
+              w.z = tau.z > 1e-3f ? (1.0f - Tp.z) / st.z : l * (1.0f - 0.5f * tau.z);
+              Lb += T * S * w;
+              T *= Tp;
+            }
+            t = tn;
+          }
         }
         x = x1;
         if (fmax(T.x, fmax(T.y, T.z)) < 1e-7f)

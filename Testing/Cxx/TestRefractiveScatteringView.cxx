@@ -7,11 +7,13 @@
 //  - Caching: a camera-only change reuses the irradiance volume (field data
 //    IrradianceReused = 1, the same Irradiance, no marching); a light change
 //    recomputes it.
-//  - Refractive sphere (basic radiance): an albedo-1 sphere with n = 1.5
-//    holds about n^2 = 2.25 times the scattered irradiance of the same sphere
-//    with n = 1 (the lattice's n^2 rule at its surface traps the light), but
-//    re-emits the same power, so its image carries the same energy (within
-//    10%), not 2.25 times more.
+//  - Refractive sphere (basic radiance): a sphere of n = 1.5 inside a
+//    scattering cube of n = 1 with the same sigma_s (albedo 0.998): in the
+//    diffusing light the lattice's n^2 rule makes the irradiance jump by n^2
+//    = 2.25 across the sphere's surface (local equilibrium, radiance ~ n^2),
+//    while the basic radiance L / n^2 does not jump, so the image looks the
+//    same where the sphere is as with n = 1, not 2.25 times brighter.
+//    Measured 2.2508 and 1.0028; tolerance 3%.
 //  - Gradient-index slab over a checkerboard: the image of the checkerboard
 //    seen through a slab with n = n0 + g y shifts by what the ray geometry
 //    says (catenary inside, straight after): the checker edges appear where

@@ -15,3 +15,13 @@ add_test(NAME RefractiveScattering-Python-Plugin
 set_tests_properties(RefractiveScattering-Python-Plugin PROPERTIES
   TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback")
+
+# The view pass's single scattering against an independent NumPy integral.
+add_test(NAME RefractiveScattering-Python-ViewSingleScattering
+  COMMAND "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestViewSingleScattering.py"
+    "$<TARGET_FILE:RefractiveScattering>")
+set_tests_properties(RefractiveScattering-Python-ViewSingleScattering PROPERTIES
+  TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "view single scattering: OK"
+  FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
