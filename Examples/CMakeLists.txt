@@ -13,4 +13,15 @@ if (BUILD_TESTING)
   set_tests_properties(RefractiveScattering-Example-pvpython PROPERTIES
     PASS_REGULAR_EXPRESSION "wrote the irradiance volume"
     FAIL_REGULAR_EXPRESSION "Traceback|ERROR")
+  # The scenes of the paper's Figures 8 and 9, small (the README shows them large).
+  foreach (scene IN ITEMS translucent_sphere sphere_with_lens object_in_sphere
+                          two_spheres_in_cube caustics)
+    add_test(NAME RefractiveScattering-Example-${scene}
+      COMMAND "${RS_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/pvpython/render_scene.py"
+              "$<TARGET_FILE:RefractiveScattering>" ${scene}
+              "${CMAKE_CURRENT_BINARY_DIR}/scenes" 32 128)
+    set_tests_properties(RefractiveScattering-Example-${scene} PROPERTIES
+      PASS_REGULAR_EXPRESSION "wrote the irradiance volume"
+      FAIL_REGULAR_EXPRESSION "Traceback|ERROR")
+  endforeach ()
 endif ()

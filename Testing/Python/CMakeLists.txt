@@ -25,3 +25,14 @@ set_tests_properties(RefractiveScattering-Python-ViewSingleScattering PROPERTIES
   TIMEOUT 300
   PASS_REGULAR_EXPRESSION "view single scattering: OK"
   FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
+
+# Image regression of the view pass against the committed baselines.
+add_test(NAME RefractiveScattering-Python-ImageBaselines
+  COMMAND "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestImageBaselines.py"
+    "$<TARGET_FILE:RefractiveScattering>" "${PROJECT_SOURCE_DIR}/Testing/Baselines"
+    "${CMAKE_CURRENT_BINARY_DIR}/images")
+set_tests_properties(RefractiveScattering-Python-ImageBaselines PROPERTIES
+  TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "image baselines: OK"
+  FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
