@@ -1,6 +1,6 @@
 // Benchmark of the passes (prints numbers; not a test).
 //
-//   RefractiveScatteringBenchmark [N = 128] [RaysPerVoxel = 4] [MaxIterations = 2000]
+//   RefractiveScatteringBenchmark [N = 128] [RaysPerVoxel = 4] [MaxIterations = 2000] [view]
 //
 // A fully filled N^3 volume (the paper's Table I case), mean free path 2
 // voxels, under a directional light. Prints:
@@ -9,7 +9,13 @@
 //     steps/s of the marching kernel;
 //  2. marching + diffusion for k = 2 ... 64 (Table I) and albedo 0.5 ... 0.999
 //     (Fig. 11): lattice steps, lattice time, site updates/s and the lattice
-//     kernel's effective memory bandwidth; Concurrent against Sequential.
+//     kernel's effective memory bandwidth; Concurrent against Sequential;
+//  3. the view pass on 512^2 and 1024^2 images of an N^3 translucent sphere
+//     (radius 0.4 N, sigma_t 0.05 per voxel, with n = 1 or a Luneburg-like
+//     index) over a ground plane: the view kernel's time, pixels/s and
+//     steps/s, and the wall time of Render() with the volume reused from the
+//     light pass (a camera-only change) and prepared afresh.
+// With "view" as the fourth argument only part 3 runs.
 // Effective bandwidth counts the compulsory traffic per site: the blocked
 // kernel reads and writes the 6 float4 densities and the fluence, absorption
 // and escape tallies once per launch and reads the 3 float4 parameters
@@ -17,8 +23,10 @@
 #include "rsLightTransport.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 namespace
@@ -66,6 +74,94 @@ bool Run(rs::LightTransport& t, const Scene& s, bool useIndex,
   }
   return ok;
 }
+
+/** Part 3: the view pass. */
+int ViewBenchmark(rs::LightTransport& t, int n, double rpv)
+{
+  std::printf("\n3. View pass, %d^3 translucent sphere over a ground plane\n", n);
+  std::printf("%-10s %6s %9s %9s %11s %11s %10s %10s\n", "case", "pixels", "view s", "Mpix/s",
+    "steps", "steps/s", "reused s", "fresh s");
+  Scene s;
+  s.grid.dims = { n, n, n };
+  s.grid.spacing = glm::dvec3(1.0);
+  const std::size_t np = s.grid.numberOfPoints();
+  s.ss.assign(3 * np, 0.0f);
+  s.sa.assign(3 * np, 0.0f);
+  s.index.assign(np, 1.0f);
+  const double c = 0.5 * (n - 1), R = 0.4 * n;
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+      {
+        const double r = std::sqrt((x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c));
+        const std::size_t i =
+          x + static_cast<std::size_t>(n) * (y + static_cast<std::size_t>(n) * z);
+        if (r <= R)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            s.ss[3 * i + k] = 0.045f;
+            s.sa[3 * i + k] = 0.005f;
+          }
+          s.index[i] = static_cast<float>(std::sqrt(2.0 - (r / R) * (r / R)));
+        }
+      }
+  s.sun.position = glm::dvec3(0.8 * n, 0.7 * n, 3.0 * n);
+  s.sun.focalPoint = glm::dvec3(c);
+  for (int useIndex = 0; useIndex < 2; ++useIndex)
+  {
+    rs::MaterialVolume m;
+    m.grid = s.grid;
+    m.sigma_s = s.ss.data();
+    m.sigma_a = s.sa.data();
+    m.n = useIndex ? s.index.data() : nullptr;
+    rs::TransportSettings settings;
+    settings.raysPerVoxel = rpv;
+    settings.plane.enabled = true;
+    settings.plane.origin = glm::dvec3(0.0, 0.0, -8.0);
+    settings.materialVersion = 1 + useIndex;
+    rs::TransportResult r;
+    if (!t.Run(m, { s.sun }, settings, r))
+    {
+      std::fprintf(stderr, "run failed: %s\n", t.LastError().c_str());
+      return 1;
+    }
+    std::vector<float> phi(r.directIrradiance);
+    for (std::size_t i = 0; i < phi.size(); ++i)
+    {
+      phi[i] += r.scatteredIrradiance[i];
+    }
+    for (int pixels : { 512, 1024 })
+    {
+      rs::ViewSettings view;
+      view.camera.position = glm::dvec3(c, c - 3.0 * n, c + 1.5 * n);
+      view.camera.focalPoint = glm::dvec3(c);
+      view.camera.viewUp = glm::dvec3(0, 0, 1);
+      view.camera.width = view.camera.height = pixels;
+      view.plane = settings.plane;
+      rs::ViewResult v;
+      double reused = 0.0, fresh = 0.0;
+      for (int pass = 0; pass < 2; ++pass)
+      {
+        rs::TransportSettings vs = settings;
+        vs.materialVersion = pass == 0 ? settings.materialVersion : 0; // 0: prepare afresh
+        const auto t0 = std::chrono::steady_clock::now();
+        if (!t.Render(m, phi, { s.sun }, r.plane, vs, view, v))
+        {
+          std::fprintf(stderr, "render failed: %s\n", t.LastError().c_str());
+          return 1;
+        }
+        (pass == 0 ? reused : fresh) =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      }
+      const double px = static_cast<double>(pixels) * pixels;
+      std::printf("%-10s %6d %9.3f %9.3f %11llu %11.4g %10.3f %10.3f\n",
+        useIndex ? "n varying" : "n = 1", pixels, v.seconds, px / v.seconds / 1e6,
+        static_cast<unsigned long long>(v.steps), v.steps / v.seconds, reused, fresh);
+    }
+  }
+  return 0;
+}
 }
 
 int main(int argc, char* argv[])
@@ -73,10 +169,15 @@ int main(int argc, char* argv[])
   const int n = argc > 1 ? std::atoi(argv[1]) : 128;
   const double rpv = argc > 2 ? std::atof(argv[2]) : 4.0;
   const int maxIterations = argc > 3 ? std::atoi(argv[3]) : 2000;
+  const bool viewOnly = argc > 4 && std::string(argv[4]) == "view";
   const double sites = static_cast<double>(n) * n * n;
   rs::LightTransport t;
   rs::TransportResult r;
   double wall = 0.0;
+  if (viewOnly)
+  {
+    return ViewBenchmark(t, n, rpv);
+  }
 
   std::printf("1. Marching alone, %d^3, RaysPerVoxel %.0f\n", n, rpv);
   std::printf("%-10s %4s %9s %11s %8s %8s %8s %11s %11s\n", "case", "k", "rays", "steps", "init s",
@@ -164,6 +265,10 @@ int main(int argc, char* argv[])
       static_cast<unsigned long long>(r.lattice.iterations), r.marchSeconds, r.lattice.seconds,
       static_cast<double>(r.lattice.iterations) * sites / r.lattice.seconds, "-",
       r.lattice.converged ? 1 : 0, wall);
+  }
+  if (ViewBenchmark(t, n, rpv) != 0)
+  {
+    return 1;
   }
   std::printf("device: %s\n", r.deviceName.c_str());
   return 0;
