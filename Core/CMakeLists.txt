@@ -7,7 +7,10 @@ add_library(RefractiveScatteringCore STATIC
   rsLightRays.h
   rsLightTransport.cxx
   rsLightTransport.h
-  rsScene.h)
+  rsScene.h
+  rsNoise.h
+  rsVoxelize.cxx
+  rsVoxelize.h)
 target_include_directories(RefractiveScatteringCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(RefractiveScatteringCore
   PUBLIC glm::glm

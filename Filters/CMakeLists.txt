@@ -1,5 +1,8 @@
 set(classes
-  vtkRefractiveScatteringFilter)
+  vtkRefractiveScatteringFilter
+  vtkAssignMaterialFilter
+  vtkOpticalMaterialFilter
+  vtkVoxelizeMaterialsFilter)
 
 vtk_module_add_module(RefractiveScattering::Filters
   FORCE_STATIC

@@ -4,4 +4,4 @@ paraview_add_plugin(RefractiveScattering
   VERSION "${PROJECT_VERSION}"
   MODULES RefractiveScattering::Filters
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
-  SERVER_MANAGER_XML RefractiveScattering.xml)
+  SERVER_MANAGER_XML RefractiveScattering.xml SceneInputs.xml)
