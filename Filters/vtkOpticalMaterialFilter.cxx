@@ -198,14 +198,41 @@ int vtkOpticalMaterialFilter::RequestData(
       << dims[0] << " x " << dims[1] << " x " << dims[2] << ").");
     return 1;
   }
-  int association = -1;
-  vtkDataArray* scalars = this->GetInputArrayToProcess(0, input, association);
-  if (!scalars)
+  // The selected array; with no name selected (ParaView's empty choice), the
+  // active point scalars, else the first 1-component numeric point array.
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* scalars = nullptr;
+  vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
+  const char* name = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
+    ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  if (name && *name)
   {
-    vtkErrorMacro("The input has no scalar point array to map (select one with the input array"
-                  " to process; the input has "
-      << input->GetPointData()->GetNumberOfArrays() << " point arrays).");
-    return 1;
+    scalars = this->GetInputArrayToProcess(0, input, association);
+    if (!scalars)
+    {
+      vtkErrorMacro("The input has no numeric array named '"
+        << name << "' (it has " << input->GetPointData()->GetNumberOfArrays() << " point arrays).");
+      return 1;
+    }
+  }
+  else
+  {
+    scalars = input->GetPointData()->GetScalars();
+    for (int i = 0; !scalars && i < input->GetPointData()->GetNumberOfArrays(); ++i)
+    {
+      vtkDataArray* candidate = input->GetPointData()->GetArray(i);
+      if (candidate && candidate->GetNumberOfComponents() == 1)
+      {
+        scalars = candidate;
+      }
+    }
+    if (!scalars)
+    {
+      vtkErrorMacro("The input has no scalar point array to map (it has "
+        << input->GetPointData()->GetNumberOfArrays() << " point arrays).");
+      return 1;
+    }
   }
   if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
   {
