@@ -8,6 +8,7 @@
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
+#include <utility>
 
 namespace rs
 {
@@ -107,6 +108,44 @@ inline void VoxelInterval(const VoxelGrid& g, int axis, int j, double& lo, doubl
   const double last = o + (g.Dimensions[axis] - 1) * h;
   lo = std::max(o, o + (j - 0.5) * h);
   hi = std::min(last, o + (j + 0.5) * h);
+}
+
+/**
+ * Generator g of the rank-1 lattice {((l + 1/2) / N, ((l g mod N) + 1/2) / N)}
+ * of N points with the largest shortest distance on the unit torus (the
+ * best spread for its size; g coprime to N so both projections are N
+ * distinct strata). O(N^2), computed once per call.
+ */
+int LatticeGenerator(int N)
+{
+  if (N <= 2)
+  {
+    return 1;
+  }
+  int best = 1;
+  double bestDistance = -1.0;
+  for (int g = 1; g < N; ++g)
+  {
+    if (std::gcd(g, N) != 1)
+    {
+      continue;
+    }
+    double shortest = 1e300;
+    for (int l = 1; l < N && shortest > bestDistance; ++l)
+    {
+      const double dy = static_cast<double>(l) / N;
+      double dz = static_cast<double>((static_cast<std::int64_t>(l) * g) % N) / N;
+      dz = std::min(dz, 1.0 - dz);
+      const double dyw = std::min(dy, 1.0 - dy);
+      shortest = std::min(shortest, dyw * dyw + dz * dz);
+    }
+    if (shortest > bestDistance)
+    {
+      bestDistance = shortest;
+      best = g;
+    }
+  }
+  return best;
 }
 
 bool Finite(double v)
@@ -310,9 +349,9 @@ bool VoxelizeMeshes(const std::vector<VoxelMesh>& meshes, const VoxelGrid& grid,
     }
   }
   const int S = samplesPerAxis;
-  if (S < 1 || S > 64)
+  if (S < 1 || S > 16)
   {
-    error = "the samples per axis must be in [1, 64]";
+    error = "the samples per axis must be in [1, 16]";
     return false;
   }
   const int nx = grid.Dimensions[0], ny = grid.Dimensions[1], nz = grid.Dimensions[2];
@@ -465,30 +504,27 @@ bool VoxelizeMeshes(const std::vector<VoxelMesh>& meshes, const VoxelGrid& grid,
   out.Absorption.assign(3 * np, 0.0f);
   out.Index.assign(np, 1.0f);
 
-  // Per-line offsets of the canonical multi-jittered pattern (see the header).
-  const int lines = S * S;
-  std::vector<double> lineY(lines), lineZ(lines), lineX(lines);
-  for (int a = 0; a < S; ++a)
+  // The sample lines of a voxel: a rank-1 lattice in (y, z) (see the header).
+  const int lines = S * S * S;
+  const int generator = LatticeGenerator(lines);
+  std::vector<double> lineY(lines), lineZ(lines);
+  for (int l = 0; l < lines; ++l)
   {
-    for (int b = 0; b < S; ++b)
-    {
-      const int l = a * S + b;
-      lineY[l] = (a + (b + 0.5) / S) / S;
-      lineZ[l] = (b + (a + 0.5) / S) / S;
-      lineX[l] = (l + 0.5) / lines; // within one of the S strata along x
-    }
+    lineY[l] = (l + 0.5) / lines;
+    lineZ[l] = ((static_cast<std::int64_t>(l) * generator) % lines + 0.5) / lines;
   }
   std::vector<double> xlo(nx), xhi(nx);
   for (int i = 0; i < nx; ++i)
   {
     VoxelInterval(grid, 0, i, xlo[i], xhi[i]);
   }
+  const double xFirst = xlo[0], xLast = xhi[nx - 1];
 
   const std::size_t slab = static_cast<std::size_t>(nx) * ny;
   std::vector<double> occ(slab), ss(3 * slab), sa(3 * slab), dn(slab);
-  std::vector<std::vector<double>> crossings(nm);
-  std::vector<std::size_t> cursor(nm);
-  const double weight = 1.0 / (static_cast<double>(S) * S * S);
+  std::vector<std::pair<double, int>> events;
+  std::vector<unsigned char> parity(nm);
+  const double lineWeight = 1.0 / lines;
   for (int k = 0; k < nz; ++k)
   {
     std::fill(occ.begin(), occ.end(), 0.0);
@@ -501,14 +537,12 @@ bool VoxelizeMeshes(const std::vector<VoxelMesh>& meshes, const VoxelGrid& grid,
     {
       double yl, yh;
       VoxelInterval(grid, 1, j, yl, yh);
+      const std::size_t row = static_cast<std::size_t>(j) * nx;
       for (int l = 0; l < lines; ++l)
       {
         const double y = yl + (yh - yl) * lineY[l];
         const double z = zl + (zh - zl) * lineZ[l];
-        for (auto& c : crossings)
-        {
-          c.clear();
-        }
+        events.clear();
         const std::size_t bin = static_cast<std::size_t>(binZ(z)) * nby + binY(y);
         for (std::size_t q = binStart[bin]; q < binStart[bin + 1]; ++q)
         {
@@ -516,48 +550,51 @@ bool VoxelizeMeshes(const std::vector<VoxelMesh>& meshes, const VoxelGrid& grid,
           double x;
           if (CrossLine(pts, t, y, z, x))
           {
-            crossings[t.Mesh].push_back(x);
+            events.emplace_back(x, t.Mesh);
           }
         }
-        bool any = false;
-        for (int m = 0; m < nm; ++m)
-        {
-          std::sort(crossings[m].begin(), crossings[m].end());
-          cursor[m] = 0;
-          any = any || !crossings[m].empty();
-        }
-        if (!any)
+        if (events.empty())
         {
           continue;
         }
-        for (int i = 0; i < nx; ++i)
+        std::sort(events.begin(), events.end());
+        std::fill(parity.begin(), parity.end(), 0);
+        auto winnerNow = [&]()
         {
-          const std::size_t v = static_cast<std::size_t>(j) * nx + i;
-          for (int c = 0; c < S; ++c)
+          for (int r = 0; r < nm; ++r)
           {
-            const double x = xlo[i] + (xhi[i] - xlo[i]) * ((c + lineX[l]) / S);
-            int winner = -1;
-            for (int m = 0; m < nm; ++m)
+            if (parity[order[r]])
             {
-              const std::vector<double>& cr = crossings[m];
-              while (cursor[m] < cr.size() && cr[cursor[m]] < x)
-              {
-                ++cursor[m];
-              }
+              return order[r];
             }
-            for (int r = 0; r < nm; ++r)
-            {
-              if (cursor[order[r]] & 1u)
-              {
-                winner = order[r];
-                break;
-              }
-            }
-            if (winner < 0)
+          }
+          return -1;
+        };
+        // Deposits the inside piece [a, b] of mesh w into the voxels it spans:
+        // its length as a fraction of each voxel's x extent, and the density
+        // at the middle of its part in each voxel.
+        auto deposit = [&](double a, double b, int w)
+        {
+          const VoxelMaterial& mat = meshes[w].Material;
+          int i = std::clamp(
+            static_cast<int>(std::floor((a - grid.Origin[0]) / grid.Spacing[0] + 0.5)), 0, nx - 1);
+          while (i > 0 && xlo[i] > a)
+          {
+            --i;
+          }
+          while (i < nx - 1 && xhi[i] <= a)
+          {
+            ++i;
+          }
+          for (; i < nx && xlo[i] < b; ++i)
+          {
+            const double p0 = std::max(a, xlo[i]), p1 = std::min(b, xhi[i]);
+            if (!(p1 > p0))
             {
               continue;
             }
-            const VoxelMaterial& mat = meshes[winner].Material;
+            const double f = lineWeight * (p1 - p0) / (xhi[i] - xlo[i]);
+            const double x = 0.5 * (p0 + p1);
             double density = 1.0;
             if (mat.NoiseAmplitude > 0.0)
             {
@@ -571,14 +608,37 @@ bool VoxelizeMeshes(const std::vector<VoxelMesh>& meshes, const VoxelGrid& grid,
             {
               density *= texture->Sample(x, y, z);
             }
-            occ[v] += weight;
+            const std::size_t v = row + i;
+            occ[v] += f;
             for (int ch = 0; ch < 3; ++ch)
             {
-              ss[3 * v + ch] += weight * density * mat.Scattering[ch];
-              sa[3 * v + ch] += weight * density * mat.Absorption[ch];
+              ss[3 * v + ch] += f * density * mat.Scattering[ch];
+              sa[3 * v + ch] += f * density * mat.Absorption[ch];
             }
-            dn[v] += weight * (mat.Index - 1.0);
+            dn[v] += f * (mat.Index - 1.0);
           }
+        };
+        // Walk the line: the winner is constant between crossings.
+        std::size_t e = 0;
+        double pos = xFirst;
+        while (e < events.size() && events[e].first <= pos)
+        {
+          parity[events[e++].second] ^= 1;
+        }
+        int winner = winnerNow();
+        while (pos < xLast)
+        {
+          const double next = e < events.size() ? std::min(events[e].first, xLast) : xLast;
+          if (winner >= 0 && next > pos)
+          {
+            deposit(pos, next, winner);
+          }
+          pos = next;
+          while (e < events.size() && events[e].first <= pos)
+          {
+            parity[events[e++].second] ^= 1;
+          }
+          winner = winnerNow();
         }
       }
     }

@@ -6,14 +6,17 @@
  * Pure C++ (no VTK). The grid's points are the voxel centres; the voxel of a
  * point is its dual cell [x - h/2, x + h/2]^3 clipped to the grid's bounds
  * (so boundary voxels are half or quarter size). Each voxel is supersampled
- * with S^3 points (S = SamplesPerAxis) in a canonical multi-jittered pattern:
- * S^2 sample lines parallel to x, at distinct y and distinct z strata
- * (y = (a + (b + 1/2) / S) / S, z = (b + (a + 1/2) / S) / S of the voxel, for
- * a, b in 0..S-1), and S samples on each line at
- * x = (c + (a S + b + 1/2) / S^2) / S, so the S^3 samples have S^3 distinct x
- * values and S^2 distinct y and z values. Unlike a regular S^3 lattice, a face
- * parallel to a grid plane is then resolved to 1/S^2 (y, z) or 1/S^3 (x) of
- * the voxel rather than to 1/S.
+ * by N = S^3 lines parallel to x (S = samplesPerAxis) through the points of a
+ * rank-1 lattice in (y, z): line l at y = (l + 1/2) / N and
+ * z = ((l g mod N) + 1/2) / N of the voxel, g the generator with the largest
+ * shortest distance on the torus, so the lines fill the voxel's face evenly
+ * and have N distinct y and N distinct z strata. Each line is intersected
+ * exactly with the meshes: a voxel's occupancy is the mean over its N lines
+ * of the length of the line inside the meshes divided by the voxel's x
+ * extent. So the occupancy is exact along x, and a surface crossing the
+ * voxel is resolved in y and z by N lines rather than by S point layers; the
+ * density factor (noise, texture) is sampled at the middle of each inside
+ * piece of a line in a voxel (at least N samples per full voxel).
  *
  * Inside test: the parity of the crossings of the sample line with the mesh
  * (each line is intersected once with all triangles, through a 2D bin grid in
@@ -111,9 +114,9 @@ double MeshVolume(const VoxelMesh& mesh);
 
 /**
  * Voxelizes `meshes` (each checked by CheckClosedMesh) onto `grid` with
- * samplesPerAxis^3 samples per voxel. `texture` may be null unless a mesh
- * uses it. `progress` (may be empty) gets the fraction done and returns true
- * to abort. Returns false with `error` set on bad input or abort.
+ * samplesPerAxis^3 sample lines per voxel (samplesPerAxis in [1, 64]). `texture` may be null unless
+ * a mesh uses it. `progress` (may be empty) gets the fraction done and returns true to abort.
+ * Returns false with `error` set on bad input or abort.
  */
 bool VoxelizeMeshes(const std::vector<VoxelMesh>& meshes, const VoxelGrid& grid,
   const VoxelTexture* texture, int samplesPerAxis, VoxelVolume& out, std::string& error,

@@ -11,13 +11,14 @@
  * inputs' bounds grown by Margin on each side when Bounds is empty, i.e.
  * min > max on any axis, the default) with float point arrays:
  *  - "occupancy": the fraction of the point's voxel (its dual cell clipped to
- *    the bounds) inside the meshes, from SamplesPerAxis^3 samples per voxel
- *    (a multi-jittered pattern, see rsVoxelize.h);
- *  - "sigma_s", "sigma_a" (RGB): the average over the voxel's samples of the
- *    material's coefficients times its density factor (0 outside), i.e.
+ *    the bounds) inside the meshes, from SamplesPerAxis^3 sample lines per
+ *    voxel parallel to x, each intersected exactly with the meshes (a rank-1
+ *    lattice across the voxel, see rsVoxelize.h);
+ *  - "sigma_s", "sigma_a" (RGB): the average over the voxel's line length of
+ *    the material's coefficients times its density factor (0 outside), i.e.
  *    already weighted by the occupancy, as vtkRefractiveScatteringFilter
  *    reads them;
- *  - "n": 1 + the average over the samples of (n - 1): the occupancy-weighted
+ *  - "n": 1 + the average over the line length of (n - 1): the occupancy-weighted
  *    mix of the materials' indices and vacuum.
  *
  * Nesting and overlap: a sample inside several meshes takes the material of
@@ -82,8 +83,9 @@ public:
 
   ///@{
   /**
-   * Samples per voxel along each axis (S^3 per voxel). Default: 4. 1 samples
-   * each voxel's centre only (binary occupancy).
+   * Supersampling S: S^3 sample lines parallel to x per voxel, each
+   * intersected exactly with the meshes. Default: 4 (64 lines). 1 samples
+   * the line through each voxel's centre only (exact along x, binary across).
    */
   vtkSetClampMacro(SamplesPerAxis, int, 1, 16);
   vtkGetMacro(SamplesPerAxis, int);

@@ -336,8 +336,8 @@
         sigma_s = 1, sigma_a = 0.1, n = 1), into a 3D image of Dimensions
         points over Bounds with the point arrays occupancy (the fraction of
         each voxel, the point's dual cell clipped to the bounds, inside the
-        meshes, from Samples Per Axis cubed samples), sigma_s and sigma_a
-        (RGB, averaged over the voxel's samples, so already weighted by the
+        meshes, from Samples Per Axis cubed sample lines), sigma_s and sigma_a
+        (RGB, averaged over the voxel's lines, so already weighted by the
         occupancy) and n (1 + the average of n - 1: the occupancy-weighted mix
         with vacuum). A sample inside several meshes takes the material of the
         mesh with the smallest enclosed volume (ties: the later input): nested
@@ -433,10 +433,13 @@
                          default_values="4">
         <IntRangeDomain name="range" min="1" max="16"/>
         <Documentation>
-          Supersampling: S cubed samples per voxel (a multi-jittered pattern
-          with S cubed distinct x and S squared distinct y and z positions).
-          Default: 4 (64 samples). 1 samples each voxel's centre only (a
-          binary occupancy). The cost is proportional to S cubed.
+          Supersampling S: S cubed sample lines parallel to x per voxel (a
+          rank-1 lattice across the voxel's y-z face), each intersected exactly
+          with the meshes, so the occupancy is exact along x and resolved by S
+          cubed lines across. The density noise or texture is sampled at the
+          middle of each inside piece of a line in a voxel. Default: 4 (64
+          lines). 1 samples the line through each voxel's centre only. The
+          cost grows with S cubed.
         </Documentation>
       </IntVectorProperty>
 
