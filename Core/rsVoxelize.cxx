@@ -230,9 +230,9 @@ std::string CheckClosedMesh(const VoxelMesh& mesh)
   }
   const auto np = static_cast<std::int64_t>(mesh.Points.size() / 3);
   const std::size_t nt = mesh.Triangles.size() / 3;
-  if (nt < 4)
+  if (nt == 0)
   {
-    return "it has " + std::to_string(nt) + " triangles; a closed surface needs at least 4";
+    return "it has no triangles";
   }
   for (double v : mesh.Points)
   {
@@ -291,16 +291,16 @@ std::string CheckClosedMesh(const VoxelMesh& mesh)
       std::to_string(key % static_cast<std::uint64_t>(np)) + ")";
   };
   std::ostringstream os;
-  if (open)
-  {
-    os << "it is open: " << open << " edges belong to only one triangle (e.g. the edge between "
-       << "points " << edgeName(example[0]) << ")";
-  }
-  else if (nonManifold)
+  if (nonManifold)
   {
     os << "it is non-manifold: " << nonManifold
        << " edges are shared by more than two triangles (e.g. points " << edgeName(example[1])
        << ")";
+  }
+  else if (open)
+  {
+    os << "it is open: " << open << " edges belong to only one triangle (e.g. the edge between "
+       << "points " << edgeName(example[0]) << ")";
   }
   else if (misoriented)
   {

@@ -56,6 +56,7 @@ int vtkAssignMaterialFilter::RequestData(
     vtkErrorMacro("The input must be a vtkPolyData.");
     return 1;
   }
+  output->Initialize();
   for (int c = 0; c < 3; ++c)
   {
     if (!std::isfinite(this->Scattering[c]) || this->Scattering[c] < 0.0 ||

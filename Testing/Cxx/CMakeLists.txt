@@ -7,7 +7,9 @@ set(filter_tests
   TestRefractiveScatteringBadInput.cxx
   TestRefractiveScatteringNoDevice.cxx
   TestRefractiveScatteringLattice.cxx
-  TestVoxelizeMaterialsOccupancy.cxx)
+  TestVoxelizeMaterialsOccupancy.cxx
+  TestVoxelizeMaterialsNesting.cxx
+  TestVoxelizeMaterialsBadInput.cxx)
 create_test_sourcelist(filter_test_sources RefractiveScatteringFilterTests.cxx ${filter_tests})
 add_executable(RefractiveScatteringFilterTests ${filter_test_sources} rsTestUtilities.h
   rsSceneTestUtilities.h)
