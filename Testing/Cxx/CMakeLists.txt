@@ -9,7 +9,9 @@ set(filter_tests
   TestRefractiveScatteringLattice.cxx
   TestVoxelizeMaterialsOccupancy.cxx
   TestVoxelizeMaterialsNesting.cxx
-  TestVoxelizeMaterialsBadInput.cxx)
+  TestVoxelizeMaterialsBadInput.cxx
+  TestVoxelizeMaterialsHeterogeneous.cxx
+  TestOpticalMaterial.cxx)
 create_test_sourcelist(filter_test_sources RefractiveScatteringFilterTests.cxx ${filter_tests})
 add_executable(RefractiveScatteringFilterTests ${filter_test_sources} rsTestUtilities.h
   rsSceneTestUtilities.h)
