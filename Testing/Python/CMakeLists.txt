@@ -15,3 +15,13 @@ add_test(NAME RefractiveScattering-Python-Plugin
 set_tests_properties(RefractiveScattering-Python-Plugin PROPERTIES
   TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback")
+
+# Scene inputs (Optical Material, Assign Material, Voxelize Materials) from
+# pvpython, feeding Refractive Scattering.
+add_test(NAME RefractiveScattering-Python-SceneInputs
+  COMMAND "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestSceneInputs.py"
+    "$<TARGET_FILE:RefractiveScattering>")
+set_tests_properties(RefractiveScattering-Python-SceneInputs PROPERTIES
+  TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAIL: ")
