@@ -14,3 +14,18 @@ if (BUILD_TESTING)
     PASS_REGULAR_EXPRESSION "wrote the irradiance volume"
     FAIL_REGULAR_EXPRESSION "Traceback|ERROR")
 endif ()
+
+# Scene-input examples (issue 6): meshes and a scalar field turned into
+# material volumes, lit, and written under the build tree.
+if (BUILD_TESTING)
+  foreach (example IN ITEMS torus_in_sphere spheres_in_cube noise_cloud wavelet_material)
+    add_test(NAME RefractiveScattering-Example-${example}
+      COMMAND "${RS_PVPYTHON}" --force-offscreen-rendering
+              "${CMAKE_CURRENT_SOURCE_DIR}/pvpython/${example}.py"
+              "$<TARGET_FILE:RefractiveScattering>" "${CMAKE_CURRENT_BINARY_DIR}/${example}.vti" 32)
+    set_tests_properties(RefractiveScattering-Example-${example} PROPERTIES
+      TIMEOUT 300
+      PASS_REGULAR_EXPRESSION "wrote the irradiance volume"
+      FAIL_REGULAR_EXPRESSION "Traceback|ERROR|ERR\\|")
+  endforeach ()
+endif ()
