@@ -8,6 +8,7 @@
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include <string>
 
 vtkStandardNewMacro(vtkOpticalMaterialFilter);
+vtkCxxSetObjectMacro(vtkOpticalMaterialFilter, ExtinctionFunction, vtkPiecewiseFunction);
 
 namespace
 {
@@ -103,12 +105,31 @@ std::string CheckPoints(const std::vector<double>& flat, int width, double lo, d
 vtkOpticalMaterialFilter::vtkOpticalMaterialFilter()
   : Density(1.0)
   , UseScalarRange(true)
+  , ExtinctionFunction(nullptr)
+  , UseExtinctionFunction(false)
   , ExtinctionPoints{ 0.0, 0.0, 1.0, 1.0 }
   , AlbedoPoints{ 0.0, 0.9, 0.9, 0.9, 1.0, 0.9, 0.9, 0.9 }
   , IndexPoints{ 0.0, 1.0, 1.0, 1.0 }
 {
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+//------------------------------------------------------------------------------
+vtkOpticalMaterialFilter::~vtkOpticalMaterialFilter()
+{
+  this->SetExtinctionFunction(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkOpticalMaterialFilter::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->ExtinctionFunction)
+  {
+    t = std::max(t, this->ExtinctionFunction->GetMTime());
+  }
+  return t;
 }
 
 //------------------------------------------------------------------------------
@@ -260,6 +281,26 @@ int vtkOpticalMaterialFilter::RequestData(
       return 1;
     }
   }
+  vtkPiecewiseFunction* function = this->UseExtinctionFunction ? this->ExtinctionFunction : nullptr;
+  if (this->UseExtinctionFunction)
+  {
+    if (!function || function->GetSize() < 1)
+    {
+      vtkErrorMacro("UseExtinctionFunction is on but the extinction function has no point.");
+      return 1;
+    }
+    for (int i = 0; i < function->GetSize(); ++i)
+    {
+      double node[4];
+      function->GetNodeValue(i, node);
+      if (!std::isfinite(node[0]) || !std::isfinite(node[1]) || node[1] < 0.0)
+      {
+        vtkErrorMacro("The extinction function has the value "
+          << node[1] << " at s = " << node[0] << "; it must be finite and non-negative.");
+        return 1;
+      }
+    }
+  }
   if (!std::isfinite(this->Density))
   {
     vtkErrorMacro("Density must be finite.");
@@ -312,8 +353,15 @@ int vtkOpticalMaterialFilter::RequestData(
       continue;
     }
     const double s = this->UseScalarRange ? (value - lo) * scale : value;
-    double e, a[3], ni;
-    extinction.Evaluate(s, &e);
+    double e = 0.0, a[3], ni = 1.0;
+    if (function)
+    {
+      e = function->GetValue(s);
+    }
+    else
+    {
+      extinction.Evaluate(s, &e);
+    }
     albedo.Evaluate(s, a);
     index.Evaluate(s, &ni);
     const double sigmaT = this->Density * e;
@@ -353,6 +401,8 @@ void vtkOpticalMaterialFilter::PrintSelf(ostream& os, vtkIndent indent)
     os << "\n";
   };
   printList("ExtinctionPoints (s, e)", this->ExtinctionPoints);
+  os << indent << "UseExtinctionFunction: " << (this->UseExtinctionFunction ? "On" : "Off") << "\n";
+  os << indent << "ExtinctionFunction: " << this->ExtinctionFunction << "\n";
   printList("AlbedoPoints (s, r, g, b)", this->AlbedoPoints);
   printList("IndexPoints (s, n)", this->IndexPoints);
 }

@@ -42,6 +42,8 @@
 
 #include <vector> // for std::vector
 
+class vtkPiecewiseFunction;
+
 class VTKREFRACTIVESCATTERINGFILTERS_EXPORT vtkOpticalMaterialFilter : public vtkImageAlgorithm
 {
 public:
@@ -86,14 +88,34 @@ public:
   int GetNumberOfIndexPoints() const;
   ///@}
 
+  ///@{
+  /**
+   * Optional extinction function as a vtkPiecewiseFunction (ParaView's
+   * transfer-function editor), used instead of the extinction points when
+   * UseExtinctionFunction is on: E(s) = function value at s (same scalar
+   * convention as the points: normalised with UseScalarRange). Defaults:
+   * none, off.
+   */
+  void SetExtinctionFunction(vtkPiecewiseFunction* function);
+  vtkGetObjectMacro(ExtinctionFunction, vtkPiecewiseFunction);
+  vtkSetMacro(UseExtinctionFunction, bool);
+  vtkGetMacro(UseExtinctionFunction, bool);
+  vtkBooleanMacro(UseExtinctionFunction, bool);
+  ///@}
+
+  /** Also watches the extinction function. */
+  vtkMTimeType GetMTime() override;
+
 protected:
   vtkOpticalMaterialFilter();
-  ~vtkOpticalMaterialFilter() override = default;
+  ~vtkOpticalMaterialFilter() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double Density;      // extinction scale
-  bool UseScalarRange; // normalised control points
+  double Density;                           // extinction scale
+  bool UseScalarRange;                      // normalised control points
+  vtkPiecewiseFunction* ExtinctionFunction; // optional E(s)
+  bool UseExtinctionFunction;               // E(s) from ExtinctionFunction
 
   std::vector<double> ExtinctionPoints; // s, e pairs in insertion order
   std::vector<double> AlbedoPoints;     // s, r, g, b

@@ -90,11 +90,55 @@
       </IntVectorProperty>
 
       <!-- The transfer functions are tables of control points (like Refractive
-           Scattering's Additional Lights), flat lists in Python. ParaView's
-           transfer_function_editor panel widget edits a ProxyProperty that
-           holds a vtkPiecewiseFunction proxy with values in [0, 1]; it has no
-           RGB (albedo) variant for a filter property and cannot express
-           n >= 1, so the three functions are kept alike as tables. -->
+           Scattering's Additional Lights), flat lists in Python. The
+           extinction can instead come from ParaView's own transfer-function
+           editor (panel_widget="transfer_function_editor" on a ProxyProperty
+           holding a PiecewiseFunction proxy, values in [0, 1], scaled by
+           Density). The albedo (RGB) and the index (n >= 1) stay tables:
+           5.11's editor widget for filter properties edits a
+           vtkPiecewiseFunction only, whose values the widget keeps in
+           [0, 1]. -->
+      <IntVectorProperty name="UseExtinctionFunction"
+                         label="Use Extinction Editor"
+                         command="SetUseExtinctionFunction"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Take the extinction E(s) from Extinction Function (ParaView's
+          transfer-function editor) instead of Extinction Points. Default:
+          off. The function's x axis follows Use Scalar Range like the points
+          (normalised [0, 1] by default); its values, in [0, 1], are scaled by
+          Density. Its default is the ramp (0, 0), (1, 1).
+        </Documentation>
+      </IntVectorProperty>
+
+      <ProxyProperty name="ExtinctionFunction"
+                     label="Extinction Function"
+                     command="SetExtinctionFunction"
+                     panel_widget="transfer_function_editor">
+        <ProxyGroupDomain name="groups">
+          <Group name="piecewise_functions"/>
+        </ProxyGroupDomain>
+        <ProxyListDomain name="proxy_list">
+          <Proxy group="piecewise_functions" name="PiecewiseFunction"/>
+        </ProxyListDomain>
+        <Documentation>
+          The extinction transfer function as a piecewise function, edited
+          with ParaView's transfer-function editor; used when Use Extinction
+          Editor is on. Default: ParaView's PiecewiseFunction default, the
+          ramp (0, 0) to (1, 1). In Python:
+          ExtinctionFunction.Points = [x0, y0, 0.5, 0, x1, y1, 0.5, 0, ...]
+          (x, value, midpoint, sharpness per point).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="UseExtinctionFunction"
+                                   value="1"/>
+        </Hints>
+      </ProxyProperty>
+
       <DoubleVectorProperty name="ExtinctionPoints"
                             label="Extinction Points"
                             command="AddExtinctionPoint"
@@ -167,6 +211,8 @@
         <Property name="Density"/>
         <Property name="UseScalarRange"/>
         <Property name="ExtinctionPoints"/>
+        <Property name="UseExtinctionFunction"/>
+        <Property name="ExtinctionFunction"/>
         <Property name="AlbedoPoints"/>
         <Property name="IndexPoints"/>
       </PropertyGroup>

@@ -10,6 +10,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkOpticalMaterialFilter.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkShortArray.h"
 #include "vtkSmartPointer.h"
@@ -154,6 +155,37 @@ int TestOpticalMaterial(int, char*[])
     ok &= Expect(g->GetOutput(), 3, 0.25, grey, 1.2, "float, normalised 0.25");
   }
 
+  // The extinction from a vtkPiecewiseFunction (ParaView's editor), in the
+  // normalised range: a step from 0 to 1 at the middle, then 1 -> 0.5.
+  {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName("s");
+    auto image = Image(a, { 0.0, 4.0, 5.0, 7.5, 10.0, 2.0 }); // range [0, 10]
+    vtkNew<vtkPiecewiseFunction> function;
+    function->AddPoint(0.0, 0.0);
+    function->AddPoint(0.4, 0.0);
+    function->AddPoint(0.6, 1.0);
+    function->AddPoint(1.0, 0.5);
+    vtkNew<vtkOpticalMaterialFilter> f;
+    f->SetInputData(image);
+    f->SetExtinctionFunction(function);
+    f->Update();
+    const double grey[3] = { 0.9, 0.9, 0.9 };
+    // Off: the points (default ramp) are used.
+    ok &= Expect(f->GetOutput(), 3, 0.75, grey, 1.0, "function set but off: the ramp");
+    f->UseExtinctionFunctionOn();
+    f->SetDensity(4.0);
+    f->Update();
+    ok &= Expect(f->GetOutput(), 0, 0.0, grey, 1.0, "function, s = 0");
+    ok &= Expect(f->GetOutput(), 2, 4.0 * 0.5, grey, 1.0, "function, s = 0.5");
+    ok &= Expect(f->GetOutput(), 3, 4.0 * 0.8125, grey, 1.0, "function, s = 0.75");
+    ok &= Expect(f->GetOutput(), 4, 4.0 * 0.5, grey, 1.0, "function, s = 1");
+    // Editing the function re-executes the filter (its MTime is watched).
+    function->AddPoint(1.0, 0.25);
+    f->Update();
+    ok &= Expect(f->GetOutput(), 4, 4.0 * 0.25, grey, 1.0, "function edited, s = 1");
+  }
+
   // Bad input: an error, an empty output, then recovery.
   {
     vtkNew<vtkDoubleArray> a;
@@ -197,6 +229,8 @@ int TestOpticalMaterial(int, char*[])
         [](vtkOpticalMaterialFilter* f) { f->RemoveAllExtinctionPoints(); } },
       { "NaN control point", "non-finite",
         [](vtkOpticalMaterialFilter* f) { f->AddIndexPoint(std::nan(""), 1.0); } },
+      { "editor on without a function", "extinction function has no point",
+        [](vtkOpticalMaterialFilter* f) { f->UseExtinctionFunctionOn(); } },
     };
     vtkNew<rstest::ErrorObserver> obs;
     for (const Case& c : cases)

@@ -109,6 +109,20 @@ def test_optical_material_wavelet():
         worst = max(worst, abs(n.GetValue(i) - (1.0 + 0.5 * t)))
     check("absolute control points from Python: exact piecewise-linear values", worst < 1e-5,
           "worst %g, errors %s" % (worst, errors))
+    # The extinction from ParaView's transfer-function editor (a PiecewiseFunction proxy).
+    material.UseScalarRange = 1
+    material.AlbedoPoints = [0.0, 0.8, 0.8, 0.8, 1.0, 0.8, 0.8, 0.8]
+    material.UseExtinctionEditor = 1
+    material.ExtinctionFunction.Points = [0.0, 0.0, 0.5, 0.0, 0.5, 1.0, 0.5, 0.0,
+                                          1.0, 1.0, 0.5, 0.0]
+    out, errors = run(material)
+    ss = out.GetPointData().GetArray("sigma_s")
+    worst = 0.0
+    for i in range(0, out.GetNumberOfPoints(), 37):
+        t = (rt.GetValue(i) - lo) / (hi - lo)
+        worst = max(worst, abs(ss.GetComponent(i, 0) - 0.8 * 0.5 * min(2.0 * t, 1.0)))
+    check("ExtinctionFunction (the editor's piecewise function) drives the extinction",
+          worst < 1e-5, "worst %g, errors %s" % (worst, errors))
     source2, _ = run(wavelet)
     check("the Wavelet's output is not modified",
           source2.GetPointData().GetNumberOfArrays() == 1, "arrays: %d" %
