@@ -441,6 +441,12 @@ bool VoxelizeMeshes(const std::vector<VoxelMesh>& meshes, const VoxelGrid& grid,
       return va < vb;
     });
 
+  if (tris.size() > 0xFFFFFFFFu)
+  {
+    error = "more than 2^32 - 1 triangles";
+    return false;
+  }
+
   // 2D bins in (y, z) over the grid's bounds, one per voxel column.
   const double ylo = grid.Origin[1], zlo = grid.Origin[2];
   const double by = grid.Spacing[1], bz = grid.Spacing[2];
@@ -491,11 +497,6 @@ bool VoxelizeMeshes(const std::vector<VoxelMesh>& meshes, const VoxelGrid& grid,
         }
       }
     }
-  }
-  if (tris.size() > 0xFFFFFFFFu)
-  {
-    error = "too many triangles";
-    return false;
   }
 
   const std::size_t np = static_cast<std::size_t>(nx) * ny * nz;

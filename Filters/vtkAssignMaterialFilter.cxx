@@ -57,6 +57,9 @@ int vtkAssignMaterialFilter::RequestData(
     return 1;
   }
   output->Initialize();
+  // VTK 9.2's pipeline leaves AbortExecute set after an abort; without this
+  // every later execution would abort too.
+  this->SetAbortExecute(0);
   for (int c = 0; c < 3; ++c)
   {
     if (!std::isfinite(this->Scattering[c]) || this->Scattering[c] < 0.0 ||

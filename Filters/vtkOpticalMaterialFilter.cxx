@@ -206,6 +206,9 @@ int vtkOpticalMaterialFilter::RequestData(
     return 1;
   }
   output->Initialize();
+  // VTK 9.2's pipeline leaves AbortExecute set after an abort; without this
+  // every later execution would abort too.
+  this->SetAbortExecute(0);
   if (!input)
   {
     vtkErrorMacro("The input must be a vtkImageData.");

@@ -175,6 +175,9 @@ int vtkVoxelizeMaterialsFilter::RequestData(
     return 1;
   }
   output->Initialize();
+  // VTK 9.2's pipeline leaves AbortExecute set after an abort; without this
+  // every later execution would abort too.
+  this->SetAbortExecute(0);
 
   const int nInputs = inputVector[0]->GetNumberOfInformationObjects();
   if (nInputs < 1)

@@ -221,6 +221,43 @@ int TestVoxelizeMaterialsBadInput(int, char*[])
     ok = false;
   }
 
+  // Abort: a progress observer aborts the run; the output is empty, and the
+  // next run is complete.
+  {
+    class AbortAtHalf : public vtkCommand
+    {
+    public:
+      static AbortAtHalf* New() { return new AbortAtHalf; }
+      void Execute(vtkObject* caller, unsigned long, void* data) override
+      {
+        if (this->Armed && *static_cast<double*>(data) >= 0.5)
+        {
+          static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+        }
+      }
+      bool Armed = true;
+    };
+    vtkNew<AbortAtHalf> abort;
+    vtkNew<vtkVoxelizeMaterialsFilter> vox;
+    vox->SetInputData(good);
+    vox->SetDimensions(24, 24, 24);
+    vox->AddObserver(vtkCommand::ProgressEvent, abort);
+    vox->Update();
+    const vtkIdType aborted = vox->GetOutput()->GetNumberOfPoints();
+    abort->Armed = false;
+    vox->SetSamplesPerAxis(3); // a change, so that the filter runs again
+    vox->Update();
+    const vtkIdType next = vox->GetOutput()->GetNumberOfPoints();
+    std::printf("abort at half way: %lld output points; next run %lld\n",
+      static_cast<long long>(aborted), static_cast<long long>(next));
+    if (aborted != 0 || next != 24 * 24 * 24)
+    {
+      std::printf("ERROR: aborting gave %lld points (expected 0), the next run %lld\n",
+        static_cast<long long>(aborted), static_cast<long long>(next));
+      ok = false;
+    }
+  }
+
   // Assign Material: the input's field data stays untouched; a bad value is an error.
   {
     vtkNew<vtkAssignMaterialFilter> assign;
