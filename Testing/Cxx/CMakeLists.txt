@@ -11,14 +11,16 @@ set(filter_tests
   TestVoxelizeMaterialsNesting.cxx
   TestVoxelizeMaterialsBadInput.cxx
   TestVoxelizeMaterialsHeterogeneous.cxx
-  TestOpticalMaterial.cxx)
+  TestOpticalMaterial.cxx
+  TestVoxelizeMaterialsExactHits.cxx)
 create_test_sourcelist(filter_test_sources RefractiveScatteringFilterTests.cxx ${filter_tests})
 add_executable(RefractiveScatteringFilterTests ${filter_test_sources} rsTestUtilities.h
   rsSceneTestUtilities.h)
 target_link_libraries(RefractiveScatteringFilterTests PRIVATE
   RefractiveScattering::Filters RefractiveScatteringCore VTK::CommonMath
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingCore
-  VTK::CommonTransforms VTK::CommonComputationalGeometry VTK::FiltersGeneral VTK::FiltersSources)
+  VTK::CommonTransforms VTK::CommonComputationalGeometry VTK::FiltersGeneral VTK::FiltersSources
+  VTK::FiltersCore)
 target_compile_options(RefractiveScatteringFilterTests PRIVATE ${rs_warning_flags})
 foreach (test IN LISTS filter_tests)
   get_filename_component(name "${test}" NAME_WE)
