@@ -9,7 +9,10 @@ add_library(RefractiveScatteringCore STATIC
   rsLightTransport.h
   rsScene.h
   rsView.cxx
-  rsView.h)
+  rsView.h
+  rsNoise.h
+  rsVoxelize.cxx
+  rsVoxelize.h)
 target_include_directories(RefractiveScatteringCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(RefractiveScatteringCore
   PUBLIC glm::glm

@@ -36,3 +36,13 @@ set_tests_properties(RefractiveScattering-Python-ImageBaselines PROPERTIES
   TIMEOUT 300
   PASS_REGULAR_EXPRESSION "image baselines: OK"
   FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
+
+# Scene inputs (Optical Material, Assign Material, Voxelize Materials) from
+# pvpython, feeding Refractive Scattering.
+add_test(NAME RefractiveScattering-Python-SceneInputs
+  COMMAND "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestSceneInputs.py"
+    "$<TARGET_FILE:RefractiveScattering>")
+set_tests_properties(RefractiveScattering-Python-SceneInputs PROPERTIES
+  TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAIL: ")
