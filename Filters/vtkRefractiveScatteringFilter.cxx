@@ -957,6 +957,35 @@ int vtkRefractiveScatteringFilter::RequestData(
   fd->AddArray(FieldScalar("LatticeConverged", result.lattice.converged ? 1.0 : 0.0));
   fd->AddArray(FieldScalar("LatticeSeconds", result.lattice.seconds));
   fd->AddArray(FieldScalar("ViewSeconds", view.seconds));
+  // What a renderer needs to redo the view pass from this output alone (the
+  // render-view representation): the lights (12 numbers each, as
+  // AddAdditionalLight) and the ground plane's deposit map.
+  vtkNew<vtkDoubleArray> lightTable;
+  lightTable->SetName("Lights");
+  lightTable->SetNumberOfComponents(12);
+  for (const auto& l : lights)
+  {
+    const double type = l.type == rs::Light::Type::Directional ? 0.0
+      : l.type == rs::Light::Type::Point                       ? 1.0
+                                                               : 2.0;
+    const double row[12] = { type, l.position.x, l.position.y, l.position.z, l.focalPoint.x,
+      l.focalPoint.y, l.focalPoint.z, l.color.x, l.color.y, l.color.z, l.intensity, l.coneAngle };
+    lightTable->InsertNextTuple(row);
+  }
+  fd->AddArray(lightTable);
+  if (plane.enabled)
+  {
+    const rs::PlaneIrradiance& pm = result.plane;
+    vtkNew<vtkDoubleArray> geometry;
+    geometry->SetName("GroundPlaneMap");
+    geometry->SetNumberOfComponents(12);
+    const double row[12] = { plane.origin.x, plane.origin.y, plane.origin.z, plane.normal.x,
+      plane.normal.y, plane.normal.z, pm.origin.x, pm.origin.y, pm.origin.z, pm.texel,
+      static_cast<double>(pm.nu), static_cast<double>(pm.nv) };
+    geometry->InsertNextTuple(row);
+    fd->AddArray(geometry);
+    fd->AddArray(PointArray("GroundPlaneIrradiance", pm.irradiance));
+  }
   vtkNew<vtkStringArray> device;
   device->SetName("Device");
   device->InsertNextValue(result.deviceName);

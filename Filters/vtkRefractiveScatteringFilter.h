@@ -58,7 +58,12 @@
  * isotropic phase function, then continue straight to the optional ground
  * plane or the environment. Changing only the camera, the image settings,
  * the exposure or the plane's shading reuses the irradiance volume: only the
- * view pass runs (field data IrradianceReused = 1, ViewSeconds).
+ * view pass runs (field data IrradianceReused = 1, ViewSeconds). Port 0's
+ * field data also carries what a renderer needs to redo the view pass from
+ * it: Lights (12 components per light, as AddAdditionalLight(), the
+ * environment's lights included), and with a ground plane GroundPlaneMap
+ * (plane origin, normal, map corner, texel size, texels along U and V) and
+ * GroundPlaneIrradiance (RGB per texel, W / world unit^2).
  *
  * @warning Runs on an OpenCL 1.2 device (Device: "auto" picks the first GPU,
  * else the first device; the environment variable RS_OPENCL_DEVICE overrides
