@@ -22,9 +22,13 @@
 #include "rsTestUtilities.h"
 
 #include "vtkCamera.h"
+#include "vtkExecutive.h"
+#include "vtkPNGWriter.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <fstream>
 #include <vector>
 
 namespace
@@ -127,6 +131,118 @@ bool TestSlab()
     Fail("pixel (0, 0) is not the lower left of the image");
   ok &= Field(img, "IrradianceReused") == 1.0 ||
     Fail("a camera-only change recomputed the irradiance volume");
+  return ok;
+}
+
+/**
+ * Environment maps from files: a Radiance .hdr (written here by hand, RGBE
+ * pixels 32, 64, 128 with exponent 131 decode to exactly 1, 2, 4) and an
+ * 8-bit PNG (128 decodes from sRGB to 0.2158605); bad environments, a bad
+ * camera and a view pass beyond the device memory give errors and empty
+ * outputs.
+ */
+bool TestEnvironmentFilesAndErrors()
+{
+  bool ok = true;
+  const double origin[3] = { 0, 0, 0 };
+  const double sa = 0.05;
+  vtkSmartPointer<vtkImageData> slab = rstest::MakeVolume(8, 8, 11, 1.0, origin,
+    [&](int, int, int, float*, float* a, float&)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        a[c] = static_cast<float>(sa);
+      }
+    });
+  const std::string hdr = "rs_test_environment.hdr", png = "rs_test_environment.png";
+  {
+    std::ofstream out(hdr, std::ios::binary);
+    out << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8 +X 16\n";
+    for (int p = 0; p < 16 * 8; ++p)
+    {
+      const unsigned char rgbe[4] = { 32, 64, 128, 131 };
+      out.write(reinterpret_cast<const char*>(rgbe), 4);
+    }
+  }
+  {
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(16, 8, 1);
+    image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    std::fill_n(static_cast<unsigned char*>(image->GetScalarPointer()), 16 * 8 * 3, 128);
+    vtkNew<vtkPNGWriter> w;
+    w->SetInputData(image);
+    w->SetFileName(png.c_str());
+    w->Write();
+  }
+  vtkNew<rstest::ErrorObserver> errors;
+  vtkNew<vtkRefractiveScatteringFilter> f;
+  f->AddObserver(vtkCommand::ErrorEvent, errors);
+  f->AddObserver(vtkCommand::WarningEvent, errors);
+  f->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  f->SetInputData(slab);
+  f->SetEnvironmentLightSamples(0); // background only: no lights but the key light
+  f->MultipleScatteringOff();
+  f->AutoCameraOff();
+  f->CameraParallelProjectionOn();
+  f->SetCameraPosition(3.5, 3.5, 50.0);
+  f->SetCameraFocalPoint(3.5, 3.5, 0.0);
+  f->SetCameraViewUp(0, 1, 0);
+  f->SetCameraParallelScale(2.0);
+  f->SetImageSize(4, 4);
+  const double T = std::exp(-sa * 10.0);
+  const double expected[2][3] = { { T, 2 * T, 4 * T },
+    { 0.2158605 * T, 0.2158605 * T, 0.2158605 * T } };
+  for (int k = 0; k < 2; ++k)
+  {
+    f->SetEnvironmentFileName(k == 0 ? hdr.c_str() : png.c_str());
+    f->Update();
+    vtkDataArray* L = Array(Image(f), "Radiance");
+    if (!L || errors->ErrorCount)
+    {
+      std::printf("%s", errors->Errors.c_str());
+      return Fail("the environment file was not read");
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      ok &= Near(k == 0 ? "HDR environment through the slab" : "PNG environment through the slab",
+        L->GetComponent(5, c), expected[k][c], 1e-4);
+    }
+  }
+
+  auto expectError = [&](const char* what, const char* needle)
+  {
+    errors->Clear();
+    f->Update();
+    const bool empty =
+      f->GetOutput()->GetNumberOfPoints() == 0 && Image(f)->GetNumberOfPoints() == 0;
+    const bool named = errors->Errors.find(needle) != std::string::npos;
+    // The message without VTK's "ERROR: In file, line" prefix.
+    const std::size_t colon = errors->Errors.find("): ");
+    const std::string message =
+      colon == std::string::npos ? "(no error)" : errors->Errors.substr(colon + 3, 120);
+    std::printf("  %s %s: %s\n", empty && named ? "ok " : "ERROR:", what,
+      message.substr(0, message.find('\n')).c_str());
+    return empty && named;
+  };
+  f->SetEnvironmentFileName("no/such/environment.hdr");
+  ok &= expectError("missing environment file", "environment map");
+  f->SetEnvironmentFileName(nullptr);
+  vtkSmartPointer<vtkImageData> negative = UniformEnvironment(1.0, -1.0, 1.0);
+  f->SetEnvironmentData(negative);
+  ok &= expectError("negative environment radiance", "negative");
+  f->SetEnvironmentData(nullptr);
+  f->SetCameraViewUp(0, 0, 1); // parallel to the view direction
+  ok &= expectError("view-up along the view direction", "view-up");
+  f->SetCameraViewUp(0, 1, 0);
+  f->SetImageSize(4096, 4096);
+  setenv("RS_TEST_DEVICE_MEMORY_CAP", "60000000", 1);
+  ok &= expectError("view pass beyond the device memory", "out of device memory");
+  unsetenv("RS_TEST_DEVICE_MEMORY_CAP");
+  f->SetImageSize(4, 4);
+  errors->Clear();
+  f->Update();
+  ok &= (errors->ErrorCount == 0 && Image(f)->GetNumberOfPoints() == 16) ||
+    Fail("the filter did not recover after the errors");
   return ok;
 }
 
@@ -337,6 +453,8 @@ int TestRefractiveScatteringView(int, char*[])
   bool ok = true;
   std::printf("Absorbing slab and image orientation:\n");
   ok &= TestSlab();
+  std::printf("Environment files and view errors:\n");
+  ok &= TestEnvironmentFilesAndErrors();
   std::printf("Caching of the irradiance volume:\n");
   ok &= TestCaching();
   std::printf("Refractive sphere:\n");
