@@ -23,6 +23,8 @@
 //     light rays' deposits form a caustic ring. Its radius must match the
 //     turning point of the landing height of rays traced independently (RK4
 //     on the ray equation with the analytic index) within 1 voxel.
+//  6. The environment sampled into directional lights keeps its power and
+//     directions (see TestEnvironmentLights).
 #include "rsLatticeTestUtilities.h"
 #include "rsLightTransport.h"
 
@@ -387,6 +389,83 @@ bool TestCaustic(rs::LightTransport& t)
 }
 }
 
+/**
+ * The environment as lights: the pixels' solid angles partition the sphere,
+ * so a uniform radiance L gives lights whose irradiances sum to 4 pi L; a
+ * single bright pixel becomes one light coming from that pixel's direction
+ * (the image centre is forward = up x right = -Z: light travelling along +Z),
+ * carrying L dOmega of that pixel; with a ground plane the directions below
+ * it are dropped, leaving about half.
+ */
+bool TestEnvironmentLights()
+{
+  bool ok = true;
+  rs::EnvironmentMap env = UniformEnvironment(glm::dvec3(0.5, 1.0, 2.0));
+  env.width = 64;
+  env.height = 32;
+  env.radiance.assign(3 * 64 * 32, 0.0f);
+  for (int p = 0; p < 64 * 32; ++p)
+  {
+    env.radiance[3 * p] = 0.5f;
+    env.radiance[3 * p + 1] = 1.0f;
+    env.radiance[3 * p + 2] = 2.0f;
+  }
+  const std::vector<rs::Light> lights =
+    rs::EnvironmentLights(env, 32, glm::dvec3(0.0), 1.0, nullptr);
+  glm::dvec3 sum(0.0);
+  for (const auto& l : lights)
+  {
+    sum += l.strength();
+  }
+  double worst = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    worst = std::max(worst, std::abs(sum[c] / (4.0 * Pi * env.radiance[c]) - 1.0));
+  }
+  std::printf(
+    "Environment lights: %zu lights, sum of E against 4 pi L: %.2e\n", lights.size(), worst);
+  ok &= Check(
+    lights.size() == 32 && worst < 1e-9, "a uniform environment's lights do not sum to 4 pi L");
+
+  // One bright pixel at the image centre (u = v = 1/2 lies between pixels
+  // 31/32 and 15/16: light pixel (32, 16), whose centre is just off -Z).
+  env.radiance.assign(3 * 64 * 32, 0.0f);
+  const int i = 32, j = 16;
+  env.radiance[3 * (i + 64 * j) + 1] = 100.0f;
+  const std::vector<rs::Light> one = rs::EnvironmentLights(env, 256, glm::dvec3(0.0), 1.0, nullptr);
+  const double lon = ((i + 0.5) / 64 - 0.5) * 2.0 * Pi, lat0 = -0.5 * Pi + j * Pi / 32;
+  const double dOmega = 2.0 * Pi / 64 * (std::sin(lat0 + Pi / 32) - std::sin(lat0));
+  const glm::dvec3 from(std::cos(lat0 + Pi / 64) * std::sin(lon), std::sin(lat0 + Pi / 64),
+    -std::cos(lat0 + Pi / 64) * std::cos(lon));
+  bool found = one.size() == 1;
+  if (found)
+  {
+    const glm::dvec3 d = glm::normalize(one[0].position - one[0].focalPoint); // towards the light
+    std::printf(
+      "  one pixel: E %.5f (L dOmega %.5f), from (%.3f %.3f %.3f), pixel at (%.3f %.3f %.3f)\n",
+      one[0].strength().y, 100.0 * dOmega, d.x, d.y, d.z, from.x, from.y, from.z);
+    found = std::abs(one[0].strength().y / (100.0 * dOmega) - 1.0) < 1e-9 &&
+      glm::dot(d, from) > std::cos(0.2); // within the Fibonacci cell of 256 directions
+  }
+  ok &= Check(found, "a single bright pixel does not become one light from its direction");
+
+  // A ground plane z = -2 under the scene: the lower hemisphere is dropped.
+  rs::GroundPlane plane;
+  plane.enabled = true;
+  plane.origin = glm::dvec3(0, 0, -2);
+  env.radiance.assign(3 * 64 * 32, 1.0f);
+  const std::vector<rs::Light> upper = rs::EnvironmentLights(env, 64, glm::dvec3(0.0), 1.0, &plane);
+  bool above = true;
+  for (const auto& l : upper)
+  {
+    above &= l.position.z >= 0.0;
+  }
+  std::printf("  with a ground plane: %zu of 64 lights kept\n", upper.size());
+  ok &= Check(above && upper.size() >= 28 && upper.size() <= 36,
+    "the ground plane does not hide the lower half of the environment");
+  return ok;
+}
+
 int TestViewPass(int, char*[])
 {
   rs::LightTransport t;
@@ -395,5 +474,6 @@ int TestViewPass(int, char*[])
   ok &= TestGradientIndex(t);
   ok &= TestPlane(t);
   ok &= TestCaustic(t);
+  ok &= TestEnvironmentLights();
   return ok ? 0 : 1;
 }
