@@ -2115,6 +2115,25 @@ bool LightTransport::Render(const MaterialVolume& material, const std::vector<fl
       " -DRS_ROULETTE=" + FloatLiteral(RouletteThreshold);
     cl::Program& program = I.Program("rsMarch.cl", rsMarchKernel, options);
     cl::Kernel kv(program, "rs_view");
+    if (gp.enabled && texels > 0)
+    {
+      // The unobstructed light, blurred like the deposits, into the map.
+      cl::Kernel kd(program, "rs_plane_direct_map");
+      cl_int4 mapCounts = Int4(plane.nu, plane.nv, static_cast<int>(lights.size()));
+      kd.setArg(0, bPlane);
+      kd.setArg(1, bP);
+      kd.setArg(2, mapCounts);
+      kd.setArg(3, Int4(vol.dims[0], vol.dims[1], vol.dims[2]));
+      kd.setArg(4, vol.pad);
+      kd.setArg(5, Float4(vol.spacingK.x, vol.spacingK.y, vol.spacingK.z));
+      cl::Event e;
+      q.enqueueNDRangeKernel(kd, cl::NullRange,
+        cl::NDRange(RoundUp(static_cast<std::size_t>(plane.nu), 8),
+          RoundUp(static_cast<std::size_t>(plane.nv), 8)),
+        cl::NDRange(8, 8), nullptr, &e);
+      e.wait();
+      result.seconds += EventSeconds(e);
+    }
     const int maxSteps = static_cast<int>(
       std::min(1e9, 16.0 * (vol.pd[0] + vol.pd[1] + vol.pd[2]) / settings.stepSize));
     cl_int4 image = Int4(W, H, cam.samplesPerPixel);

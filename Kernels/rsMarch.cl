@@ -539,7 +539,9 @@ __kernel void rs_transfer(__global const float4* history, __global const int* hi
  * the medium (plane_E, bilinear) plus, from each light whose straight path to
  * the point misses the launch box (the padded box), the unobstructed E cos
  * theta: light crossing the box is exactly the launched rays, so transmitted,
- * refracted and focused light (caustics) is counted once.
+ * refracted and focused light (caustics) is counted once. Inside the deposit
+ * map the unobstructed part is added to the map's texels, blurred like the
+ * deposits (rs_plane_direct_map), so the sum has no seam at the box's shadow.
  *
  * Units: positions in h (as rs_march); sigma_t and S per h; radiance in W /
  * (world unit^2 sr). view[] holds the camera, plane, environment frame and
@@ -619,35 +621,14 @@ inline float rs_plane_hit(float3 o, float3 d, __global const float4* view, int* 
   return t;
 }
 
-/* Irradiance of the ground plane at p (W / world unit^2). */
-inline float3 rs_plane_irradiance(float3 p, __global const float4* view,
-  __global const float4* plane_E, int4 counts, float3 box_hi)
+/* Unobstructed irradiance of the ground plane at p (W / world unit^2): the
+ * lights whose straight path to p misses the launch box. */
+inline float3 rs_plane_direct(float3 p, __global const float4* view, int lights, float3 box_hi)
 {
-  const float3 po = view[RS_V_PLANE_O].xyz;
   const float3 n = view[RS_V_PLANE_N].xyz;
-  const float4 map = view[RS_V_PLANE_MAP];
-  const float3 rel = p - po;
+  const float h = view[RS_V_PLANE_MAP].w;
   float3 E = (float3)(0.0f);
-  /* Deposits of the light rays (bilinear between texel centres, zero outside). */
-  const float a = (dot(rel, view[RS_V_PLANE_U].xyz) - map.x) / map.z - 0.5f;
-  const float b = (dot(rel, view[RS_V_PLANE_V].xyz) - map.y) / map.z - 0.5f;
-  if (a > -1.0f && b > -1.0f && a < (float)counts.x && b < (float)counts.y)
-  {
-    const int a0 = (int)floor(a), b0 = (int)floor(b);
-    const float ta = a - (float)a0, tb = b - (float)b0;
-    for (int k = 0; k < 4; ++k)
-    {
-      const int ia = a0 + (k & 1), ib = b0 + (k >> 1);
-      if (ia >= 0 && ib >= 0 && ia < counts.x && ib < counts.y)
-      {
-        const float w = ((k & 1) ? ta : 1.0f - ta) * ((k >> 1) ? tb : 1.0f - tb);
-        E += w * plane_E[ia + counts.x * ib].xyz;
-      }
-    }
-  }
-  /* Unobstructed light: paths that miss the launch box. */
-  const float h = map.w;
-  for (int i = 0; i < counts.z; ++i)
+  for (int i = 0; i < lights; ++i)
   {
     __global const float4* L = view + RS_V_LIGHTS + 4 * i;
     const float3 strength = L[3].xyz;
@@ -681,6 +662,61 @@ inline float3 rs_plane_irradiance(float3 p, __global const float4* view,
     }
   }
   return E;
+}
+
+/* Irradiance of the ground plane at p (W / world unit^2). Inside the deposit
+ * map (between its texel centres) it is the map's, which holds the light
+ * rays' deposits plus the unobstructed light blurred by the same bilinear
+ * kernel (rs_plane_direct_map), so that the two add up without a seam where
+ * the launch box's shadow ends; outside the map it is the unobstructed light. */
+inline float3 rs_plane_irradiance(float3 p, __global const float4* view,
+  __global const float4* plane_E, int4 counts, float3 box_hi)
+{
+  const float3 rel = p - view[RS_V_PLANE_O].xyz;
+  const float4 map = view[RS_V_PLANE_MAP];
+  const float a = (dot(rel, view[RS_V_PLANE_U].xyz) - map.x) / map.z - 0.5f;
+  const float b = (dot(rel, view[RS_V_PLANE_V].xyz) - map.y) / map.z - 0.5f;
+  if (counts.x > 1 && counts.y > 1 && a >= 0.0f && b >= 0.0f && a <= (float)(counts.x - 1) &&
+    b <= (float)(counts.y - 1))
+  {
+    const int a0 = min((int)a, counts.x - 2), b0 = min((int)b, counts.y - 2);
+    const float ta = a - (float)a0, tb = b - (float)b0;
+    const int i = a0 + counts.x * b0;
+    return mix(mix(plane_E[i].xyz, plane_E[i + 1].xyz, ta),
+      mix(plane_E[i + counts.x].xyz, plane_E[i + counts.x + 1].xyz, ta), tb);
+  }
+  return rs_plane_direct(p, view, counts.z, box_hi);
+}
+
+/* Adds to each texel of the deposit map the unobstructed irradiance blurred
+ * by the deposits' bilinear splat (a tent of one texel each way, by the
+ * midpoint rule on 4 x 4 cells of half a texel). */
+__kernel void rs_plane_direct_map(__global float4* plane_E, __global const float4* view,
+  int4 counts, int4 dims, int pad, float4 spacing)
+{
+  const int a = get_global_id(0), b = get_global_id(1);
+  if (a >= counts.x || b >= counts.y)
+  {
+    return;
+  }
+  const int4 cd = (int4)(dims.x + 2 * pad - 1, dims.y + 2 * pad - 1, dims.z + 2 * pad - 1, 0);
+  const float3 box_hi = convert_float3(cd.xyz) * spacing.xyz;
+  const float4 map = view[RS_V_PLANE_MAP];
+  const float3 U = view[RS_V_PLANE_U].xyz, V = view[RS_V_PLANE_V].xyz;
+  const float3 centre = view[RS_V_PLANE_O].xyz + (map.x + ((float)a + 0.5f) * map.z) * U +
+    (map.y + ((float)b + 0.5f) * map.z) * V;
+  const float s[4] = { -0.75f, -0.25f, 0.25f, 0.75f };
+  const float w[4] = { 0.125f, 0.375f, 0.375f, 0.125f };
+  float3 E = (float3)(0.0f);
+  for (int j = 0; j < 4; ++j)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      const float3 p = centre + map.z * (s[i] * U + s[j] * V);
+      E += (w[i] * w[j]) * rs_plane_direct(p, view, counts.z, box_hi);
+    }
+  }
+  plane_E[a + counts.x * b] += (float4)(E, 0.0f);
 }
 
 /* Radiance of the environment towards d (bilinear, wrapping in u). */

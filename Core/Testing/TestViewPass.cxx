@@ -12,7 +12,9 @@
 //     between the last material point and the vacuum point next to it (and
 //     then smoothed, which keeps the integral), put the index step half a
 //     voxel outside the outermost points, so D = (points - 1) h + h.
-//  3. Ground plane, unshadowed: radiance (albedo / pi) E cos(theta) (1%).
+//  3. Ground plane, unshadowed: radiance (albedo / pi) E cos(theta) (1%),
+//     also across the edge of the launch box's shadow, where the light rays'
+//     deposits meet the unobstructed light (3%: the deposits' noise).
 //  4. Shadow of a purely absorbing sphere of radius R: at the shadow's centre
 //     the plane's radiance is (albedo / pi) E exp(-2 sigma_a R) (3%, the
 //     deposit estimate of the light rays). R = 12.5 voxels: the voxelised
@@ -263,6 +265,17 @@ bool TestPlane(rs::LightTransport& t)
   }
   std::printf("Unshadowed plane at pixel (%d, %d): worst relative error %.2e\n", i, j, worst);
   ok &= Check(worst < 0.01, "unshadowed plane radiance off by more than 1%");
+  // Across the edge of the launch box's shadow (x = 32 + margin), outside the
+  // sphere's shadow: deposits and unobstructed light join without a seam.
+  double seam = 0.0;
+  for (double x = 31.0; x <= 46.0; x += 0.5)
+  {
+    pixelOf(glm::dvec3(x, 16.0, -10), i, j);
+    const double L = v.radiance[3 * (static_cast<std::size_t>(i) + cam.width * j)];
+    seam = std::max(seam, std::abs(L / (plane.albedo.x / Pi * 2.0) - 1.0));
+  }
+  std::printf("Across the launch box's shadow edge: worst relative deviation %.2e\n", seam);
+  ok &= Check(seam < 0.03, "the plane shows a seam where the launch box's shadow ends");
   // The shadow's centre, below the sphere's centre: transmittance exp(-2 sigma_a R).
   pixelOf(glm::dvec3(16, 16, -10), i, j);
   const std::size_t ps = 3 * (static_cast<std::size_t>(i) + cam.width * j);
