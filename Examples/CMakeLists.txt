@@ -16,11 +16,11 @@ if (BUILD_TESTING)
   # The scenes of the paper's Figures 8 and 9, small (the README shows them large).
   foreach (scene IN ITEMS translucent_sphere sphere_with_lens object_in_sphere
                           two_spheres_in_cube caustics)
-    add_test(NAME RefractiveScattering-Example-${scene}
+    add_test(NAME RefractiveScattering-Example-pvpython-${scene}
       COMMAND "${RS_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/pvpython/render_scene.py"
               "$<TARGET_FILE:RefractiveScattering>" ${scene}
               "${CMAKE_CURRENT_BINARY_DIR}/scenes" 32 128)
-    set_tests_properties(RefractiveScattering-Example-${scene} PROPERTIES
+    set_tests_properties(RefractiveScattering-Example-pvpython-${scene} PROPERTIES
       PASS_REGULAR_EXPRESSION "wrote the irradiance volume"
       FAIL_REGULAR_EXPRESSION "Traceback|ERROR")
   endforeach ()
@@ -30,11 +30,11 @@ endif ()
 # material volumes, lit, and written under the build tree.
 if (BUILD_TESTING)
   foreach (example IN ITEMS torus_in_sphere spheres_in_cube noise_cloud wavelet_material)
-    add_test(NAME RefractiveScattering-Example-${example}
+    add_test(NAME RefractiveScattering-Example-pvpython-${example}
       COMMAND "${RS_PVPYTHON}" --force-offscreen-rendering
               "${CMAKE_CURRENT_SOURCE_DIR}/pvpython/${example}.py"
               "$<TARGET_FILE:RefractiveScattering>" "${CMAKE_CURRENT_BINARY_DIR}/${example}.vti" 32)
-    set_tests_properties(RefractiveScattering-Example-${example} PROPERTIES
+    set_tests_properties(RefractiveScattering-Example-pvpython-${example} PROPERTIES
       TIMEOUT 300
       PASS_REGULAR_EXPRESSION "wrote the irradiance volume"
       FAIL_REGULAR_EXPRESSION "Traceback|ERROR|ERR\\|")
