@@ -881,6 +881,10 @@
 
       <Hints>
         <ShowInMenu category="Light Transport"/>
+        <!-- The image (port 1) is ImageSize world units wide: shown in the
+             3D view next to the volume it would dwarf it. Show it on demand
+             (eye icon, Map Scalars off, 2D interaction) or save it. -->
+        <View type="None" port="1"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>
