@@ -38,6 +38,7 @@ find_package(ParaView 5.11 REQUIRED
   COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
 find_package(OpenCL REQUIRED)
 include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/rsFindGLM.cmake")
+include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/rsFindOpenVDB.cmake")
 
 include(CTest)
 enable_testing()

@@ -2,6 +2,7 @@ paraview_add_plugin(RefractiveScattering
   REQUIRED_ON_CLIENT
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"
-  MODULES RefractiveScattering::Filters
+  MODULES RefractiveScattering::Filters RefractiveScattering::IOOpenVDB
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
-  SERVER_MANAGER_XML RefractiveScattering.xml)
+    "${CMAKE_CURRENT_SOURCE_DIR}/../IO/vtk.module"
+  SERVER_MANAGER_XML RefractiveScattering.xml OpenVDB.xml)
