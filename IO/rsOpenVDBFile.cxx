@@ -614,6 +614,7 @@ bool ScanBuffer(const unsigned char* data, std::size_t size, ScanResult& result,
       return false;
     }
     s.Name = DisplayName(unique);
+    s.UniqueName = unique;
     s.ValueType = ValueTypeOfTree(treeType);
     s.Components = ComponentsOfType(s.ValueType);
     result.Grids.push_back(s);
@@ -668,7 +669,6 @@ struct File::Internals
 {
   std::string Path;
   std::vector<GridSummary> Grids;
-  std::vector<std::string> UniqueNames;
   std::vector<openvdb::GridBase::Ptr> Loaded; // the grids chosen by Load, in that order
   std::vector<int> LoadedIndex;               // their indices in Grids
 };
@@ -727,31 +727,35 @@ bool File::Load(const std::vector<int>& grids, std::string& error)
     // No delayed loading: that memory-maps the file, and reading a mapped
     // page past the end of a file truncated meanwhile raises SIGBUS.
     file.open(false);
-    // The unique names as libopenvdb sees them, in file order.
-    std::vector<std::string> unique;
+    // libopenvdb lists its grids by name (a multimap), not in file order:
+    // look each one up by the unique name the scan found.
+    std::size_t count = 0;
     for (auto it = file.beginName(); it != file.endName(); ++it)
     {
-      unique.push_back(it.gridName());
+      ++count;
     }
-    if (unique.size() != this->Impl->Grids.size())
+    if (count != this->Impl->Grids.size())
     {
       error = "the file changed since it was scanned";
       return false;
     }
     for (int g : grids)
     {
-      if (g < 0 || g >= static_cast<int>(unique.size()) || this->Impl->Grids[g].Components == 0)
+      if (g < 0 || g >= static_cast<int>(count) || this->Impl->Grids[g].Components == 0)
       {
         error = "grid index out of range or unsupported grid type";
         return false;
       }
-      openvdb::GridBase::Ptr grid = file.readGrid(unique[g]);
+      openvdb::GridBase::Ptr grid = file.readGrid(this->Impl->Grids[g].UniqueName);
       if (!grid)
       {
         error = "cannot read grid '" + this->Impl->Grids[g].Name + "'";
         return false;
       }
-      bool typed = Dispatch(*grid, [](const auto&) { return true; });
+      const int components = this->Impl->Grids[g].Components;
+      bool typed = Dispatch(*grid,
+        [components](const auto& typedGrid)
+        { return ComponentsOf<std::decay_t<decltype(typedGrid)>>() == components; });
       if (!typed)
       {
         error = "grid '" + this->Impl->Grids[g].Name + "' has an unexpected type";
@@ -1017,12 +1021,17 @@ bool File::ComputeLattice(
 }
 
 //------------------------------------------------------------------------------
-bool File::Sample(
-  int grid, const Lattice& lattice, const LatticeInfo& info, float* out, std::string& error) const
+bool File::Sample(int grid, const Lattice& lattice, const LatticeInfo& info, float* out,
+  int components, std::string& error) const
 {
   if (grid < 0 || grid >= static_cast<int>(this->Impl->Loaded.size()) || !out)
   {
     error = "grid not loaded";
+    return false;
+  }
+  if (components != this->Impl->Grids[this->Impl->LoadedIndex[grid]].Components)
+  {
+    error = "wrong number of components for this grid";
     return false;
   }
   try

@@ -52,6 +52,7 @@ struct GridSummary
   std::string ValueType; ///< OpenVDB value type name: "float", "double", "vec3s", ...
   int Components = 0;    ///< 1 (float, double) or 3 (vec3s, vec3d); 0 = not supported
   std::int64_t GridPos = 0, BlockPos = 0, EndPos = 0; ///< byte offsets in the file
+  std::string UniqueName; ///< the name as stored (duplicates carry a "\x1e" counter)
 };
 
 /** Result of the structural scan of a .vdb file. */
@@ -124,11 +125,11 @@ public:
   /**
    * Writes the loaded grid `grid` sampled on `lattice` into `out`, which holds
    * lattice.NumberOfPoints() x components floats (x fastest, then y, z);
-   * components must be the grid's. `stride` is LatticeInfo::Stride and
+   * components must be the grid's (else an error). `stride` is LatticeInfo::Stride and
    * `resampled` LatticeInfo::Resampled.
    */
   bool Sample(int grid, const Lattice& lattice, const LatticeInfo& info, float* out,
-    std::string& error) const;
+    int components, std::string& error) const;
 
   /** Grid's value at a world position (trilinear; for tests). */
   bool ValueAt(int grid, const double world[3], float value[3], std::string& error) const;

@@ -281,7 +281,7 @@ int vtkOpenVDBReader::RequestData(
     a->SetNumberOfComponents(g.Components);
     a->SetNumberOfTuples(n);
     std::string error;
-    if (!impl.File.Sample(static_cast<int>(i), l, impl.Info, a->GetPointer(0), error))
+    if (!impl.File.Sample(static_cast<int>(i), l, impl.Info, a->GetPointer(0), g.Components, error))
     {
       vtkErrorMacro("cannot sample grid '" << g.Name << "': " << error);
       return 1;
