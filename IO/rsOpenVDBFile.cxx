@@ -75,7 +75,7 @@ public:
     this->Pos += n;
     return true;
   }
-  template <typename T>
+  template<typename T>
   bool Value(T& v)
   {
     return this->Bytes(&v, sizeof(T));
@@ -159,16 +159,16 @@ struct AffineParts
 {
   openvdb::Mat3d M;
   openvdb::Vec3d T;
-  bool AxisAligned = false;  ///< diagonal with positive entries
-  openvdb::Vec3d VoxelSize;  ///< lengths of the index axes in world units
+  bool AxisAligned = false; ///< diagonal with positive entries
+  openvdb::Vec3d VoxelSize; ///< lengths of the index axes in world units
 };
 
 bool GetAffine(const openvdb::math::Transform& xform, AffineParts& parts, std::string& error)
 {
   if (!xform.isLinear())
   {
-    error = "grid transform '" + xform.mapType() +
-      "' is not affine (frustum maps are not supported)";
+    error =
+      "grid transform '" + xform.mapType() + "' is not affine (frustum maps are not supported)";
     return false;
   }
   const openvdb::Mat4d m = xform.baseMap()->getAffineMap()->getMat4();
@@ -178,6 +178,34 @@ bool GetAffine(const openvdb::math::Transform& xform, AffineParts& parts, std::s
   for (int r = 0; r < 3; ++r)
   {
     finite = finite && IsFinite3(parts.M.row(r));
+    parts.VoxelSize[r] = parts.M.row(r).length();
+  }
+  // Scale maps: their own scale and translation, bit for bit (the affine
+  // matrix of a scale map may differ from them in the last bits).
+  const openvdb::math::MapBase& map = *xform.baseMap();
+  if (map.isType<openvdb::math::ScaleTranslateMap>() ||
+    map.isType<openvdb::math::UniformScaleTranslateMap>())
+  {
+    const auto& st = static_cast<const openvdb::math::ScaleTranslateMap&>(map);
+    parts.M = openvdb::Mat3d::zero();
+    for (int a = 0; a < 3; ++a)
+    {
+      parts.M(a, a) = st.getScale()[a];
+    }
+    parts.T = st.getTranslation();
+  }
+  else if (map.isType<openvdb::math::ScaleMap>() || map.isType<openvdb::math::UniformScaleMap>())
+  {
+    const auto& sm = static_cast<const openvdb::math::ScaleMap&>(map);
+    parts.M = openvdb::Mat3d::zero();
+    for (int a = 0; a < 3; ++a)
+    {
+      parts.M(a, a) = sm.getScale()[a];
+    }
+    parts.T = openvdb::Vec3d(0.0);
+  }
+  for (int r = 0; r < 3; ++r)
+  {
     parts.VoxelSize[r] = parts.M.row(r).length();
   }
   const double det = parts.M.det();
@@ -268,26 +296,26 @@ bool AlignedOffset(const AffineParts& p, const double origin[3], const double sp
   return true;
 }
 
-template <typename ValueT>
+template<typename ValueT>
 void Store(const ValueT& v, float* out);
-template <>
+template<>
 void Store(const float& v, float* out)
 {
   out[0] = v;
 }
-template <>
+template<>
 void Store(const double& v, float* out)
 {
   out[0] = static_cast<float>(v);
 }
-template <>
+template<>
 void Store(const openvdb::Vec3s& v, float* out)
 {
   out[0] = v[0];
   out[1] = v[1];
   out[2] = v[2];
 }
-template <>
+template<>
 void Store(const openvdb::Vec3d& v, float* out)
 {
   out[0] = static_cast<float>(v[0]);
@@ -295,26 +323,26 @@ void Store(const openvdb::Vec3d& v, float* out)
   out[2] = static_cast<float>(v[2]);
 }
 
-template <typename ValueT>
+template<typename ValueT>
 void AddTo(const ValueT& v, double weight, double* acc);
-template <>
+template<>
 void AddTo(const float& v, double w, double* acc)
 {
   acc[0] += w * v;
 }
-template <>
+template<>
 void AddTo(const double& v, double w, double* acc)
 {
   acc[0] += w * v;
 }
-template <>
+template<>
 void AddTo(const openvdb::Vec3s& v, double w, double* acc)
 {
   acc[0] += w * v[0];
   acc[1] += w * v[1];
   acc[2] += w * v[2];
 }
-template <>
+template<>
 void AddTo(const openvdb::Vec3d& v, double w, double* acc)
 {
   acc[0] += w * v[0];
@@ -322,14 +350,14 @@ void AddTo(const openvdb::Vec3d& v, double w, double* acc)
   acc[2] += w * v[2];
 }
 
-template <typename GridT>
+template<typename GridT>
 constexpr int ComponentsOf()
 {
   return openvdb::VecTraits<typename GridT::ValueType>::Size;
 }
 
 /** Exact copy: lattice point (i,j,k) is the grid's voxel (i,j,k) + offset. */
-template <typename GridT>
+template<typename GridT>
 void CopyAligned(const GridT& grid, const Lattice& l, const std::int64_t offset[3], float* out)
 {
   constexpr int nc = ComponentsOf<GridT>();
@@ -346,7 +374,8 @@ void CopyAligned(const GridT& grid, const Lattice& l, const std::int64_t offset[
           for (std::int64_t i = 0; i < nx; ++i)
           {
             const openvdb::Coord ijk(static_cast<openvdb::Int32>(i + offset[0]),
-              static_cast<openvdb::Int32>(j + offset[1]), static_cast<openvdb::Int32>(k + offset[2]));
+              static_cast<openvdb::Int32>(j + offset[1]),
+              static_cast<openvdb::Int32>(k + offset[2]));
             Store(acc.getValue(ijk), row + nc * i);
           }
         }
@@ -358,9 +387,9 @@ void CopyAligned(const GridT& grid, const Lattice& l, const std::int64_t offset[
  * Box filter: coarse point I averages the fine voxels first + s*I ... first + s*I + s - 1,
  * accumulated from the active voxels and tiles only; inactive voxels count as background.
  */
-template <typename GridT>
-void CoarsenAligned(const GridT& grid, const Lattice& l, const std::int64_t first[3],
-  std::int64_t s, float* out)
+template<typename GridT>
+void CoarsenAligned(
+  const GridT& grid, const Lattice& l, const std::int64_t first[3], std::int64_t s, float* out)
 {
   constexpr int nc = ComponentsOf<GridT>();
   const std::int64_t n = l.NumberOfPoints();
@@ -395,17 +424,18 @@ void CoarsenAligned(const GridT& grid, const Lattice& l, const std::int64_t firs
     const auto value = *it;
     for (std::int64_t K = c0[2]; K <= c1[2]; ++K)
     {
-      const std::int64_t wz = std::min(hi[2], first[2] + s * K + s - 1) -
-        std::max(lo[2], first[2] + s * K) + 1;
+      const std::int64_t wz =
+        std::min(hi[2], first[2] + s * K + s - 1) - std::max(lo[2], first[2] + s * K) + 1;
       for (std::int64_t J = c0[1]; J <= c1[1]; ++J)
       {
-        const std::int64_t wy = std::min(hi[1], first[1] + s * J + s - 1) -
-          std::max(lo[1], first[1] + s * J) + 1;
+        const std::int64_t wy =
+          std::min(hi[1], first[1] + s * J + s - 1) - std::max(lo[1], first[1] + s * J) + 1;
         for (std::int64_t I = c0[0]; I <= c1[0]; ++I)
         {
-          const std::int64_t wx = std::min(hi[0], first[0] + s * I + s - 1) -
-            std::max(lo[0], first[0] + s * I) + 1;
-          const double w = static_cast<double>(wx) * static_cast<double>(wy) * static_cast<double>(wz);
+          const std::int64_t wx =
+            std::min(hi[0], first[0] + s * I + s - 1) - std::max(lo[0], first[0] + s * I) + 1;
+          const double w =
+            static_cast<double>(wx) * static_cast<double>(wy) * static_cast<double>(wz);
           const std::int64_t p = I + l.Dimensions[0] * (J + l.Dimensions[1] * K);
           AddTo(value, w, &sum[static_cast<std::size_t>(p * nc)]);
           count[static_cast<std::size_t>(p)] += w;
@@ -421,14 +451,14 @@ void CoarsenAligned(const GridT& grid, const Lattice& l, const std::int64_t firs
     const double inactive = cell - count[static_cast<std::size_t>(p)];
     for (int c = 0; c < nc; ++c)
     {
-      out[p * nc + c] =
-        static_cast<float>((sum[static_cast<std::size_t>(p * nc + c)] + inactive * background[c]) / cell);
+      out[p * nc + c] = static_cast<float>(
+        (sum[static_cast<std::size_t>(p * nc + c)] + inactive * background[c]) / cell);
     }
   }
 }
 
 /** Trilinear samples of the grid at the lattice points' world positions. */
-template <typename GridT>
+template<typename GridT>
 void SampleTrilinear(const GridT& grid, const Lattice& l, float* out)
 {
   constexpr int nc = ComponentsOf<GridT>();
@@ -454,9 +484,9 @@ void SampleTrilinear(const GridT& grid, const Lattice& l, float* out)
     });
 }
 
-template <typename GridT>
-bool SampleGrid(const GridT& grid, const Lattice& l, const LatticeInfo& info, float* out,
-  std::string& error)
+template<typename GridT>
+bool SampleGrid(
+  const GridT& grid, const Lattice& l, const LatticeInfo& info, float* out, std::string& error)
 {
   AffineParts parts;
   if (!GetAffine(grid.transform(), parts, error))
@@ -464,7 +494,8 @@ bool SampleGrid(const GridT& grid, const Lattice& l, const LatticeInfo& info, fl
     return false;
   }
   std::int64_t offset[3];
-  if (!info.Resampled && info.Stride == 1 && AlignedOffset(parts, l.Origin, l.Spacing, 1.0, 0.0, offset))
+  if (!info.Resampled && info.Stride == 1 &&
+    AlignedOffset(parts, l.Origin, l.Spacing, 1.0, 0.0, offset))
   {
     CopyAligned(grid, l, offset, out);
   }
@@ -482,7 +513,7 @@ bool SampleGrid(const GridT& grid, const Lattice& l, const LatticeInfo& info, fl
 }
 
 /** Calls f(typed grid) for the supported value types; false for others. */
-template <typename F>
+template<typename F>
 bool Dispatch(const openvdb::GridBase& grid, F&& f)
 {
   if (const auto* g = dynamic_cast<const openvdb::FloatGrid*>(&grid))
@@ -892,12 +923,12 @@ bool File::ComputeLattice(
       for (int a = 0; a < 3; ++a)
       {
         lattice.Dimensions[a] = refBox.Max[a] - refBox.Min[a] + 1;
-        lattice.Spacing[a] = refParts.VoxelSize[a];
+        lattice.Spacing[a] = refParts.M(a, a);
         lattice.Origin[a] = refParts.T[a] + static_cast<double>(refBox.Min[a]) * refParts.M(a, a);
         n *= static_cast<double>(lattice.Dimensions[a]);
       }
-      info.NativeVoxels = n > 9e18 ? std::numeric_limits<std::int64_t>::max()
-                                   : static_cast<std::int64_t>(n);
+      info.NativeVoxels =
+        n > 9e18 ? std::numeric_limits<std::int64_t>::max() : static_cast<std::int64_t>(n);
       if (n > maxVoxels)
       {
         if (!request.CoarsenToBudget)
@@ -914,7 +945,8 @@ bool File::ComputeLattice(
           double m = 1.0;
           for (int a = 0; a < 3; ++a)
           {
-            m *= std::ceil(static_cast<double>(lattice.Dimensions[a]) / static_cast<double>(stride));
+            m *=
+              std::ceil(static_cast<double>(lattice.Dimensions[a]) / static_cast<double>(stride));
           }
           return m;
         };
@@ -957,9 +989,9 @@ bool File::ComputeLattice(
       }
       else
       {
-        const double d = std::floor(extent / minVoxel + 1e-6) + 1.0;
-        lattice.Dimensions[a] = d > 9e15 ? static_cast<std::int64_t>(9e15)
-                                         : static_cast<std::int64_t>(d);
+        const double d = std::ceil(extent / minVoxel - 1e-6) + 1.0;
+        lattice.Dimensions[a] =
+          d > 9e15 ? static_cast<std::int64_t>(9e15) : static_cast<std::int64_t>(d);
         lattice.Spacing[a] = minVoxel;
       }
       n *= static_cast<double>(lattice.Dimensions[a]);
@@ -1078,8 +1110,8 @@ bool WriteFile(const std::string& path, const Lattice& lattice, const int indexO
     openvdb::math::Transform::Ptr xform;
     const openvdb::Vec3d origin(lattice.Origin[0], lattice.Origin[1], lattice.Origin[2]);
     const openvdb::Vec3d h(lattice.Spacing[0], lattice.Spacing[1], lattice.Spacing[2]);
-    const openvdb::Vec3d t = origin - openvdb::Vec3d(indexOffset[0] * h[0],
-                                        indexOffset[1] * h[1], indexOffset[2] * h[2]);
+    // VTK puts extent index e at origin + e * spacing, and the VDB index is e.
+    const openvdb::Vec3d t = origin;
     if (h[0] == h[1] && h[1] == h[2])
     {
       xform = openvdb::math::Transform::createLinearTransform(h[0]);
@@ -1115,8 +1147,7 @@ bool WriteFile(const std::string& path, const Lattice& lattice, const int indexO
         openvdb::tools::Dense<openvdb::Vec3s, openvdb::tools::LayoutXYZ> dense(
           box, reinterpret_cast<openvdb::Vec3s*>(const_cast<float*>(g.Values)));
         auto grid = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
-        openvdb::tools::copyFromDense(
-          dense, *grid, openvdb::Vec3s(static_cast<float>(tolerance)));
+        openvdb::tools::copyFromDense(dense, *grid, openvdb::Vec3s(static_cast<float>(tolerance)));
         grid->setName(g.Name);
         grid->setTransform(xform->copy());
         grid->setVectorType(openvdb::VEC_INVARIANT);

@@ -67,7 +67,8 @@ struct ScanResult
  * Checks the structure of a .vdb file held in memory (see the file comment);
  * false with a message on any inconsistency.
  */
-bool ScanBuffer(const unsigned char* data, std::size_t size, ScanResult& result, std::string& error);
+bool ScanBuffer(
+  const unsigned char* data, std::size_t size, ScanResult& result, std::string& error);
 
 /** Reads the file (at most MaxScanBytes of header are needed) and calls ScanBuffer. */
 bool ScanFile(const std::string& path, ScanResult& result, std::string& error);
@@ -94,9 +95,9 @@ struct LatticeRequest
 /** What ComputeLattice decided, for messages and tests. */
 struct LatticeInfo
 {
-  bool Empty = false;     ///< no active voxel in the chosen grids (the lattice is one point)
-  bool Resampled = false; ///< trilinear resampling (rotated map, Dimensions or Bounds)
-  int Stride = 1;         ///< coarsening stride (box-filter average of Stride^3 voxels)
+  bool Empty = false;            ///< no active voxel in the chosen grids (the lattice is one point)
+  bool Resampled = false;        ///< trilinear resampling (rotated map, Dimensions or Bounds)
+  int Stride = 1;                ///< coarsening stride (box-filter average of Stride^3 voxels)
   std::int64_t NativeVoxels = 0; ///< points of the native (stride 1) lattice
 };
 
@@ -119,8 +120,8 @@ public:
   bool Load(const std::vector<int>& grids, std::string& error);
 
   /** The output lattice for the loaded grids (the first one is the reference). */
-  bool ComputeLattice(const LatticeRequest& request, Lattice& lattice, LatticeInfo& info,
-    std::string& error) const;
+  bool ComputeLattice(
+    const LatticeRequest& request, Lattice& lattice, LatticeInfo& info, std::string& error) const;
 
   /**
    * Writes the loaded grid `grid` sampled on `lattice` into `out`, which holds
@@ -128,8 +129,8 @@ public:
    * components must be the grid's (else an error). `stride` is LatticeInfo::Stride and
    * `resampled` LatticeInfo::Resampled.
    */
-  bool Sample(int grid, const Lattice& lattice, const LatticeInfo& info, float* out,
-    int components, std::string& error) const;
+  bool Sample(int grid, const Lattice& lattice, const LatticeInfo& info, float* out, int components,
+    std::string& error) const;
 
   /** Grid's value at a world position (trilinear; for tests). */
   bool ValueAt(int grid, const double world[3], float value[3], std::string& error) const;

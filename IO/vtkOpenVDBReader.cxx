@@ -25,9 +25,9 @@ namespace
 /** What one update reads: the grids and where each output array comes from. */
 struct Plan
 {
-  std::vector<int> Load;       // file grid indices, the enabled ones first
-  std::vector<int> Output;     // positions in Load written as arrays of their name
-  int Density = -1;            // position in Load of the density grid (mapping), or -1
+  std::vector<int> Load;                // file grid indices, the enabled ones first
+  std::vector<int> Output;              // positions in Load written as arrays of their name
+  int Density = -1;                     // position in Load of the density grid (mapping), or -1
   int SigmaS = -1, SigmaA = -1, N = -1; // positions in Load of material grids, or -1
 };
 
@@ -426,8 +426,8 @@ void vtkOpenVDBReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UseMaterialGrids: " << this->UseMaterialGrids << "\n";
   os << indent << "DensityGrid: " << (this->DensityGrid ? this->DensityGrid : "(none)") << "\n";
   os << indent << "ExtinctionScale: " << this->ExtinctionScale << "\n";
-  os << indent << "Albedo: " << this->Albedo[0] << " " << this->Albedo[1] << " "
-     << this->Albedo[2] << "\n";
+  os << indent << "Albedo: " << this->Albedo[0] << " " << this->Albedo[1] << " " << this->Albedo[2]
+     << "\n";
   os << indent << "RefractiveIndex: " << this->RefractiveIndex << "\n";
   os << indent << "Stride: " << this->Stride << "\n";
   os << indent << "Resampled: " << this->Resampled << "\n";

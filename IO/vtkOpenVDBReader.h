@@ -200,21 +200,21 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  char* FileName = nullptr;                  // the .vdb file
-  vtkDataArraySelection* GridSelection;      // grids to read
-  vtkIdType MaxVoxels = 256 * 256 * 256;     // point budget
-  bool CoarsenToBudget = true;               // coarsen above the budget
-  int Dimensions[3] = { 0, 0, 0 };           // requested points per axis
-  bool UseBounds = false;                    // sample Bounds
-  double Bounds[6] = { 0, 1, 0, 1, 0, 1 };   // requested world box
-  bool GenerateMaterial = true;              // add sigma_s, sigma_a, n
-  bool UseMaterialGrids = true;              // read sigma_s/sigma_a/n grids
-  char* DensityGrid = nullptr;               // grid mapped to extinction
-  double ExtinctionScale = 1.0;              // sigma_t per unit density
-  double Albedo[3] = { 0.9, 0.9, 0.9 };      // sigma_s / sigma_t
-  double RefractiveIndex = 1.0;              // n at density 1
-  int Stride = 1;                            // last coarsening stride
-  bool Resampled = false;                    // last update resampled
+  char* FileName = nullptr;                // the .vdb file
+  vtkDataArraySelection* GridSelection;    // grids to read
+  vtkIdType MaxVoxels = 256 * 256 * 256;   // point budget
+  bool CoarsenToBudget = true;             // coarsen above the budget
+  int Dimensions[3] = { 0, 0, 0 };         // requested points per axis
+  bool UseBounds = false;                  // sample Bounds
+  double Bounds[6] = { 0, 1, 0, 1, 0, 1 }; // requested world box
+  bool GenerateMaterial = true;            // add sigma_s, sigma_a, n
+  bool UseMaterialGrids = true;            // read sigma_s/sigma_a/n grids
+  char* DensityGrid = nullptr;             // grid mapped to extinction
+  double ExtinctionScale = 1.0;            // sigma_t per unit density
+  double Albedo[3] = { 0.9, 0.9, 0.9 };    // sigma_s / sigma_t
+  double RefractiveIndex = 1.0;            // n at density 1
+  int Stride = 1;                          // last coarsening stride
+  bool Resampled = false;                  // last update resampled
 
 private:
   vtkOpenVDBReader(const vtkOpenVDBReader&) = delete;

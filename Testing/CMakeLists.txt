@@ -1,4 +1,5 @@
 add_subdirectory(Cxx)
+add_subdirectory(IO)
 add_subdirectory(Python)
 add_subdirectory(Benchmarks)
 
@@ -23,6 +24,7 @@ if (RS_CLANG_FORMAT)
   file(GLOB_RECURSE rs_format_files
     "${PROJECT_SOURCE_DIR}/Core/*.h" "${PROJECT_SOURCE_DIR}/Core/*.cxx"
     "${PROJECT_SOURCE_DIR}/Filters/*.h" "${PROJECT_SOURCE_DIR}/Filters/*.cxx"
+    "${PROJECT_SOURCE_DIR}/IO/*.h" "${PROJECT_SOURCE_DIR}/IO/*.cxx"
     "${PROJECT_SOURCE_DIR}/Testing/*.h" "${PROJECT_SOURCE_DIR}/Testing/*.cxx"
     "${PROJECT_SOURCE_DIR}/Examples/*.cxx")
   add_test(NAME RefractiveScattering-Format

@@ -1,0 +1,25 @@
+# C++ tests of the OpenVDB reader and writer (RefractiveScattering::IOOpenVDB):
+# one driver (create_test_sourcelist), VTK's TestX.cxx convention. The tests
+# write their own .vdb files with libopenvdb into the build tree (-T).
+set(vdb_tests
+  TestOpenVDBReaderFog.cxx
+  TestOpenVDBReaderTransforms.cxx
+  TestOpenVDBReaderBudget.cxx
+  TestOpenVDBReaderCorrupt.cxx
+  TestOpenVDBWriterRoundTrip.cxx)
+create_test_sourcelist(vdb_test_sources RefractiveScatteringOpenVDBTests.cxx ${vdb_tests})
+add_executable(RefractiveScatteringOpenVDBTests ${vdb_test_sources} rsOpenVDBTestUtilities.h)
+target_link_libraries(RefractiveScatteringOpenVDBTests PRIVATE
+  RefractiveScattering::IOOpenVDB RefractiveScatteringOpenVDB
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+target_compile_options(RefractiveScatteringOpenVDBTests PRIVATE ${rs_warning_flags})
+set(vdb_temp "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+file(MAKE_DIRECTORY "${vdb_temp}")
+foreach (test IN LISTS vdb_tests)
+  get_filename_component(name "${test}" NAME_WE)
+  add_test(NAME RefractiveScattering-${name}
+    COMMAND RefractiveScatteringOpenVDBTests ${name} -T "${vdb_temp}")
+  set_tests_properties(RefractiveScattering-${name} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR: ;Segmentation|AddressSanitizer"
+    TIMEOUT 300)
+endforeach ()
