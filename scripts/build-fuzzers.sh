@@ -10,4 +10,4 @@ cmake -S "$root/Testing/Fuzz" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER="$cxx" \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo > "$build/configure.log" 2>&1 ||
   { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" --parallel "$(nproc)"
-echo "build-fuzzers: $build/FuzzMaterialValidation"
+echo "build-fuzzers: $build/FuzzMaterialValidation $build/FuzzOpenVDBReader"

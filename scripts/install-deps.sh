@@ -23,6 +23,8 @@ PKGS=(
   # hardening (Documentation/hardening.md): libFuzzer (clang and its runtime),
   # valgrind memcheck; ASan/UBSan for g++ come with libgcc-12-dev
   clang libclang-rt-14-dev valgrind
+  # OpenVDB files (IO/): OpenVDB 10 and the -dev packages its headers and FindOpenVDB need
+  libopenvdb-dev libboost-iostreams-dev libblosc-dev libtbb-dev
 )
 
 missing=()

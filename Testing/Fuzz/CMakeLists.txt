@@ -42,3 +42,12 @@ target_link_libraries(FuzzMaterialValidation PRIVATE glm::glm OpenCL::OpenCL)
 target_compile_options(FuzzMaterialValidation PRIVATE ${rs_fuzz_flags} -Wall -Wextra
   -Wno-ignored-attributes)
 target_link_options(FuzzMaterialValidation PRIVATE ${rs_fuzz_flags})
+
+# The OpenVDB reader's core (IO/rsOpenVDBFile.cxx) against Debian's libopenvdb
+# (not instrumented; it links against libstdc++ like clang's default).
+include("${rs_root}/cmake/rsFindOpenVDB.cmake")
+add_executable(FuzzOpenVDBReader FuzzOpenVDBReader.cxx "${rs_root}/IO/rsOpenVDBFile.cxx")
+target_include_directories(FuzzOpenVDBReader PRIVATE "${rs_root}/IO")
+target_link_libraries(FuzzOpenVDBReader PRIVATE OpenVDB::openvdb)
+target_compile_options(FuzzOpenVDBReader PRIVATE ${rs_fuzz_flags} -Wall -Wextra)
+target_link_options(FuzzOpenVDBReader PRIVATE ${rs_fuzz_flags})

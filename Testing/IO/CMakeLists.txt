@@ -23,3 +23,6 @@ foreach (test IN LISTS vdb_tests)
     FAIL_REGULAR_EXPRESSION "ERROR: ;Segmentation|AddressSanitizer"
     TIMEOUT 300)
 endforeach ()
+# The fog sphere written by this test is the input of the pvpython test.
+set_tests_properties(RefractiveScattering-TestOpenVDBReaderFog PROPERTIES
+  FIXTURES_SETUP rs_vdb_files)

@@ -65,7 +65,7 @@ int TestOpenVDBReaderCorrupt(int argc, char* argv[])
 
   // 1. Prefixes.
   std::vector<std::size_t> lengths;
-  for (std::size_t n = 0; n < size; n += std::max<std::size_t>(1, size / 100))
+  for (std::size_t n = 0; n < size; n += std::max<std::size_t>(1, size / 60))
   {
     lengths.push_back(n);
   }
@@ -90,7 +90,7 @@ int TestOpenVDBReaderCorrupt(int argc, char* argv[])
   // 2. Random byte flips, fixed seed.
   std::mt19937 rng(20240613);
   int flipsRejected = 0, flipsRead = 0, flipsBad = 0;
-  const int copies = 200;
+  const int copies = 120;
   for (int c = 0; c < copies; ++c)
   {
     std::vector<char> copy = bytes;

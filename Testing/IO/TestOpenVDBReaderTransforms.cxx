@@ -141,7 +141,7 @@ int TestOpenVDBReaderTransforms(int argc, char* argv[])
   {
     check.Check(dims[a] == u.dim()[a], "several grids: dimensions");
     check.Check(origin[a] == o[a], "several grids: origin not exact");
-    check.Check(spacing[a] == scale[a], "several grids: spacing not exact");
+    check.Check(spacing[a] == density->voxelSize()[a], "several grids: spacing not exact");
   }
   std::printf("scale+translate: dims %d %d %d origin %.17g %.17g %.17g spacing %g %g %g\n", dims[0],
     dims[1], dims[2], origin[0], origin[1], origin[2], spacing[0], spacing[1], spacing[2]);

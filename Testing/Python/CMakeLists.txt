@@ -15,3 +15,20 @@ add_test(NAME RefractiveScattering-Python-Plugin
 set_tests_properties(RefractiveScattering-Python-Plugin PROPERTIES
   TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback")
+
+# The OpenVDB reader and writer through the server-manager XML: OpenDataFile
+# and SaveData pick them by extension. The input is the fog sphere that the
+# C++ test TestOpenVDBReaderFog writes (hence the fixture).
+if (TARGET RefractiveScatteringOpenVDBTests)
+  set(rs_vdb_temp "${PROJECT_BINARY_DIR}/Testing/IO/Temporary")
+  add_test(NAME RefractiveScattering-Python-OpenVDB
+    COMMAND "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestOpenVDBPlugin.py"
+      "$<TARGET_FILE:RefractiveScattering>" "${rs_vdb_temp}/fog-sphere.vdb" "${rs_vdb_temp}")
+  set_tests_properties(RefractiveScattering-Python-OpenVDB PROPERTIES
+    TIMEOUT 300
+    DEPENDS RefractiveScattering-TestOpenVDBReaderFog
+    FIXTURES_REQUIRED rs_vdb_files
+    PASS_REGULAR_EXPRESSION "OPENVDB-PLUGIN-OK"
+    FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
+endif ()
