@@ -49,5 +49,9 @@ include("${rs_root}/cmake/rsFindOpenVDB.cmake")
 add_executable(FuzzOpenVDBReader FuzzOpenVDBReader.cxx "${rs_root}/IO/rsOpenVDBFile.cxx")
 target_include_directories(FuzzOpenVDBReader PRIVATE "${rs_root}/IO")
 target_link_libraries(FuzzOpenVDBReader PRIVATE OpenVDB::openvdb)
-target_compile_options(FuzzOpenVDBReader PRIVATE ${rs_fuzz_flags} -Wall -Wextra)
+# -fno-sanitize=alignment: oneTBB's concurrent_hash_map (used by OpenVDB's
+# value accessors, header code compiled here) downcasts its sentinel pointer
+# value 3, which UBSan's alignment check reports on every valid file.
+target_compile_options(FuzzOpenVDBReader PRIVATE ${rs_fuzz_flags} -fno-sanitize=alignment
+  -Wall -Wextra)
 target_link_options(FuzzOpenVDBReader PRIVATE ${rs_fuzz_flags})
