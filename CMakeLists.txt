@@ -35,7 +35,7 @@ if (RS_SANITIZE)
 endif ()
 
 find_package(ParaView 5.11 REQUIRED
-  COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
+  COMPONENTS RemotingCore RemotingServerManager RemotingViews VTKExtensionsCore)
 find_package(OpenCL REQUIRED)
 include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/rsFindGLM.cmake")
 

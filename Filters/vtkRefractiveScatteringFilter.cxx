@@ -986,6 +986,15 @@ int vtkRefractiveScatteringFilter::RequestData(
     fd->AddArray(geometry);
     fd->AddArray(PointArray("GroundPlaneIrradiance", pm.irradiance));
   }
+  // The material arrays and ray-equation settings the view pass needs.
+  vtkNew<vtkStringArray> materialArrays;
+  materialArrays->SetName("MaterialArrays");
+  materialArrays->InsertNextValue(this->ScatteringArrayName);
+  materialArrays->InsertNextValue(this->AbsorptionArrayName);
+  materialArrays->InsertNextValue(I.HaveIndex ? this->RefractiveIndexArrayName : "");
+  fd->AddArray(materialArrays);
+  fd->AddArray(FieldScalar("StepSize", this->StepSize));
+  fd->AddArray(FieldScalar("GradientSmoothing", this->GradientSmoothing));
   vtkNew<vtkStringArray> device;
   device->SetName("Device");
   device->InsertNextValue(result.deviceName);

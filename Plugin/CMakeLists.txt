@@ -2,6 +2,8 @@ paraview_add_plugin(RefractiveScattering
   REQUIRED_ON_CLIENT
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"
-  MODULES RefractiveScattering::Filters
+  MODULES RefractiveScattering::Filters RefractiveScattering::Representations
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
-  SERVER_MANAGER_XML RefractiveScattering.xml SceneInputs.xml)
+               "${CMAKE_CURRENT_SOURCE_DIR}/../Representations/vtk.module"
+  SERVER_MANAGER_XML RefractiveScattering.xml SceneInputs.xml
+                     RefractiveScatteringRepresentation.xml)

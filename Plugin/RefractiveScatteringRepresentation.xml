@@ -1,0 +1,176 @@
+<ServerManagerConfiguration>
+  <!-- The render-view representation "Refractive Scattering" for the filter's
+       output port 0 (Representations/vtkRefractiveScatteringRepresentation). -->
+  <ProxyGroup name="representations">
+    <RepresentationProxy name="RefractiveScatteringRepresentation"
+                         class="vtkRefractiveScatteringRepresentation"
+                         processes="client|dataserver|renderserver"
+                         si_class="vtkSIProxy">
+      <Documentation short_help="The view pass with the render view's live camera.">
+        Shows the irradiance volume made by the Refractive Scattering filter
+        (its output port 0) as the filter's view pass renders it: camera rays
+        refract through the medium and gather its in-scattered light, the
+        ground plane shows shadows and caustics. Every render reruns only the
+        view pass, with the render view's camera and viewport size; the
+        irradiance is reused (the filter recomputes it only when lights or
+        material change). The picture covers the whole view.
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Documentation>The filter's output port 0 (irradiance volume with material arrays).</Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="Visibility"
+                         command="SetVisibility"
+                         default_values="1"
+                         number_of_elements="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Show the picture. Default: on.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="RefractiveImageScale"
+                            label="Image Scale"
+                            command="SetImageScale"
+                            default_values="1"
+                            number_of_elements="1">
+        <DoubleRangeDomain name="range" min="0.05" max="1"/>
+        <Documentation>
+          Resolution of the view pass relative to the viewport when the view
+          is still (1: one camera ray per pixel and sample). Cost is
+          proportional to its square. Default: 1.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="RefractiveInteractiveImageScale"
+                            label="Interactive Image Scale"
+                            command="SetInteractiveImageScale"
+                            default_values="0.25"
+                            number_of_elements="1">
+        <DoubleRangeDomain name="range" min="0.05" max="1"/>
+        <Documentation>
+          Resolution relative to the viewport while the camera is being
+          dragged (the full Image Scale returns when the mouse is released).
+          Default: 0.25 (1/16 of the rays).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="RefractiveSamplesPerPixel"
+                         label="Samples Per Pixel"
+                         command="SetSamplesPerPixel"
+                         default_values="1"
+                         number_of_elements="1">
+        <IntRangeDomain name="range" min="1" max="16"/>
+        <Documentation>
+          Camera rays per pixel, spread over the pixel: smoother silhouettes,
+          linear cost. Default: 1.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="RefractiveAutoExposure"
+                         label="Auto Exposure"
+                         command="SetAutoExposure"
+                         default_values="1"
+                         number_of_elements="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Choose the exposure per image so that the 99.5th percentile of the
+          pixels' brightest channel maps to 0.9. Default: on.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="RefractiveExposure"
+                            label="Exposure"
+                            command="SetExposure"
+                            default_values="1"
+                            number_of_elements="1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          With Auto Exposure off: color = 255 sRGB(1 - exp(-Exposure L)) per
+          channel, L the radiance (W / (world unit^2 sr)). Default: 1.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+                                   property="RefractiveAutoExposure" value="0"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="RefractiveGroundPlaneAlbedo"
+                            label="Ground Plane Albedo"
+                            command="SetGroundPlaneAlbedo"
+                            default_values="0.8 0.8 0.8"
+                            number_of_elements="3"
+                            panel_widget="color_selector">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
+        <Documentation>
+          Albedo of the ground plane (when the filter has Ground Plane on).
+          Default: 0.8 grey.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="RefractiveCheckerboard"
+                         label="Checkerboard"
+                         command="SetCheckerboard"
+                         default_values="0"
+                         number_of_elements="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Checkerboard on the ground plane: dark squares have a quarter of the
+          albedo. Default: off.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="RefractiveCheckerSize"
+                            label="Checker Size"
+                            command="SetCheckerSize"
+                            default_values="1"
+                            number_of_elements="1">
+        <DoubleRangeDomain name="range" min="1e-30"/>
+        <Documentation>Square size of the checkerboard, world units. Default: 1.</Documentation>
+      </DoubleVectorProperty>
+
+      <StringVectorProperty name="RefractiveDevice"
+                            label="Device"
+                            command="SetDevice"
+                            default_values="auto"
+                            number_of_elements="1"
+                            panel_visibility="advanced">
+        <Documentation>
+          OpenCL device of the view pass, as the filter's Device: auto (first
+          GPU, else first device), gpu, cpu, P:D or part of the name. Default: auto.
+        </Documentation>
+      </StringVectorProperty>
+    </RepresentationProxy>
+
+    <Extension name="UniformGridRepresentation">
+      <RepresentationType subproxy="RefractiveScatteringRepresentation"
+                          text="Refractive Scattering"/>
+      <SubProxy>
+        <Proxy name="RefractiveScatteringRepresentation"
+               proxygroup="representations"
+               proxyname="RefractiveScatteringRepresentation"/>
+        <ExposedProperties>
+          <PropertyGroup label="Refractive Scattering">
+            <Property name="RefractiveImageScale"/>
+            <Property name="RefractiveInteractiveImageScale"/>
+            <Property name="RefractiveSamplesPerPixel"/>
+            <Property name="RefractiveAutoExposure"/>
+            <Property name="RefractiveExposure"/>
+            <Property name="RefractiveGroundPlaneAlbedo"/>
+            <Property name="RefractiveCheckerboard"/>
+            <Property name="RefractiveCheckerSize"/>
+            <Property name="RefractiveDevice"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="Refractive Scattering"/>
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>

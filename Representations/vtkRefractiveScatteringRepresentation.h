@@ -1,0 +1,83 @@
+/**
+ * @class   vtkRefractiveScatteringRepresentation
+ * @brief   Render-view representation that redoes the view pass with the view's camera.
+ *
+ * vtkRefractiveScatteringRepresentation shows output port 0 of the
+ * Refractive Scattering filter (the irradiance volume with its material
+ * arrays and the Lights / GroundPlaneMap field data) in ParaView's render
+ * view as the picture the paper's view pass makes of it: in every render
+ * the vtkRefractiveScatteringViewMapper marches camera rays with the view's
+ * live camera at the viewport's size (scaled by ImageScale, or by
+ * InteractiveImageScale while the user drags the camera) and draws the
+ * image over the viewport. Orbiting the camera reruns only the view pass;
+ * the irradiance is computed upstream by the filter, which reruns only when
+ * lights or material change.
+ *
+ * The plugin registers it for vtkImageData (the UniformGridRepresentation
+ * proxy) as the representation type "Refractive Scattering". It reports the
+ * volume's bounds so that Reset Camera frames it.
+ *
+ * @sa vtkRefractiveScatteringViewMapper vtkRefractiveScatteringFilter
+ */
+#ifndef vtkRefractiveScatteringRepresentation_h
+#define vtkRefractiveScatteringRepresentation_h
+
+#include "vtkPVDataRepresentation.h"
+#include "vtkRefractiveScatteringRepresentationsModule.h" // for export macro
+
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+
+class vtkActor2D;
+class vtkImageData;
+class vtkRefractiveScatteringViewMapper;
+
+class VTKREFRACTIVESCATTERINGREPRESENTATIONS_EXPORT vtkRefractiveScatteringRepresentation
+  : public vtkPVDataRepresentation
+{
+public:
+  static vtkRefractiveScatteringRepresentation* New();
+  vtkTypeMacro(vtkRefractiveScatteringRepresentation, vtkPVDataRepresentation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+
+  void SetVisibility(bool val) override;
+
+  ///@{
+  /** Forwarded to the mapper (see vtkRefractiveScatteringViewMapper for the meaning and defaults).
+   */
+  void SetImageScale(double scale);
+  void SetInteractiveImageScale(double scale);
+  void SetSamplesPerPixel(int samples);
+  void SetAutoExposure(bool on);
+  void SetExposure(double exposure);
+  void SetGroundPlaneAlbedo(double r, double g, double b);
+  void SetCheckerboard(bool on);
+  void SetCheckerSize(double size);
+  void SetDevice(const char* device);
+  ///@}
+
+  /** The mapper that runs the view pass. */
+  vtkRefractiveScatteringViewMapper* GetMapper();
+
+protected:
+  vtkRefractiveScatteringRepresentation();
+  ~vtkRefractiveScatteringRepresentation() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  bool AddToView(vtkView* view) override;
+  bool RemoveFromView(vtkView* view) override;
+
+  vtkSmartPointer<vtkImageData> Cache;                       // the data delivered to the view
+  vtkSmartPointer<vtkRefractiveScatteringViewMapper> Mapper; // runs the view pass
+  vtkSmartPointer<vtkActor2D> Actor;                         // draws its image
+  double DataBounds[6];                                      // for Reset Camera
+
+private:
+  vtkRefractiveScatteringRepresentation(const vtkRefractiveScatteringRepresentation&) = delete;
+  void operator=(const vtkRefractiveScatteringRepresentation&) = delete;
+};
+
+#endif

@@ -1,0 +1,168 @@
+/**
+ * @class   vtkRefractiveScatteringViewMapper
+ * @brief   Draws the view pass of an irradiance volume with the renderer's live camera.
+ *
+ * vtkRefractiveScatteringViewMapper is a 2D mapper for a vtkActor2D. Its
+ * input is output port 0 of vtkRefractiveScatteringFilter: a vtkImageData
+ * with the material arrays (sigma_s, sigma_a and optionally n, point data),
+ * the Irradiance point array and the field data Lights (12 numbers per
+ * light) and, with a ground plane, GroundPlaneMap and GroundPlaneIrradiance.
+ * The field data MaterialArrays, StepSize and GradientSmoothing, when
+ * present, name the material arrays and give the ray-equation settings the
+ * irradiance was computed with (defaults: sigma_s, sigma_a, n, 0.5, 1).
+ *
+ * In each overlay render it takes the renderer's active camera and the
+ * viewport's size in pixels, and when any of them (or the input, or a
+ * setting below) changed since the last frame it reruns only the view pass
+ * (rs::LightTransport::Render, paper Sec. III-D): camera rays march through
+ * the medium with the eikonal ray equation and integrate the in-scattered
+ * irradiance. The irradiance volume is never recomputed here; the volume
+ * prepared on the OpenCL device (smoothed n, its gradient, occupancy) is
+ * reused as long as the input's material is the same. The RGB image, tone
+ * mapped as the filter's Color array, is drawn as a textured quad filling
+ * the viewport, over whatever else the renderer drew.
+ *
+ * The image is computed at ImageScale times the viewport size, or at
+ * InteractiveImageScale while the render window asks for an interactive
+ * frame rate (its DesiredUpdateRate at or above InteractiveUpdateRate, as
+ * vtkInteractorStyle sets it during camera interaction), and magnified with
+ * linear interpolation when smaller than the viewport.
+ *
+ * @warning Needs an OpenCL device (see vtkRefractiveScatteringFilter). Bad
+ * input (no Irradiance or material arrays, no Lights) gives an error once per
+ * input change and draws nothing. The environment map is not carried by the
+ * input: escaping rays see black.
+ *
+ * @sa vtkRefractiveScatteringFilter vtkRefractiveScatteringRepresentation
+ */
+#ifndef vtkRefractiveScatteringViewMapper_h
+#define vtkRefractiveScatteringViewMapper_h
+
+#include "vtkMapper2D.h"
+#include "vtkRefractiveScatteringRepresentationsModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+
+class vtkImageData;
+
+class VTKREFRACTIVESCATTERINGREPRESENTATIONS_EXPORT vtkRefractiveScatteringViewMapper
+  : public vtkMapper2D
+{
+public:
+  static vtkRefractiveScatteringViewMapper* New();
+  vtkTypeMacro(vtkRefractiveScatteringViewMapper, vtkMapper2D);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Resolution of the view pass relative to the viewport, in [0.01, 1], for
+   * still frames (default 1: one camera ray per pixel and sample) and for
+   * interactive frames (default 0.25).
+   */
+  vtkSetClampMacro(ImageScale, double, 0.01, 1.0);
+  vtkGetMacro(ImageScale, double);
+  vtkSetClampMacro(InteractiveImageScale, double, 0.01, 1.0);
+  vtkGetMacro(InteractiveImageScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * A frame is interactive when the render window's DesiredUpdateRate is at
+   * least this (frames per second). Default: 1.
+   */
+  vtkSetClampMacro(InteractiveUpdateRate, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(InteractiveUpdateRate, double);
+  ///@}
+
+  ///@{
+  /** Camera rays per pixel, spread over the pixel (box filter), in [1, 256]. Default: 1. */
+  vtkSetClampMacro(SamplesPerPixel, int, 1, 256);
+  vtkGetMacro(SamplesPerPixel, int);
+  ///@}
+
+  ///@{
+  /**
+   * Tone mapping, as the filter's Color array: 255 sRGB(1 - exp(-Exposure L))
+   * per channel. AutoExposure (default on) picks Exposure = ln 10 / L_99.5 per
+   * image; off, Exposure (default 1) is used.
+   */
+  vtkSetMacro(AutoExposure, bool);
+  vtkGetMacro(AutoExposure, bool);
+  vtkBooleanMacro(AutoExposure, bool);
+  vtkSetClampMacro(Exposure, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Exposure, double);
+  ///@}
+
+  ///@{
+  /**
+   * Shading of the ground plane (when the input has one): albedo (RGB in
+   * [0, 1], default 0.8 grey), checkerboard (default off) and its square size
+   * in world units (default 1; dark squares have a quarter of the albedo).
+   */
+  vtkSetVector3Macro(GroundPlaneAlbedo, double);
+  vtkGetVector3Macro(GroundPlaneAlbedo, double);
+  vtkSetMacro(Checkerboard, bool);
+  vtkGetMacro(Checkerboard, bool);
+  vtkBooleanMacro(Checkerboard, bool);
+  vtkSetClampMacro(CheckerSize, double, 1e-30, VTK_DOUBLE_MAX);
+  vtkGetMacro(CheckerSize, double);
+  ///@}
+
+  ///@{
+  /** OpenCL device, as vtkRefractiveScatteringFilter's Device. Default: "auto". */
+  vtkSetStringMacro(Device);
+  vtkGetStringMacro(Device);
+  ///@}
+
+  ///@{
+  /**
+   * Diagnostics: the number of view passes run, the size of the last image,
+   * its view-kernel and wall-clock seconds, the exposure used, and the last
+   * image itself (point arrays Color, unsigned char RGB, and Radiance, float
+   * RGB; null before the first successful pass).
+   */
+  vtkGetMacro(NumberOfViewPasses, int);
+  vtkGetVector2Macro(LastImageSize, int);
+  vtkGetMacro(LastViewSeconds, double);
+  vtkGetMacro(LastTotalSeconds, double);
+  vtkGetMacro(LastExposure, double);
+  vtkImageData* GetImage();
+  ///@}
+
+  void RenderOverlay(vtkViewport* viewport, vtkActor2D* actor) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  vtkRefractiveScatteringViewMapper();
+  ~vtkRefractiveScatteringViewMapper() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  double ImageScale = 1.0;             // still frames
+  double InteractiveImageScale = 0.25; // interactive frames
+  double InteractiveUpdateRate = 1.0;  // frames per second that mean "interactive"
+  int SamplesPerPixel = 1;             // camera rays per pixel
+  bool AutoExposure = true;            // exposure from the 99.5th percentile
+  double Exposure = 1.0;               // used when AutoExposure is off
+  double GroundPlaneAlbedo[3] = { 0.8, 0.8, 0.8 };
+  bool Checkerboard = false;  // checkerboard on the ground plane
+  double CheckerSize = 1.0;   // its square size
+  char* Device = nullptr;     // OpenCL device choice
+  int NumberOfViewPasses = 0; // diagnostics
+  int LastImageSize[2] = { 0, 0 };
+  double LastViewSeconds = 0.0;
+  double LastTotalSeconds = 0.0;
+  double LastExposure = 1.0;
+
+private:
+  vtkRefractiveScatteringViewMapper(const vtkRefractiveScatteringViewMapper&) = delete;
+  void operator=(const vtkRefractiveScatteringViewMapper&) = delete;
+
+  /** Runs the view pass when needed; false when nothing can be drawn. */
+  bool UpdateImage(vtkViewport* viewport);
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif
