@@ -142,6 +142,31 @@
           GPU, else first device), gpu, cpu, P:D or part of the name. Default: auto.
         </Documentation>
       </StringVectorProperty>
+
+      <IntVectorProperty name="RefractiveViewPasses"
+                         command="GetNumberOfViewPasses"
+                         information_only="1"
+                         number_of_elements="1"
+                         default_values="0">
+        <SimpleIntInformationHelper/>
+        <Documentation>Diagnostics: view passes run so far.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RefractiveLastImageSize"
+                         command="GetLastImageSize"
+                         information_only="1"
+                         number_of_elements="2"
+                         default_values="0 0">
+        <SimpleIntInformationHelper/>
+        <Documentation>Diagnostics: size in pixels of the last image of the view pass.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RefractiveLastViewSeconds"
+                            command="GetLastViewSeconds"
+                            information_only="1"
+                            number_of_elements="1"
+                            default_values="0">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Diagnostics: view-kernel time of the last view pass, seconds.</Documentation>
+      </DoubleVectorProperty>
     </RepresentationProxy>
 
     <Extension name="UniformGridRepresentation">
@@ -162,6 +187,9 @@
             <Property name="RefractiveCheckerboard"/>
             <Property name="RefractiveCheckerSize"/>
             <Property name="RefractiveDevice"/>
+            <Property name="RefractiveViewPasses"/>
+            <Property name="RefractiveLastImageSize"/>
+            <Property name="RefractiveLastViewSeconds"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"

@@ -110,6 +110,24 @@ vtkRefractiveScatteringViewMapper* vtkRefractiveScatteringRepresentation::GetMap
 }
 
 //------------------------------------------------------------------------------
+int vtkRefractiveScatteringRepresentation::GetNumberOfViewPasses()
+{
+  return this->Mapper->GetNumberOfViewPasses();
+}
+
+//------------------------------------------------------------------------------
+int* vtkRefractiveScatteringRepresentation::GetLastImageSize()
+{
+  return this->Mapper->GetLastImageSize();
+}
+
+//------------------------------------------------------------------------------
+double vtkRefractiveScatteringRepresentation::GetLastViewSeconds()
+{
+  return this->Mapper->GetLastViewSeconds();
+}
+
+//------------------------------------------------------------------------------
 void vtkRefractiveScatteringRepresentation::SetImageScale(double scale)
 {
   this->Mapper->SetImageScale(scale);

@@ -58,6 +58,16 @@ public:
   void SetDevice(const char* device);
   ///@}
 
+  ///@{
+  /**
+   * Diagnostics of the mapper (information-only properties in ParaView):
+   * view passes run, size of the last image, its view-kernel seconds.
+   */
+  int GetNumberOfViewPasses();
+  int* GetLastImageSize() VTK_SIZEHINT(2);
+  double GetLastViewSeconds();
+  ///@}
+
   /** The mapper that runs the view pass. */
   vtkRefractiveScatteringViewMapper* GetMapper();
 

@@ -23,6 +23,7 @@ if (RS_CLANG_FORMAT)
   file(GLOB_RECURSE rs_format_files
     "${PROJECT_SOURCE_DIR}/Core/*.h" "${PROJECT_SOURCE_DIR}/Core/*.cxx"
     "${PROJECT_SOURCE_DIR}/Filters/*.h" "${PROJECT_SOURCE_DIR}/Filters/*.cxx"
+    "${PROJECT_SOURCE_DIR}/Representations/*.h" "${PROJECT_SOURCE_DIR}/Representations/*.cxx"
     "${PROJECT_SOURCE_DIR}/Testing/*.h" "${PROJECT_SOURCE_DIR}/Testing/*.cxx"
     "${PROJECT_SOURCE_DIR}/Examples/*.cxx")
   add_test(NAME RefractiveScattering-Format

@@ -46,3 +46,16 @@ add_test(NAME RefractiveScattering-Python-SceneInputs
 set_tests_properties(RefractiveScattering-Python-SceneInputs PROPERTIES
   TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAIL: ")
+
+# The render-view representation (needs an X display: under xvfb-run).
+find_program(RS_XVFB_RUN xvfb-run)
+if (RS_XVFB_RUN)
+  add_test(NAME RefractiveScattering-Python-Representation
+    COMMAND "${RS_XVFB_RUN}" -a "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestRepresentation.py"
+      "$<TARGET_FILE:RefractiveScattering>")
+  set_tests_properties(RefractiveScattering-Python-Representation PROPERTIES
+    TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "representation: OK"
+    FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
+endif ()

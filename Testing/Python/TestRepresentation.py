@@ -1,0 +1,149 @@
+"""The render-view representation "Refractive Scattering" in pvpython.
+
+    pvpython --force-offscreen-rendering TestRepresentation.py PLUGIN.so
+
+A 32^3 translucent sphere over a ground plane, lit by the filter; its output
+port 0 shown with the representation in a 160 x 120 render view, exposure
+fixed. The reference for each picture is the filter's own view pass (output
+port 1, Color) run with the view's camera and size. Checks:
+
+1. the screenshot equals the reference (max difference <= 1 of 255: the same
+   kernel on the same data, drawn pixel for pixel);
+2. orbiting the camera reruns only the view pass (the filter does not
+   execute: its port 0 output keeps its MTime), the screenshot matches the
+   reference at the new camera, and rendering again with nothing changed
+   runs no pass;
+3. an interactive frame (the window's DesiredUpdateRate 15, as during camera
+   interaction) is computed at InteractiveImageScale (40 x 30), the next
+   still frame at full size;
+4. a light change recomputes the irradiance upstream (IrradianceReused 0)
+   and the screenshot matches the reference with the new light.
+Prints "representation: OK" on success, "FAILED" lines otherwise.
+"""
+import os
+import sys
+
+import numpy as np
+
+from paraview.simple import (CreateView, Delete, LoadPlugin, Render, SaveScreenshot, Show,
+                             servermanager)
+
+LoadPlugin(sys.argv[1], remote=False, ns=globals())
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "Examples", "pvpython"))
+import rs_scenes  # noqa: E402
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402
+
+failures = []
+
+
+def check(ok, what):
+    print(("ok     " if ok else "FAILED ") + what)
+    if not ok:
+        failures.append(what)
+
+
+W, H = 160, 120
+EXPOSURE = 40.0
+material = rs_scenes.producer(rs_scenes.translucent_sphere(32))
+common = dict(GroundPlane=1, RaysPerVoxel=2)
+f = RefractiveScattering(Input=material, RenderImage=0, **common)
+view = CreateView("RenderView")
+view.ViewSize = [W, H]
+view.OrientationAxesVisibility = 0
+display = Show(f, view)
+display.SetRepresentationType("Refractive Scattering")
+display.RefractiveAutoExposure = 0
+display.RefractiveExposure = EXPOSURE
+view.ResetCamera()
+Render(view)
+algorithm = f.GetClientSideObject()
+
+
+def info(name):
+    display.UpdatePropertyInformation()
+    return display.GetProperty(name)[:]
+
+
+def passes():
+    return info("RefractiveViewPasses")[0]
+
+
+def screenshot():
+    shot = os.path.join(os.environ.get("TMPDIR", "/tmp"), "rs-repr-%d.png" % os.getpid())
+    SaveScreenshot(shot, view, ImageResolution=[W, H])
+    reader = vtkPNGReader()
+    reader.SetFileName(shot)
+    reader.Update()
+    png = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+    os.remove(shot)
+    return png.reshape(H, W, -1)[:, :, :3].astype(int)
+
+
+def reference(**extra):
+    """The filter's own view pass with the view's current camera."""
+    camera = view.GetActiveCamera()
+    g = RefractiveScattering(Input=material, AutoCamera=0, ImageSize=[W, H], AutoExposure=0,
+                             Exposure=EXPOSURE, CameraPosition=list(camera.GetPosition()),
+                             CameraFocalPoint=list(camera.GetFocalPoint()),
+                             CameraViewUp=list(camera.GetViewUp()),
+                             CameraViewAngle=camera.GetViewAngle(), **dict(common, **extra))
+    g.UpdatePipeline()
+    image = servermanager.Fetch(g, idx=1)
+    color = vtk_to_numpy(image.GetPointData().GetArray("Color")).reshape(H, W, 3).astype(int)
+    Delete(g)
+    return color
+
+
+def compare(what, **extra):
+    shot, ref = screenshot(), reference(**extra)
+    diff = np.abs(shot - ref).max()
+    check(ref.max() > 50, what + ": a lit picture (brightest %d)" % ref.max())
+    check(diff <= 1, what + ": screenshot = filter's view pass (max difference %d of 255)" % diff)
+    return shot
+
+
+check(passes() == 1, "one view pass after the first render")
+check(tuple(info("RefractiveLastImageSize")) == (W, H), "image at the viewport size %s" %
+      (tuple(info("RefractiveLastImageSize")),))
+print("view kernel %.3f s for %d x %d" % (info("RefractiveLastViewSeconds")[0], W, H))
+first = compare("first render")
+
+# Orbiting reruns only the view pass.
+output0 = algorithm.GetOutputDataObject(0)
+mtime0 = output0.GetMTime()
+view.GetActiveCamera().Azimuth(40.0)
+Render(view)
+check(passes() == 2, "orbit: one more view pass (%d)" % passes())
+check(algorithm.GetOutputDataObject(0).GetMTime() == mtime0,
+      "orbit: the filter did not execute (port 0 MTime unchanged)")
+second = compare("orbit")
+changed = np.mean(np.abs(second - first).max(axis=2) > 8)
+check(changed > 0.03, "orbit: the picture changed (%.0f%% of the pixels)" % (100 * changed))
+Render(view)
+check(passes() == 2, "unchanged view: no view pass")
+
+# Interactive frames at InteractiveImageScale, still frames at full size.
+window = view.GetRenderWindow()
+window.SetDesiredUpdateRate(15.0)
+view.GetActiveCamera().Elevation(10.0)
+window.Render()
+size = tuple(info("RefractiveLastImageSize"))
+check(size == (W // 4, H // 4), "interactive frame at 1/4 of the viewport: %s" % (size,))
+window.SetDesiredUpdateRate(0.0001)
+window.Render()
+size = tuple(info("RefractiveLastImageSize"))
+check(size == (W, H), "still frame at full size: %s" % (size,))
+
+# A light change recomputes the irradiance upstream.
+f.LightIntensity = 0.5
+f.LightColor = [1.0, 0.6, 0.3]
+Render(view)
+reused = algorithm.GetOutputDataObject(0).GetFieldData().GetArray("IrradianceReused").GetValue(0)
+check(reused == 0.0, "light change: irradiance recomputed (IrradianceReused %g)" % reused)
+compare("light change", LightIntensity=0.5, LightColor=[1.0, 0.6, 0.3])
+
+if failures:
+    print("FAILED: %d checks" % len(failures))
+    sys.exit(1)
+print("representation: OK")
