@@ -1,7 +1,7 @@
 # Aborting a long execution of the filter (Testing/Abort/TestRefractiveScatteringAbort.cxx).
 # Its own driver (VTK's create_test_sourcelist convention), so that the test can
 # join the Testing/Cxx driver later by adding the file to its list.
-set(abort_tests TestRefractiveScatteringAbort.cxx)
+set(abort_tests TestRefractiveScatteringAbort.cxx TestRefractiveScatteringViewAbort.cxx)
 create_test_sourcelist(abort_test_sources RefractiveScatteringAbortTests.cxx ${abort_tests})
 add_executable(RefractiveScatteringAbortTests ${abort_test_sources})
 target_include_directories(RefractiveScatteringAbortTests PRIVATE
@@ -16,3 +16,11 @@ set_tests_properties(RefractiveScattering-TestRefractiveScatteringAbort PROPERTI
   PASS_REGULAR_EXPRESSION "ABORT-OK"
   FAIL_REGULAR_EXPRESSION "ERROR: ;Segmentation|AddressSanitizer|runtime error"
   TIMEOUT 600)
+
+# Aborting during the view pass (both outputs empty, the next run complete).
+add_test(NAME RefractiveScattering-TestRefractiveScatteringViewAbort
+  COMMAND RefractiveScatteringAbortTests TestRefractiveScatteringViewAbort)
+set_tests_properties(RefractiveScattering-TestRefractiveScatteringViewAbort PROPERTIES
+  PASS_REGULAR_EXPRESSION "VIEW-ABORT-OK"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;Segmentation|AddressSanitizer|runtime error"
+  TIMEOUT 300)
