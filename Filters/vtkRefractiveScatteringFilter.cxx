@@ -306,6 +306,18 @@ const char* vtkRefractiveScatteringFilter::GetLightTypeAsString() const
 }
 
 //------------------------------------------------------------------------------
+void vtkRefractiveScatteringFilter::SetPanelLightType(int type)
+{
+  this->SetLightType(type == 1 ? SPOT : type == 2 ? POINT : DIRECTIONAL);
+}
+
+//------------------------------------------------------------------------------
+int vtkRefractiveScatteringFilter::GetPanelLightType() const
+{
+  return this->LightType == SPOT ? 1 : this->LightType == POINT ? 2 : 0;
+}
+
+//------------------------------------------------------------------------------
 std::string vtkRefractiveScatteringFilter::GetAvailableDevices()
 {
   return rs::ListDevices();

@@ -171,6 +171,16 @@ public:
   ///@}
 
   ///@{
+  /**
+   * LightType in the order of ParaView's light widget, which shows the cone
+   * for value 1 (the Properties panel uses it): 0 directional, 1 spot,
+   * 2 point.
+   */
+  void SetPanelLightType(int type);
+  int GetPanelLightType() const;
+  ///@}
+
+  ///@{
   /** Key light position and focal point (world). Defaults: (0, 0, 1) and (0, 0, 0). */
   vtkSetVector3Macro(LightPosition, double);
   vtkGetVector3Macro(LightPosition, double);

@@ -170,7 +170,10 @@
       </StringVectorProperty>
 
       <!-- ====================================================== Key light -->
-      <IntVectorProperty name="KeyLight"
+      <!-- XML names LightSwitch, Positional and LightType are those ParaView's
+           light widget (pqLightPropertyWidget, panel_widget="InteractiveLight")
+           reads; the labels give the Python names KeyLight and LightType. -->
+      <IntVectorProperty name="LightSwitch"
                          label="Key Light"
                          command="SetKeyLight"
                          number_of_elements="1"
@@ -200,22 +203,35 @@
         </Documentation>
       </IntVectorProperty>
 
-      <IntVectorProperty name="LightType"
+      <IntVectorProperty name="Positional"
                          label="Light Type"
-                         command="SetLightType"
+                         command="SetPanelLightType"
                          number_of_elements="1"
                          default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Directional"/>
-          <Entry value="1" text="Point"/>
-          <Entry value="2" text="Spot"/>
+          <Entry value="1" text="Spot"/>
+          <Entry value="2" text="Point"/>
         </EnumerationDomain>
         <Documentation>
           Type of the key light. Default: Directional. Directional: parallel
           light travelling from Light Position towards Light Focal Point. Point:
           light radiating from Light Position in all directions. Spot: a point
           light restricted to a cone around the direction from Light Position
-          to Light Focal Point, with a hard edge at Light Cone Angle.
+          to Light Focal Point, with a hard edge at Light Cone Angle. (The
+          values are in the light widget's order, which shows the cone for
+          value 1: 0 Directional, 1 Spot, 2 Point; in Python use the names.)
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="LightType"
+                         is_internal="1"
+                         number_of_elements="1"
+                         default_values="3">
+        <Documentation>
+          Not a setting: tells ParaView's light widget that the key light is a
+          scene light (VTK_LIGHT_TYPE_SCENE_LIGHT), so that it shows its 3D
+          handles and position fields.
         </Documentation>
       </IntVectorProperty>
 
@@ -816,15 +832,25 @@
         <Property name="Absorption"/>
         <Property name="RefractiveIndex"/>
       </PropertyGroup>
-      <PropertyGroup label="Key light">
-        <Property name="KeyLight"/>
+      <PropertyGroup label="Lights">
+        <Property name="LightSwitch"/>
         <Property name="AutoLight"/>
-        <Property name="LightType"/>
-        <Property name="LightPosition"/>
-        <Property name="LightFocalPoint"/>
-        <Property name="LightColor"/>
         <Property name="LightIntensity"/>
-        <Property name="LightConeAngle"/>
+      </PropertyGroup>
+      <!-- ParaView's interactive light widget (pqLightPropertyWidget): type,
+           position, focal point, cone angle and color of the key light, with
+           3D handles in the render view. It edits the light only while Auto
+           Light is off (else the filter places the light from the bounds). -->
+      <PropertyGroup label="Key light" panel_widget="InteractiveLight">
+        <Property function="Positional" name="Positional"/>
+        <Property function="WorldPosition" name="LightPosition"/>
+        <Property function="FocalPoint" name="LightFocalPoint"/>
+        <Property function="ConeAngle" name="LightConeAngle"/>
+        <Property function="LightColor" name="LightColor"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+                                   property="AutoLight" value="0"/>
+        </Hints>
       </PropertyGroup>
       <PropertyGroup label="Additional lights">
         <Property name="AdditionalLights"/>

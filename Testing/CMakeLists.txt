@@ -13,6 +13,15 @@ if (RS_XVFB_RUN AND RS_PARAVIEW_GUI)
     ENVIRONMENT "RS_PLUGIN=$<TARGET_FILE:RefractiveScattering>"
     PASS_REGULAR_EXPRESSION "GUI-OK"
     TIMEOUT 300)
+  # The representation in the GUI's render view against a baseline screenshot.
+  add_test(NAME RefractiveScattering-GUI-Representation
+    COMMAND "${RS_XVFB_RUN}" -a "${RS_PARAVIEW_GUI}"
+            "--script=${CMAKE_CURRENT_SOURCE_DIR}/GUI/TestRepresentationGUI.py" --exit)
+  set_tests_properties(RefractiveScattering-GUI-Representation PROPERTIES
+    ENVIRONMENT "RS_PLUGIN=$<TARGET_FILE:RefractiveScattering>;RS_SOURCE_DIR=${PROJECT_SOURCE_DIR};RS_BASELINES=${PROJECT_SOURCE_DIR}/Testing/Baselines;RS_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/GUI"
+    PASS_REGULAR_EXPRESSION "GUI-REPRESENTATION-OK"
+    FAIL_REGULAR_EXPRESSION "FAILED|Traceback"
+    TIMEOUT 300)
 else ()
   message(FATAL_ERROR "xvfb-run and paraview are needed for the GUI test (scripts/install-deps.sh installs them)")
 endif ()

@@ -169,7 +169,7 @@ def test_defaults_and_no_fallback():
         "GradientSmoothing": 1.0, "RaysPerVoxel": 4.0, "Device": "auto", "RandomSeed": 0,
     }
     for name, value in expect.items():
-        got = f.GetPropertyValue(name)
+        got = getattr(f, name)  # the Python (label) names
         if isinstance(value, list):
             got = list(got)
         check("default %s = %r" % (name, value), got == value, "got %r" % (got,))
@@ -213,7 +213,10 @@ def test_all_properties():
     f.MaxIterations = 100000
     f.Device = "auto"
     f.RandomSeed = 7
-    check("LightType enumeration", f.GetProperty("LightType").SMProperty.GetElement(0) == 2)
+    # The type's XML name is Positional (the light widget's), in the widget's
+    # order: 0 Directional, 1 Spot, 2 Point; Python names it by its label.
+    check("LightType enumeration", f.LightType == "Spot" and
+          f.GetProperty("Positional").SMProperty.GetElement(0) == 1)
     check("AdditionalLights holds 2 rows of 12", len(f.AdditionalLights) == 24)
 
     out, err = run(f)

@@ -1,0 +1,116 @@
+"""Runs inside the ParaView GUI (paraview --script=... --exit under Xvfb).
+
+Loads the plugin, applies Refractive Scattering to an example scene (the
+sphere holding a Luneburg lens of Examples/pvpython/rs_scenes.py, 32^3, over
+a ground plane), shows output port 0 in the GUI's render view with the
+representation "Refractive Scattering" (checkerboard floor), then:
+
+* checks that the representation type is offered for port 0 and that the
+  filter's key-light group uses ParaView's interactive light widget;
+* saves a 200 x 150 screenshot of the view and compares it with
+  Testing/Baselines/gui_representation.png by VTK's vtkImageDifference
+  (per-pixel threshold 16 on the summed RGB difference, as
+  TestImageBaselines.py; fails when the thresholded error exceeds 1);
+* orbits the camera by 60 degrees and checks the screenshot changed while the
+  filter did not execute again (its port 0 output keeps its MTime).
+
+Environment: RS_PLUGIN (the plugin .so), RS_SOURCE_DIR (the repository), RS_BASELINES (the baseline folder),
+RS_OUTPUT (where the screenshots go), RS_UPDATE_BASELINES=1 rewrites the
+baseline. Prints GUI-REPRESENTATION-OK on success.
+"""
+import os
+import sys
+
+from paraview.simple import (GetActiveViewOrCreate, LoadPlugin, Render, SaveScreenshot, Show,
+                             servermanager)
+
+# (paraview --script runs the file without __file__: RS_SOURCE_DIR is the repository.)
+sys.path.insert(0, os.path.join(os.environ["RS_SOURCE_DIR"], "Examples", "pvpython"))
+LoadPlugin(os.environ["RS_PLUGIN"], remote=False, ns=globals())
+import rs_scenes  # noqa: E402
+from vtkmodules.vtkImagingCore import vtkImageDifference  # noqa: E402, F401
+from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402
+
+failures = []
+
+
+def check(ok, what):
+    print(("ok     " if ok else "FAILED ") + what)
+    if not ok:
+        failures.append(what)
+
+
+outdir = os.environ.get("RS_OUTPUT", ".")
+os.makedirs(outdir, exist_ok=True)
+baseline = os.path.join(os.environ["RS_BASELINES"], "gui_representation.png")
+
+source = rs_scenes.producer(rs_scenes.sphere_with_lens(32))
+light = RefractiveScattering(Input=source, RenderImage=0, GroundPlane=1, RaysPerVoxel=2)
+groups = [light.SMProxy.GetPropertyGroup(i) for i in range(light.SMProxy.GetNumberOfPropertyGroups())]
+check(any(g.GetPanelWidget() == "InteractiveLight" for g in groups),
+      "a property group uses the InteractiveLight panel widget")
+view = GetActiveViewOrCreate("RenderView")
+view.OrientationAxesVisibility = 0
+display = Show(light, view)
+offered = list(display.GetProperty("Representation").Available)
+check("Refractive Scattering" in offered, "port 0 offers the representation (%s)" % offered)
+display.SetRepresentationType("Refractive Scattering")
+display.RefractiveCheckerboard = 1
+display.RefractiveCheckerSize = 0.5
+view.CameraPosition = [2.2, -5.5, 3.0]
+view.CameraFocalPoint = [0.0, 0.0, -0.2]
+view.CameraViewUp = [0.0, 0.0, 1.0]
+view.CameraViewAngle = 30.0
+Render(view)
+
+
+def screenshot(name):
+    path = os.path.join(outdir, name)
+    SaveScreenshot(path, view, ImageResolution=[200, 150])
+    return path
+
+
+def difference(a, b):
+    readers = []
+    for path in (a, b):
+        r = vtkPNGReader()
+        r.SetFileName(path)
+        r.Update()
+        readers.append(r)
+    diff = vtkImageDifference()
+    diff.SetInputConnection(readers[0].GetOutputPort())
+    diff.SetImageConnection(readers[1].GetOutputPort())
+    diff.SetThreshold(16)
+    diff.AllowShiftOff()
+    diff.AveragingOff()
+    diff.Update()
+    return diff.GetThresholdedError()
+
+
+first = screenshot("gui_representation.png")
+if os.environ.get("RS_UPDATE_BASELINES") == "1":
+    import shutil
+    shutil.copyfile(first, baseline)
+    print("baseline rewritten: %s" % baseline)
+if os.path.exists(baseline):
+    error = difference(first, baseline)
+    check(error <= 1.0, "screenshot against the baseline: thresholded error %.4f" % error)
+else:
+    check(False, "no baseline %s" % baseline)
+
+output0 = light.GetClientSideObject().GetOutputDataObject(0)
+mtime = output0.GetMTime()
+view.GetActiveCamera().Azimuth(60.0)
+Render(view)
+second = screenshot("gui_representation_orbit.png")
+moved = difference(first, second)
+check(moved > 5.0, "orbit changes the picture (thresholded error %.1f against the first)" % moved)
+check(light.GetClientSideObject().GetOutputDataObject(0).GetMTime() == mtime,
+      "orbit: the filter did not execute again")
+phi = servermanager.Fetch(light).GetPointData().GetArray("Irradiance")
+check(phi is not None and phi.GetRange(0)[1] > 0.0, "the irradiance is there")
+
+if failures:
+    print("FAILED: %d checks" % len(failures))
+else:
+    print("GUI-REPRESENTATION-OK")
