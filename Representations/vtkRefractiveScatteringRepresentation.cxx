@@ -7,6 +7,7 @@
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVRenderView.h"
+#include "vtkPropCollection.h"
 #include "vtkRefractiveScatteringViewMapper.h"
 #include "vtkRenderer.h"
 
@@ -78,7 +79,20 @@ bool vtkRefractiveScatteringRepresentation::AddToView(vtkView* view)
   vtkPVRenderView* rview = vtkPVRenderView::SafeDownCast(view);
   if (rview)
   {
-    rview->GetRenderer()->AddActor(this->Actor);
+    // First among the renderer's props: the picture is drawn as a background
+    // (no depth), under the other representations and the 3D widgets.
+    vtkRenderer* renderer = rview->GetRenderer();
+    renderer->AddViewProp(this->Actor);
+    vtkPropCollection* props = renderer->GetViewProps();
+    props->RemoveItem(this->Actor);
+    if (props->GetNumberOfItems() > 0)
+    {
+      props->InsertItem(-1, this->Actor); // at the front
+    }
+    else
+    {
+      props->AddItem(this->Actor);
+    }
     return this->Superclass::AddToView(view);
   }
   return false;

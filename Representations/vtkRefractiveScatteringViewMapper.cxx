@@ -10,6 +10,8 @@
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -21,6 +23,7 @@
 #include "vtkTexturedActor2D.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkViewport.h"
+#include "vtk_glew.h"
 
 #include "rsLightTransport.h"
 
@@ -449,7 +452,8 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
 }
 
 //------------------------------------------------------------------------------
-void vtkRefractiveScatteringViewMapper::RenderOverlay(vtkViewport* viewport, vtkActor2D* actor)
+void vtkRefractiveScatteringViewMapper::RenderOpaqueGeometry(
+  vtkViewport* viewport, vtkActor2D* actor)
 {
   if (!this->UpdateImage(viewport))
   {
@@ -457,6 +461,19 @@ void vtkRefractiveScatteringViewMapper::RenderOverlay(vtkViewport* viewport, vtk
   }
   vtkInternals& I = *this->Internals;
   I.QuadActor->SetVisibility(actor ? actor->GetVisibility() : 1);
+  // Drawn first among the opaque props (see the representation), without
+  // depth: a background that any geometry drawn after it covers.
+  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(viewport->GetVTKWindow());
+  if (!window)
+  {
+    I.QuadActor->RenderOverlay(viewport);
+    return;
+  }
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_FALSE);
   I.QuadActor->RenderOverlay(viewport);
 }
 

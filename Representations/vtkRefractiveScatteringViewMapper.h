@@ -20,7 +20,8 @@
  * prepared on the OpenCL device (smoothed n, its gradient, occupancy) is
  * reused as long as the input's material is the same. The RGB image, tone
  * mapped as the filter's Color array, is drawn as a textured quad filling
- * the viewport, over whatever else the renderer drew.
+ * the viewport in the opaque pass, without depth: props drawn after it
+ * (vtkRefractiveScatteringRepresentation puts its actor first) cover it.
  *
  * The image is computed at ImageScale times the viewport size, or at
  * InteractiveImageScale while the render window asks for an interactive
@@ -129,7 +130,12 @@ public:
   vtkImageData* GetImage();
   ///@}
 
-  void RenderOverlay(vtkViewport* viewport, vtkActor2D* actor) override;
+  /**
+   * Runs the view pass when needed and draws the image over the viewport,
+   * without depth test or depth writes, in the opaque pass: as a background
+   * that props drawn after it (other representations, 3D widgets) cover.
+   */
+  void RenderOpaqueGeometry(vtkViewport* viewport, vtkActor2D* actor) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
