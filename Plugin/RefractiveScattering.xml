@@ -172,7 +172,9 @@
       <!-- ====================================================== Key light -->
       <!-- XML names LightSwitch, Positional and LightType are those ParaView's
            light widget (pqLightPropertyWidget, panel_widget="InteractiveLight")
-           reads; the labels give the Python names KeyLight and LightType. -->
+           reads; the labels give the Python names KeyLight and KeyLightType
+           (not LightType: Python's GetProperty("LightType") and the trace
+           would find the widget's helper property of that XML name). -->
       <IntVectorProperty name="LightSwitch"
                          label="Key Light"
                          command="SetKeyLight"
@@ -204,7 +206,7 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="Positional"
-                         label="Light Type"
+                         label="Key Light Type"
                          command="SetPanelLightType"
                          number_of_elements="1"
                          default_values="0">
@@ -220,7 +222,8 @@
           light restricted to a cone around the direction from Light Position
           to Light Focal Point, with a hard edge at Light Cone Angle. (The
           values are in the light widget's order, which shows the cone for
-          value 1: 0 Directional, 1 Spot, 2 Point; in Python use the names.)
+          value 1: 0 Directional, 1 Spot, 2 Point; in Python, KeyLightType
+          takes the names.)
         </Documentation>
       </IntVectorProperty>
 

@@ -15,7 +15,7 @@ if (RS_XVFB_RUN AND RS_PARAVIEW_GUI)
     TIMEOUT 300)
   # The representation in the GUI's render view against a baseline screenshot.
   add_test(NAME RefractiveScattering-GUI-Representation
-    COMMAND "${RS_XVFB_RUN}" -a "${RS_PARAVIEW_GUI}"
+    COMMAND "${PROJECT_SOURCE_DIR}/Testing/xvfb-run-test.sh" "${RS_PARAVIEW_GUI}"
             "--script=${CMAKE_CURRENT_SOURCE_DIR}/GUI/TestRepresentationGUI.py" --exit)
   set_tests_properties(RefractiveScattering-GUI-Representation PROPERTIES
     ENVIRONMENT "RS_PLUGIN=$<TARGET_FILE:RefractiveScattering>;RS_SOURCE_DIR=${PROJECT_SOURCE_DIR};RS_BASELINES=${PROJECT_SOURCE_DIR}/Testing/Baselines;RS_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/GUI"

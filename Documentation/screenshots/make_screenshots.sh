@@ -30,5 +30,6 @@ sleep 5
 xwd -root -display "$display" -silent -out "$tmp/screen.xwd"
 kill "$pv" || true
 kill "$xvfb" || true
-pvpython "$here/xwd_to_png.py" "$tmp/screen.xwd" "$root/Documentation/images/gui.png" 980
+pvpython "$here/xwd_to_png.py" "$tmp/screen.xwd" "$root/Documentation/images/gui.png" "${RS_SCREENSHOT_WIDTH:-760}"
+if [ -n "${RS_KEEP_XWD:-}" ]; then cp "$tmp/screen.xwd" "$RS_KEEP_XWD"; fi
 rm -rf "$tmp"

@@ -41,6 +41,7 @@ image.SetDimensions(width, height, 1)
 scalars = numpy_to_vtk(rgb.reshape(-1, 3), deep=1)
 image.GetPointData().SetScalars(scalars)
 writer = vtkPNGWriter()
+writer.SetCompressionLevel(9)
 if len(sys.argv) > 3:
     resize = vtkImageResize()
     resize.SetInputData(image)

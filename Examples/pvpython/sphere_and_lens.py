@@ -53,7 +53,7 @@ for name, a in (("sigma_s", ss.reshape(-1, 3)), ("sigma_a", sa.reshape(-1, 3)),
 
 light = RefractiveScattering(Input=source)
 light.AutoLight = 0
-light.LightType = "Directional"
+light.KeyLightType = "Directional"
 light.LightPosition = [0.0, 0.0, 3.0]
 light.LightFocalPoint = [0.0, 0.0, 0.0]
 light.LightIntensity = 1.0

@@ -51,11 +51,37 @@ set_tests_properties(RefractiveScattering-Python-SceneInputs PROPERTIES
 find_program(RS_XVFB_RUN xvfb-run)
 if (RS_XVFB_RUN)
   add_test(NAME RefractiveScattering-Python-Representation
-    COMMAND "${RS_XVFB_RUN}" -a "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+    COMMAND "${PROJECT_SOURCE_DIR}/Testing/xvfb-run-test.sh" "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/TestRepresentation.py"
       "$<TARGET_FILE:RefractiveScattering>")
   set_tests_properties(RefractiveScattering-Python-Representation PROPERTIES
     TIMEOUT 300
     PASS_REGULAR_EXPRESSION "representation: OK"
+    FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
+endif ()
+
+# A Python trace recorded in the GUI (Testing/Trace/RecordTrace.py) replayed in pvpython,
+# and the example state file loaded in pvpython (both render: under xvfb-run).
+if (RS_XVFB_RUN)
+  add_test(NAME RefractiveScattering-Python-TraceReplay
+    COMMAND "${PROJECT_SOURCE_DIR}/Testing/xvfb-run-test.sh" "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+      "${PROJECT_SOURCE_DIR}/Testing/Trace/TestTraceReplay.py"
+      "$<TARGET_FILE:RefractiveScattering>"
+      "${PROJECT_SOURCE_DIR}/Testing/Trace/TraceRefractiveScattering.py"
+      "${CMAKE_CURRENT_BINARY_DIR}/trace")
+  set_tests_properties(RefractiveScattering-Python-TraceReplay PROPERTIES
+    TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "trace replay: OK"
+    FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
+  add_test(NAME RefractiveScattering-Python-StateReplay
+    COMMAND "${PROJECT_SOURCE_DIR}/Testing/xvfb-run-test.sh" "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestStateReplay.py"
+      "$<TARGET_FILE:RefractiveScattering>"
+      "${PROJECT_SOURCE_DIR}/Examples/pvsm/wavelet_scattering.pvsm"
+      "${PROJECT_SOURCE_DIR}/Testing/Baselines"
+      "${CMAKE_CURRENT_BINARY_DIR}/state")
+  set_tests_properties(RefractiveScattering-Python-StateReplay PROPERTIES
+    TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "state replay: OK"
     FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
 endif ()

@@ -159,7 +159,7 @@ def test_defaults_and_no_fallback():
           "None" in list(f.GetProperty("RefractiveIndex").Available))
     # The other defaults, as documented in the XML.
     expect = {
-        "KeyLight": 1, "AutoLight": 1, "LightType": "Directional",
+        "KeyLight": 1, "AutoLight": 1, "KeyLightType": "Directional",
         "LightPosition": [0.0, 0.0, 1.0], "LightFocalPoint": [0.0, 0.0, 0.0],
         "LightColor": [1.0, 1.0, 1.0], "LightIntensity": 1.0, "LightConeAngle": 30.0,
         "AdditionalLights": [], "RayHistoryLength": 16, "BlockSize": 4,
@@ -190,7 +190,7 @@ def test_all_properties():
     f.RefractiveIndex = "n"
     f.KeyLight = 1
     f.AutoLight = 0
-    f.LightType = "Spot"
+    f.KeyLightType = "Spot"
     f.LightPosition = [0.75, 0.75, 5.0]
     f.LightFocalPoint = [0.75, 0.75, 0.75]
     f.LightColor = [1.0, 0.8, 0.6]
@@ -215,7 +215,7 @@ def test_all_properties():
     f.RandomSeed = 7
     # The type's XML name is Positional (the light widget's), in the widget's
     # order: 0 Directional, 1 Spot, 2 Point; Python names it by its label.
-    check("LightType enumeration", f.LightType == "Spot" and
+    check("KeyLightType enumeration", f.KeyLightType == "Spot" and
           f.GetProperty("Positional").SMProperty.GetElement(0) == 1)
     check("AdditionalLights holds 2 rows of 12", len(f.AdditionalLights) == 24)
 

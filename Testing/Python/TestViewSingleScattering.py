@@ -65,7 +65,7 @@ producer.GetClientSideObject().SetOutput(image)
 f = RefractiveScattering(Input=producer)
 f.KeyLight = 1
 f.AutoLight = 0
-f.LightType = "Directional"
+f.KeyLightType = "Directional"
 f.LightPosition = [C, C, 100.0]
 f.LightFocalPoint = [C, C, 0.0]
 f.LightIntensity = E
