@@ -910,6 +910,12 @@
 
       <Hints>
         <ShowInMenu category="Light Transport"/>
+        <!-- First Apply in the GUI: port 0 shown with the render-view
+             representation that reruns the view pass with the view's camera
+             (Plugin/RefractiveScatteringRepresentation.xml); port 1, the
+             image for batch use, is not shown in a view. -->
+        <RepresentationType view="RenderView" type="Refractive Scattering" port="0"/>
+        <View type="None" port="1"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

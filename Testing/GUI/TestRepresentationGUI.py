@@ -52,6 +52,8 @@ check(any(g.GetPanelWidget() == "InteractiveLight" for g in groups),
 view = GetActiveViewOrCreate("RenderView")
 view.OrientationAxesVisibility = 0
 display = Show(light, view)
+check(display.Representation == "Refractive Scattering",
+      "port 0 is shown with the representation by default (%s)" % display.Representation)
 offered = list(display.GetProperty("Representation").Available)
 check("Refractive Scattering" in offered, "port 0 offers the representation (%s)" % offered)
 display.SetRepresentationType("Refractive Scattering")

@@ -85,3 +85,13 @@ if (RS_XVFB_RUN)
     PASS_REGULAR_EXPRESSION "state replay: OK"
     FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
 endif ()
+
+# Review of the server-manager XML: documentation, defaults, groups, advanced
+# settings, array domains, the light widget and the default representation.
+add_test(NAME RefractiveScattering-Python-ServerManagerXML
+  COMMAND "${RS_PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestServerManagerXML.py"
+    "${PROJECT_SOURCE_DIR}/Plugin")
+set_tests_properties(RefractiveScattering-Python-ServerManagerXML PROPERTIES
+  TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "server-manager XML: OK"
+  FAIL_REGULAR_EXPRESSION "Traceback|FAILED")
