@@ -2,4 +2,20 @@
 # Runs a command under its own Xvfb for a test: xvfb-run -a with a random
 # first display number, so that tests (and other users of the machine)
 # starting Xvfb at the same moment do not race for the same display.
-exec xvfb-run -a -n "$(( 100 + RANDOM % 800 ))" -s "-screen 0 1280x1024x24 -nolisten tcp" "$@"
+# Creating the first GL window on a freshly started Xvfb occasionally aborts
+# (vtkXOpenGLRenderWindow::CreateAWindow, seen on this 2-core machine under
+# load); only then, the command is run once more on a new server.
+log="$(mktemp)"
+trap 'rm -f "$log"' EXIT
+for attempt in 1 2; do
+  set +e
+  xvfb-run -a -n "$(( 100 + RANDOM % 800 ))" -s "-screen 0 1280x1024x24 -nolisten tcp" \
+    "$@" 2>&1 | tee "$log"
+  rc=${PIPESTATUS[0]}
+  set -e
+  if [ "$rc" -eq 0 ] || ! grep -q "CreateAWindow" "$log"; then
+    exit "$rc"
+  fi
+  echo "xvfb-run-test: the GL window could not be created (attempt $attempt)"
+done
+exit "$rc"

@@ -17,7 +17,9 @@ port 1, Color) run with the view's camera and size. Checks:
    interaction) is computed at InteractiveImageScale (40 x 30), the next
    still frame at full size;
 4. a light change recomputes the irradiance upstream (IrradianceReused 0)
-   and the screenshot matches the reference with the new light.
+   and the screenshot matches the reference with the new light; so does
+   moving the key light by hand (Auto Light off, a new Light Position: what
+   the light widget does).
 Prints "representation: OK" on success, "FAILED" lines otherwise.
 """
 import os
@@ -154,6 +156,19 @@ Render(view)
 reused = algorithm.GetOutputDataObject(0).GetFieldData().GetArray("IrradianceReused").GetValue(0)
 check(reused == 0.0, "light change: irradiance recomputed (IrradianceReused %g)" % reused)
 compare("light change", LightIntensity=0.5, LightColor=[1.0, 0.6, 0.3])
+
+# The key light moved by hand (what the light widget does): recomputed upstream.
+f.AutoLight = 0
+f.LightPosition = [2.0, -1.0, 3.0]
+f.LightFocalPoint = [0.0, 0.0, 0.0]
+Render(view)
+out0 = algorithm.GetOutputDataObject(0)
+reused = out0.GetFieldData().GetArray("IrradianceReused").GetValue(0)
+key = out0.GetFieldData().GetArray("Lights").GetTuple(0)
+check(reused == 0.0 and list(key[1:4]) == [2.0, -1.0, 3.0],
+      "light moved: irradiance recomputed with the key light at %s" % (list(key[1:4]),))
+compare("light moved", LightIntensity=0.5, LightColor=[1.0, 0.6, 0.3], AutoLight=0,
+        LightPosition=[2.0, -1.0, 3.0], LightFocalPoint=[0.0, 0.0, 0.0])
 
 if failures:
     print("FAILED: %d checks" % len(failures))
