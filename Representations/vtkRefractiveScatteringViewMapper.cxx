@@ -346,6 +346,24 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
   }
   cam.parallelProjection = camera->GetParallelProjection() != 0;
   cam.parallelScale = camera->GetParallelScale();
+  // Tiled rendering (vtkWindowToImageFilter with a scale, for screenshots
+  // larger than the window): the viewport's size is then the magnified one,
+  // and each tile's camera is narrowed by the tile's share of the viewport
+  // (and shifted by the window center). Undo that so that every tile asks
+  // for the same magnified image of the original camera, rendered once; the
+  // quad spans the magnified viewport and each tile shows its part of it.
+  int tiles[2] = { 1, 1 };
+  if (window)
+  {
+    window->GetTileScale(tiles);
+  }
+  if (tiles[1] > 1)
+  {
+    const double mag = 1.0 / tiles[1];
+    cam.viewAngle =
+      2.0 * glm::degrees(std::atan(std::tan(0.5 * glm::radians(cam.viewAngle)) / mag));
+    cam.parallelScale /= mag;
+  }
   view.plane = I.Plane;
   view.plane.enabled = I.HavePlane;
   view.plane.albedo =

@@ -27,7 +27,11 @@
  * InteractiveImageScale while the render window asks for an interactive
  * frame rate (its DesiredUpdateRate at or above InteractiveUpdateRate, as
  * vtkInteractorStyle sets it during camera interaction), and magnified with
- * linear interpolation when smaller than the viewport.
+ * linear interpolation when smaller than the viewport. In tiled rendering
+ * (vtkWindowToImageFilter's scale, e.g. a ParaView screenshot larger than the
+ * view) the tiles' narrowed cameras are undone and one pass at the magnified
+ * size serves every tile; other off-axis cameras (WindowCenter) are not
+ * supported.
  *
  * @warning Needs an OpenCL device (see vtkRefractiveScatteringFilter). Bad
  * input (no Irradiance or material arrays, no Lights) gives an error once per

@@ -20,6 +20,8 @@ port 1, Color) run with the view's camera and size. Checks:
    and the screenshot matches the reference with the new light; so does
    moving the key light by hand (Auto Light off, a new Light Position: what
    the light widget does).
+5. a screenshot at twice the view's size (rendered by VTK in tiles) runs one
+   pass at that size and matches the filter's image at that size.
 Prints "representation: OK" on success, "FAILED" lines otherwise.
 """
 import os
@@ -156,6 +158,37 @@ Render(view)
 reused = algorithm.GetOutputDataObject(0).GetFieldData().GetArray("IrradianceReused").GetValue(0)
 check(reused == 0.0, "light change: irradiance recomputed (IrradianceReused %g)" % reused)
 compare("light change", LightIntensity=0.5, LightColor=[1.0, 0.6, 0.3])
+
+# A screenshot larger than the view (VTK renders it in 2 x 2 tiles, each
+# with a narrowed, shifted camera): one pass at the screenshot's size, each
+# tile showing its part of it.
+camera = view.GetActiveCamera()
+before = passes()
+big = os.path.join(os.environ.get("TMPDIR", "/tmp"), "rs-repr-big-%d.png" % os.getpid())
+SaveScreenshot(big, view, ImageResolution=[2 * W, 2 * H])
+check(passes() == before + 1 and tuple(info("RefractiveLastImageSize")) == (2 * W, 2 * H),
+      "screenshot at twice the view size: one pass at %s" %
+      (tuple(info("RefractiveLastImageSize")),))
+reader = vtkPNGReader()
+reader.SetFileName(big)
+reader.Update()
+shot = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+os.remove(big)
+shot = shot.reshape(2 * H, 2 * W, -1)[:, :, :3].astype(int)
+g = RefractiveScattering(Input=material, AutoCamera=0, ImageSize=[2 * W, 2 * H], AutoExposure=0,
+                         Exposure=EXPOSURE, CameraPosition=list(camera.GetPosition()),
+                         CameraFocalPoint=list(camera.GetFocalPoint()),
+                         CameraViewUp=list(camera.GetViewUp()),
+                         CameraViewAngle=camera.GetViewAngle(), LightIntensity=0.5,
+                         LightColor=[1.0, 0.6, 0.3], **common)
+g.UpdatePipeline()
+ref = vtk_to_numpy(servermanager.Fetch(g, idx=1).GetPointData().GetArray("Color"))
+ref = ref.reshape(2 * H, 2 * W, 3).astype(int)
+Delete(g)
+off = np.abs(shot - ref).max(axis=2) > 2
+check(off.mean() <= 0.02, "it equals the filter's image at that size (%.2f%% of the pixels off "
+      "by > 2 of 255)" % (100 * off.mean()))
+Render(view)
 
 # The key light moved by hand (what the light widget does): recomputed upstream.
 f.AutoLight = 0
