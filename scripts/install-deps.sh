@@ -18,8 +18,9 @@ PKGS=(
   ocl-icd-opencl-dev opencl-clhpp-headers pocl-opencl-icd clinfo
   # host math
   libglm-dev
-  # headless rendering for tests
-  xvfb xauth
+  # headless rendering for tests; screen dumps and window control for the README's
+  # GUI screenshot (Documentation/screenshots/make_screenshots.sh)
+  xvfb xauth x11-apps xdotool
   # hardening (Documentation/hardening.md): libFuzzer (clang and its runtime),
   # valgrind memcheck; ASan/UBSan for g++ come with libgcc-12-dev
   clang libclang-rt-14-dev valgrind
