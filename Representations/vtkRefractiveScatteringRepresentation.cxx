@@ -1,11 +1,14 @@
 #include "vtkRefractiveScatteringRepresentation.h"
 
 #include "vtkActor2D.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
+#include "vtkPVInteractorStyle.h"
 #include "vtkPVRenderView.h"
 #include "vtkPropCollection.h"
 #include "vtkRefractiveScatteringViewMapper.h"
@@ -23,7 +26,49 @@ vtkRefractiveScatteringRepresentation::vtkRefractiveScatteringRepresentation()
 }
 
 //------------------------------------------------------------------------------
-vtkRefractiveScatteringRepresentation::~vtkRefractiveScatteringRepresentation() = default;
+vtkRefractiveScatteringRepresentation::~vtkRefractiveScatteringRepresentation()
+{
+  this->UnwatchInteraction();
+}
+
+//------------------------------------------------------------------------------
+void vtkRefractiveScatteringRepresentation::WatchInteraction(vtkView* view)
+{
+  vtkPVRenderView* rview = vtkPVRenderView::SafeDownCast(view);
+  vtkObject* style = rview ? rview->GetInteractorStyle() : nullptr;
+  if (style == this->Style.GetPointer())
+  {
+    return;
+  }
+  this->UnwatchInteraction();
+  if (!style)
+  {
+    return;
+  }
+  vtkRefractiveScatteringViewMapper* mapper = this->Mapper;
+  vtkNew<vtkCallbackCommand> start, end;
+  start->SetClientData(mapper);
+  start->SetCallback([](vtkObject*, unsigned long, void* mapper, void*)
+    { static_cast<vtkRefractiveScatteringViewMapper*>(mapper)->SetInteracting(true); });
+  end->SetClientData(mapper);
+  end->SetCallback([](vtkObject*, unsigned long, void* mapper, void*)
+    { static_cast<vtkRefractiveScatteringViewMapper*>(mapper)->SetInteracting(false); });
+  this->StyleObservers[0] = style->AddObserver(vtkCommand::StartInteractionEvent, start);
+  this->StyleObservers[1] = style->AddObserver(vtkCommand::EndInteractionEvent, end);
+  this->Style = style;
+}
+
+//------------------------------------------------------------------------------
+void vtkRefractiveScatteringRepresentation::UnwatchInteraction()
+{
+  if (vtkObject* style = this->Style.GetPointer())
+  {
+    style->RemoveObserver(this->StyleObservers[0]);
+    style->RemoveObserver(this->StyleObservers[1]);
+  }
+  this->Style = nullptr;
+  this->Mapper->SetInteracting(false);
+}
 
 //------------------------------------------------------------------------------
 int vtkRefractiveScatteringRepresentation::FillInputPortInformation(int, vtkInformation* info)
@@ -69,6 +114,8 @@ int vtkRefractiveScatteringRepresentation::ProcessViewRequest(
   else if (request_type == vtkPVView::REQUEST_RENDER())
   {
     this->Mapper->SetInputDataObject(vtkPVView::GetDeliveredPiece(inInfo, this));
+    // The view may have switched its interactor style (2D / 3D mode).
+    this->WatchInteraction(this->GetView());
   }
   return 1;
 }
@@ -93,6 +140,7 @@ bool vtkRefractiveScatteringRepresentation::AddToView(vtkView* view)
     {
       props->AddItem(this->Actor);
     }
+    this->WatchInteraction(view);
     return this->Superclass::AddToView(view);
   }
   return false;
@@ -105,6 +153,7 @@ bool vtkRefractiveScatteringRepresentation::RemoveFromView(vtkView* view)
   if (rview)
   {
     rview->GetRenderer()->RemoveActor(this->Actor);
+    this->UnwatchInteraction();
     return this->Superclass::RemoveFromView(view);
   }
   return false;

@@ -8,7 +8,8 @@
  * view as the picture the paper's view pass makes of it: in every render
  * the vtkRefractiveScatteringViewMapper marches camera rays with the view's
  * live camera at the viewport's size (scaled by ImageScale, or by
- * InteractiveImageScale while the user drags the camera) and draws the
+ * InteractiveImageScale while the user drags the camera: it follows the
+ * view's interactor style's Start/EndInteractionEvent) and draws the
  * image over the viewport. Orbiting the camera reruns only the view pass;
  * the irradiance is computed upstream by the filter, which reruns only when
  * lights or material change.
@@ -26,6 +27,7 @@
 #include "vtkRefractiveScatteringRepresentationsModule.h" // for export macro
 
 #include "vtkSmartPointer.h" // for vtkSmartPointer
+#include "vtkWeakPointer.h"  // for vtkWeakPointer
 
 class vtkActor2D;
 class vtkImageData;
@@ -83,9 +85,15 @@ protected:
   vtkSmartPointer<vtkImageData> Cache;                       // the data delivered to the view
   vtkSmartPointer<vtkRefractiveScatteringViewMapper> Mapper; // runs the view pass
   vtkSmartPointer<vtkActor2D> Actor;                         // draws its image
+  vtkWeakPointer<vtkObject> Style;                           // the view's interactor style observed
+  unsigned long StyleObservers[2] = { 0, 0 };                // its Start/EndInteractionEvent tags
   double DataBounds[6];                                      // for Reset Camera
 
 private:
+  /** Follows the view's current interactor style's camera drags. */
+  void WatchInteraction(vtkView* view);
+  void UnwatchInteraction();
+
   vtkRefractiveScatteringRepresentation(const vtkRefractiveScatteringRepresentation&) = delete;
   void operator=(const vtkRefractiveScatteringRepresentation&) = delete;
 };

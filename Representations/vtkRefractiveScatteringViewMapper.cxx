@@ -323,7 +323,8 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
     return false;
   }
   vtkRenderWindow* window = vtkRenderWindow::SafeDownCast(viewport->GetVTKWindow());
-  const bool interactive = window && window->GetDesiredUpdateRate() >= this->InteractiveUpdateRate;
+  const bool interactive =
+    this->Interacting || (window && window->GetDesiredUpdateRate() >= this->InteractiveUpdateRate);
   const double scale = interactive ? this->InteractiveImageScale : this->ImageScale;
   rs::ViewSettings view;
   rs::Camera& cam = view.camera;
@@ -509,6 +510,7 @@ void vtkRefractiveScatteringViewMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ImageScale: " << this->ImageScale << "\n";
   os << indent << "InteractiveImageScale: " << this->InteractiveImageScale << "\n";
   os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
+  os << indent << "Interacting: " << (this->Interacting ? "On" : "Off") << "\n";
   os << indent << "SamplesPerPixel: " << this->SamplesPerPixel << "\n";
   os << indent << "AutoExposure: " << (this->AutoExposure ? "On" : "Off") << "\n";
   os << indent << "Exposure: " << this->Exposure << "\n";

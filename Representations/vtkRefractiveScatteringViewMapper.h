@@ -24,8 +24,9 @@
  * (vtkRefractiveScatteringRepresentation puts its actor first) cover it.
  *
  * The image is computed at ImageScale times the viewport size, or at
- * InteractiveImageScale while the render window asks for an interactive
- * frame rate (its DesiredUpdateRate at or above InteractiveUpdateRate, as
+ * InteractiveImageScale while Interacting is set (ParaView's camera drags)
+ * or the render window asks for an interactive frame rate (its
+ * DesiredUpdateRate at or above InteractiveUpdateRate, as VTK's
  * vtkInteractorStyle sets it during camera interaction), and magnified with
  * linear interpolation when smaller than the viewport. In tiled rendering
  * (vtkWindowToImageFilter's scale, e.g. a ParaView screenshot larger than the
@@ -77,6 +78,16 @@ public:
    */
   vtkSetClampMacro(InteractiveUpdateRate, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(InteractiveUpdateRate, double);
+  ///@}
+
+  ///@{
+  /**
+   * Set while the user drags the camera (vtkRefractiveScatteringRepresentation
+   * follows the render view's interactor style): frames are then interactive
+   * whatever the window's DesiredUpdateRate. Default: off.
+   */
+  vtkSetMacro(Interacting, bool);
+  vtkGetMacro(Interacting, bool);
   ///@}
 
   ///@{
@@ -151,6 +162,7 @@ protected:
   double ImageScale = 1.0;             // still frames
   double InteractiveImageScale = 0.25; // interactive frames
   double InteractiveUpdateRate = 1.0;  // frames per second that mean "interactive"
+  bool Interacting = false;            // the camera is being dragged
   int SamplesPerPixel = 1;             // camera rays per pixel
   bool AutoExposure = true;            // exposure from the 99.5th percentile
   double Exposure = 1.0;               // used when AutoExposure is off

@@ -13,9 +13,11 @@ port 1, Color) run with the view's camera and size. Checks:
    execute: its port 0 output keeps its MTime), the screenshot matches the
    reference at the new camera, and rendering again with nothing changed
    runs no pass;
-3. an interactive frame (the window's DesiredUpdateRate 15, as during camera
-   interaction) is computed at InteractiveImageScale (40 x 30), the next
-   still frame at full size;
+3. an interactive frame (the window's DesiredUpdateRate 15, as VTK's
+   interactor styles set it, or ParaView's interactor style between its
+   Start- and EndInteractionEvent, with the view's InteractiveRender) is
+   computed at InteractiveImageScale (40 x 30), the next still frame at full
+   size;
 4. a light change recomputes the irradiance upstream (IrradianceReused 0)
    and the screenshot matches the reference with the new light; so does
    moving the key light by hand (Auto Light off, a new Light Position: what
@@ -150,6 +152,25 @@ window.SetDesiredUpdateRate(0.0001)
 window.Render()
 size = tuple(info("RefractiveLastImageSize"))
 check(size == (W, H), "still frame at full size: %s" % (size,))
+
+# ParaView's own camera drag: its interactor style's Start/EndInteractionEvent
+# around the view's InteractiveRender (the representation follows the style).
+from vtkmodules.vtkCommonCore import vtkCommand  # noqa: E402
+pvview = view.GetClientSideObject()
+style = pvview.GetInteractorStyle()
+check(style is not None, "the render view has an interactor style (%s)" %
+      (style.GetClassName() if style else None))
+if style is not None:
+    style.InvokeEvent(vtkCommand.StartInteractionEvent)
+    view.GetActiveCamera().Azimuth(5.0)
+    pvview.InteractiveRender()
+    size = tuple(info("RefractiveLastImageSize"))
+    check(size == (W // 4, H // 4), "ParaView drag (style's StartInteractionEvent, "
+          "InteractiveRender): frame at 1/4: %s" % (size,))
+    style.InvokeEvent(vtkCommand.EndInteractionEvent)
+    pvview.StillRender()
+    size = tuple(info("RefractiveLastImageSize"))
+    check(size == (W, H), "after EndInteractionEvent, StillRender at full size: %s" % (size,))
 
 # A light change recomputes the irradiance upstream.
 f.LightIntensity = 0.5
