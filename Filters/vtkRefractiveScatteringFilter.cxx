@@ -306,6 +306,18 @@ const char* vtkRefractiveScatteringFilter::GetLightTypeAsString() const
 }
 
 //------------------------------------------------------------------------------
+void vtkRefractiveScatteringFilter::SetPanelLightType(int type)
+{
+  this->SetLightType(type == 1 ? SPOT : type == 2 ? POINT : DIRECTIONAL);
+}
+
+//------------------------------------------------------------------------------
+int vtkRefractiveScatteringFilter::GetPanelLightType() const
+{
+  return this->LightType == SPOT ? 1 : this->LightType == POINT ? 2 : 0;
+}
+
+//------------------------------------------------------------------------------
 std::string vtkRefractiveScatteringFilter::GetAvailableDevices()
 {
   return rs::ListDevices();
@@ -986,6 +998,15 @@ int vtkRefractiveScatteringFilter::RequestData(
     fd->AddArray(geometry);
     fd->AddArray(PointArray("GroundPlaneIrradiance", pm.irradiance));
   }
+  // The material arrays and ray-equation settings the view pass needs.
+  vtkNew<vtkStringArray> materialArrays;
+  materialArrays->SetName("MaterialArrays");
+  materialArrays->InsertNextValue(this->ScatteringArrayName);
+  materialArrays->InsertNextValue(this->AbsorptionArrayName);
+  materialArrays->InsertNextValue(I.HaveIndex ? this->RefractiveIndexArrayName : "");
+  fd->AddArray(materialArrays);
+  fd->AddArray(FieldScalar("StepSize", this->StepSize));
+  fd->AddArray(FieldScalar("GradientSmoothing", this->GradientSmoothing));
   vtkNew<vtkStringArray> device;
   device->SetName("Device");
   device->InsertNextValue(result.deviceName);

@@ -159,7 +159,7 @@ def test_defaults_and_no_fallback():
           "None" in list(f.GetProperty("RefractiveIndex").Available))
     # The other defaults, as documented in the XML.
     expect = {
-        "KeyLight": 1, "AutoLight": 1, "LightType": "Directional",
+        "KeyLight": 1, "AutoLight": 1, "KeyLightType": "Directional",
         "LightPosition": [0.0, 0.0, 1.0], "LightFocalPoint": [0.0, 0.0, 0.0],
         "LightColor": [1.0, 1.0, 1.0], "LightIntensity": 1.0, "LightConeAngle": 30.0,
         "AdditionalLights": [], "RayHistoryLength": 16, "BlockSize": 4,
@@ -169,7 +169,7 @@ def test_defaults_and_no_fallback():
         "GradientSmoothing": 1.0, "RaysPerVoxel": 4.0, "Device": "auto", "RandomSeed": 0,
     }
     for name, value in expect.items():
-        got = f.GetPropertyValue(name)
+        got = getattr(f, name)  # the Python (label) names
         if isinstance(value, list):
             got = list(got)
         check("default %s = %r" % (name, value), got == value, "got %r" % (got,))
@@ -190,7 +190,7 @@ def test_all_properties():
     f.RefractiveIndex = "n"
     f.KeyLight = 1
     f.AutoLight = 0
-    f.LightType = "Spot"
+    f.KeyLightType = "Spot"
     f.LightPosition = [0.75, 0.75, 5.0]
     f.LightFocalPoint = [0.75, 0.75, 0.75]
     f.LightColor = [1.0, 0.8, 0.6]
@@ -213,7 +213,10 @@ def test_all_properties():
     f.MaxIterations = 100000
     f.Device = "auto"
     f.RandomSeed = 7
-    check("LightType enumeration", f.GetProperty("LightType").SMProperty.GetElement(0) == 2)
+    # The type's XML name is Positional (the light widget's), in the widget's
+    # order: 0 Directional, 1 Spot, 2 Point; Python names it by its label.
+    check("KeyLightType enumeration", f.KeyLightType == "Spot" and
+          f.GetProperty("Positional").SMProperty.GetElement(0) == 1)
     check("AdditionalLights holds 2 rows of 12", len(f.AdditionalLights) == 24)
 
     out, err = run(f)
