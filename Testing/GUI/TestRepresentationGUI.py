@@ -11,6 +11,10 @@ representation "Refractive Scattering" (checkerboard floor), then:
   Testing/Baselines/gui_representation.png by VTK's vtkImageDifference
   (per-pixel threshold 16 on the summed RGB difference, as
   TestImageBaselines.py; fails when the thresholded error exceeds 1);
+* drags the mouse through the GUI's interactor (QVTKInteractor, ParaView's
+  interactor style): the camera turns, frames are a quarter of the view's
+  size while the button is down and full size after the release, and the
+  filter does not execute;
 * orbits the camera by 60 degrees and checks the screenshot changed while the
   filter did not execute again (its port 0 output keeps its MTime).
 
@@ -102,6 +106,38 @@ else:
 
 output0 = light.GetClientSideObject().GetOutputDataObject(0)
 mtime = output0.GetMTime()
+
+
+def info(name):
+    display.UpdatePropertyInformation()
+    return tuple(display.GetProperty(name))
+
+
+# A mouse drag through the GUI's own interactor (QVTKInteractor) and
+# ParaView's interactor style: frames at a quarter of the view while the
+# button is down, full size after the release; the filter does not execute.
+pvview = view.GetClientSideObject()
+interactor = pvview.GetInteractor()
+w, h = view.ViewSize
+camera0 = tuple(view.GetActiveCamera().GetPosition())
+x, y = w // 2, h // 2
+interactor.SetEventInformation(x, y, 0, 0)
+interactor.InvokeEvent("LeftButtonPressEvent")
+for step in range(4):
+    x += 12
+    interactor.SetEventInformation(x, y, 0, 0)
+    interactor.InvokeEvent("MouseMoveEvent")
+during = info("RefractiveLastImageSize")
+interactor.InvokeEvent("LeftButtonReleaseEvent")
+Render(view)
+after = info("RefractiveLastImageSize")
+quarter = (int(round(0.25 * w)), int(round(0.25 * h)))
+check(tuple(view.GetActiveCamera().GetPosition()) != camera0, "the drag rotated the camera")
+check(during == quarter, "%s interactor drag: frames at %s (1/4 of %d x %d)" %
+      (interactor.GetClassName(), during, w, h))
+check(after == (w, h), "after the release: a frame at the view's size %s" % (after,))
+check(light.GetClientSideObject().GetOutputDataObject(0).GetMTime() == mtime,
+      "the drag did not execute the filter")
 view.GetActiveCamera().Azimuth(60.0)
 Render(view)
 second = screenshot("gui_representation_orbit.png")
