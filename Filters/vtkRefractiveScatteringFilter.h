@@ -63,7 +63,9 @@
  * it: Lights (12 components per light, as AddAdditionalLight(), the
  * environment's lights included), and with a ground plane GroundPlaneMap
  * (plane origin, normal, map corner, texel size, texels along U and V) and
- * GroundPlaneIrradiance (RGB per texel, W / world unit^2).
+ * GroundPlaneIrradiance (RGB per texel, W / world unit^2), plus MaterialArrays
+ * (the three array names used, the index's empty when absent), StepSize and
+ * GradientSmoothing (vtkRefractiveScatteringViewMapper reads them).
  *
  * @warning Runs on an OpenCL 1.2 device (Device: "auto" picks the first GPU,
  * else the first device; the environment variable RS_OPENCL_DEVICE overrides
