@@ -3,6 +3,7 @@
 #include "vtkActor2D.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -75,35 +76,79 @@ double SRGB(double c)
 }
 
 /**
- * Reads the point array `name` as `comps` floats per point (a 1-component
- * array fills every channel). Returns an empty string, else the reason.
+ * Reads the array `name` as `comps` floats per point (a 1-component array
+ * fills every channel): a point array, else a cell array averaged to the
+ * points (each point the mean of the cells sharing it), as the filter reads
+ * its input. Returns an empty string, else the reason.
  */
 std::string ReadPointArray(vtkImageData* image, const std::string& name, int comps,
   std::vector<float>& out, bool* missing = nullptr)
 {
   vtkDataArray* array = image->GetPointData()->GetArray(name.c_str());
+  const bool cells = !array && image->GetCellData()->GetArray(name.c_str()) != nullptr;
+  if (cells)
+  {
+    array = image->GetCellData()->GetArray(name.c_str());
+  }
   if (missing)
   {
     *missing = array == nullptr;
   }
   if (!array)
   {
-    return "the input has no point array '" + name + "'";
+    return "the input has no point or cell array '" + name + "'";
   }
-  const int nc = array->GetNumberOfComponents();
-  if (!(nc == comps || nc == 1) || array->GetNumberOfTuples() != image->GetNumberOfPoints())
-  {
-    return "the point array '" + name + "' has " + std::to_string(nc) + " components and " +
-      std::to_string(array->GetNumberOfTuples()) + " tuples; it needs " + std::to_string(comps) +
-      " (or 1) and " + std::to_string(image->GetNumberOfPoints());
-  }
+  int dims[3];
+  image->GetDimensions(dims);
   const vtkIdType np = image->GetNumberOfPoints();
-  out.resize(static_cast<std::size_t>(np) * comps);
-  for (vtkIdType i = 0; i < np; ++i)
+  const vtkIdType nCells = static_cast<vtkIdType>(dims[0] - 1) * (dims[1] - 1) * (dims[2] - 1);
+  const int nc = array->GetNumberOfComponents();
+  if (!(nc == comps || nc == 1) || array->GetNumberOfTuples() != (cells ? nCells : np))
+  {
+    return "the array '" + name + "' has " + std::to_string(nc) + " components and " +
+      std::to_string(array->GetNumberOfTuples()) + " tuples; it needs " + std::to_string(comps) +
+      " (or 1) and one per " + (cells ? "cell" : "point");
+  }
+  out.assign(static_cast<std::size_t>(np) * comps, 0.0f);
+  if (!cells)
+  {
+    for (vtkIdType i = 0; i < np; ++i)
+    {
+      for (int c = 0; c < comps; ++c)
+      {
+        out[i * comps + c] = static_cast<float>(array->GetComponent(i, nc == 1 ? 0 : c));
+      }
+    }
+    return std::string();
+  }
+  std::vector<double> sum(out.size(), 0.0);
+  std::vector<int> count(np, 0);
+  for (int k = 0; k < dims[2] - 1; ++k)
+  {
+    for (int j = 0; j < dims[1] - 1; ++j)
+    {
+      for (int i = 0; i < dims[0] - 1; ++i)
+      {
+        const vtkIdType cell = i + static_cast<vtkIdType>(dims[0] - 1) * (j + (dims[1] - 1) * k);
+        for (int corner = 0; corner < 8; ++corner)
+        {
+          const vtkIdType p = (i + (corner & 1)) +
+            static_cast<vtkIdType>(dims[0]) *
+              ((j + ((corner >> 1) & 1)) + dims[1] * (k + (corner >> 2)));
+          for (int c = 0; c < comps; ++c)
+          {
+            sum[p * comps + c] += array->GetComponent(cell, nc == 1 ? 0 : c);
+          }
+          ++count[p];
+        }
+      }
+    }
+  }
+  for (vtkIdType p = 0; p < np; ++p)
   {
     for (int c = 0; c < comps; ++c)
     {
-      out[i * comps + c] = static_cast<float>(array->GetComponent(i, nc == 1 ? 0 : c));
+      out[p * comps + c] = static_cast<float>(sum[p * comps + c] / std::max(count[p], 1));
     }
   }
   return std::string();

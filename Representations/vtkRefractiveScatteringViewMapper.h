@@ -4,7 +4,8 @@
  *
  * vtkRefractiveScatteringViewMapper is a 2D mapper for a vtkActor2D. Its
  * input is output port 0 of vtkRefractiveScatteringFilter: a vtkImageData
- * with the material arrays (sigma_s, sigma_a and optionally n, point data),
+ * with the material arrays (sigma_s, sigma_a and optionally n; point data,
+ * or cell data averaged to the points as the filter does),
  * the Irradiance point array and the field data Lights (12 numbers per
  * light) and, with a ground plane, GroundPlaneMap and GroundPlaneIrradiance.
  * The field data MaterialArrays, StepSize and GradientSmoothing, when

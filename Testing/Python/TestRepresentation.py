@@ -23,7 +23,9 @@ port 1, Color) run with the view's camera and size. Checks:
    moving the key light by hand (Auto Light off, a new Light Position: what
    the light widget does).
 5. a screenshot at twice the view's size (rendered by VTK in tiles) runs one
-   pass at that size and matches the filter's image at that size.
+   pass at that size and matches the filter's image at that size;
+6. a cell-data material (averaged to the points, as the filter does) gives
+   the filter's picture too.
 Prints "representation: OK" on success, "FAILED" lines otherwise.
 """
 import os
@@ -223,6 +225,35 @@ check(reused == 0.0 and list(key[1:4]) == [2.0, -1.0, 3.0],
       "light moved: irradiance recomputed with the key light at %s" % (list(key[1:4]),))
 compare("light moved", LightIntensity=0.5, LightColor=[1.0, 0.6, 0.3], AutoLight=0,
         LightPosition=[2.0, -1.0, 3.0], LightFocalPoint=[0.0, 0.0, 0.0])
+
+# A cell-data material (the filter averages cells to points; so does the
+# representation): the picture matches the filter's own pass again.
+from paraview.simple import PointDatatoCellData  # noqa: E402
+cellular = PointDatatoCellData(Input=material)
+cellular.PassPointData = 0
+h = RefractiveScattering(Input=cellular, RenderImage=0, **common)
+display2 = Show(h, view)
+display2.SetRepresentationType("Refractive Scattering")
+display2.RefractiveAutoExposure = 0
+display2.RefractiveExposure = EXPOSURE
+from paraview.simple import Hide  # noqa: E402
+Hide(f, view)
+Render(view)
+shot = screenshot()
+camera = view.GetActiveCamera()
+g = RefractiveScattering(Input=cellular, AutoCamera=0, ImageSize=[W, H], AutoExposure=0,
+                         Exposure=EXPOSURE, CameraPosition=list(camera.GetPosition()),
+                         CameraFocalPoint=list(camera.GetFocalPoint()),
+                         CameraViewUp=list(camera.GetViewUp()),
+                         CameraViewAngle=camera.GetViewAngle(), **common)
+g.UpdatePipeline()
+ref = vtk_to_numpy(servermanager.Fetch(g, idx=1).GetPointData().GetArray("Color"))
+ref = ref.reshape(H, W, 3).astype(int)
+cells_in = servermanager.Fetch(h).GetCellData().GetArray("sigma_s") is not None
+off = np.abs(shot - ref).max(axis=2) > 2
+check(cells_in and ref.max() > 50 and off.mean() <= 0.02,
+      "cell-data material (port 0 keeps it as cell data: %s): screenshot = filter's pass "
+      "(%.2f%% of the pixels off by > 2 of 255)" % (cells_in, 100 * off.mean()))
 
 if failures:
     print("FAILED: %d checks" % len(failures))
