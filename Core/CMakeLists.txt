@@ -7,6 +7,8 @@ add_library(RefractiveScatteringCore STATIC
   rsLightRays.h
   rsLightTransport.cxx
   rsLightTransport.h
+  rsReferenceRenderer.cxx
+  rsReferenceRenderer.h
   rsScene.h
   rsView.cxx
   rsView.h)

@@ -6,9 +6,12 @@ set(core_tests
   TestLatticeRefractiveIndex.cxx
   TestLatticeConvergence.cxx
   TestLatticeTwoLayer.cxx
-  TestLightRays.cxx)
+  TestLightRays.cxx
+  TestReferenceBeerLambert.cxx
+  TestReferenceRayPath.cxx)
 create_test_sourcelist(core_test_sources RefractiveScatteringCoreTests.cxx ${core_tests})
-add_executable(RefractiveScatteringCoreTests ${core_test_sources} rsLatticeTestUtilities.h)
+add_executable(RefractiveScatteringCoreTests ${core_test_sources} rsLatticeTestUtilities.h
+  rsValidationScenes.h)
 target_link_libraries(RefractiveScatteringCoreTests PRIVATE RefractiveScatteringCore)
 target_compile_options(RefractiveScatteringCoreTests PRIVATE ${rs_warning_flags})
 foreach (test IN LISTS core_tests)
