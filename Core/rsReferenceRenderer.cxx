@@ -1156,7 +1156,7 @@ ReferenceResult RenderReference(const MaterialVolume& material, const std::vecto
             const double var =
               spp > 1 ? std::max(0.0, (sum2[c] / spp - mean * mean)) / (spp - 1) : 0.0;
             result.radiance[3 * pix + c] = static_cast<float>(mean);
-            result.standardError[3 * pix + c] = static_cast<float>(tracing ? std::sqrt(var) : 0.0);
+            result.standardError[3 * pix + c] = static_cast<float>(std::sqrt(var));
           }
         }
       }

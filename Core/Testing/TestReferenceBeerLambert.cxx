@@ -5,7 +5,7 @@
 // number of slab layers, h the spacing), so each pixel must read
 // L_env exp(-sigma_a k h).
 //  - FluenceMarching integrates it without Monte Carlo noise: relative error
-//    below 1e-6 (aligned steps) for the parallel camera, and below 1e-4
+//    below 1e-6 (aligned steps) for the parallel camera, and below 1e-5
 //    against a fine quadrature for an oblique perspective camera.
 //  - PathTracing (analog absorption, noisy): the slab pixels' mean within
 //    4 standard errors of exp(-tau) in each channel.
