@@ -11,7 +11,8 @@ set(core_tests
   TestReferenceMitsuba.cxx
   TestReferenceEnergy.cxx
   TestReferenceModes.cxx
-  TestReferenceRayPath.cxx)
+  TestReferenceRayPath.cxx
+  TestReferenceSingleScattering.cxx)
 create_test_sourcelist(core_test_sources RefractiveScatteringCoreTests.cxx ${core_tests})
 add_executable(RefractiveScatteringCoreTests ${core_test_sources} rsLatticeTestUtilities.h
   rsReferenceTestUtilities.h rsValidationScenes.h)
