@@ -7,6 +7,11 @@
 //  - FluenceMarching integrates it without Monte Carlo noise: relative error
 //    below 1e-6 (aligned steps) for the parallel camera, and below 1e-5
 //    against a fine quadrature for an oblique perspective camera.
+//  - Refraction at the bounds: a wide box of uniform n = 1.5 and sigma_a = 0.5,
+//    1 unit thick, seen by a parallel camera at 40 degrees from its normal:
+//    the refracted path (Snell) is 1 / cos(theta_t) long, so each pixel reads
+//    exp(-sigma_a / cos(theta_t)), sin(theta_t) = sin(40 deg) / 1.5, within 1e-6
+//    (basic radiance L / n^2 is conserved; n = 1 at the camera and the sky).
 //  - PathTracing (analog absorption, noisy): the slab pixels' mean within
 //    4 standard errors of exp(-tau) in each channel.
 #include "rsLightRays.h"
@@ -128,6 +133,42 @@ int TestReferenceBeerLambert(int, char*[])
   {
     std::printf("ERROR: oblique Beer-Lambert error %.3g >= 1e-5\n", worstOblique);
     ok = false;
+  }
+
+  {
+    rs::Grid wide;
+    wide.dims = { 41, 41, 11 };
+    wide.spacing = glm::dvec3(0.1);
+    const std::size_t nw = wide.numberOfPoints();
+    std::vector<float> zero(3 * nw, 0.0f), absorb(3 * nw, 0.5f), index(nw, 1.5f);
+    rs::MaterialVolume glass;
+    glass.grid = wide;
+    glass.sigma_s = zero.data();
+    glass.sigma_a = absorb.data();
+    glass.n = index.data();
+    const double theta = 40.0 * 3.14159265358979323846 / 180.0;
+    rs::Camera tilted;
+    tilted.parallelProjection = true;
+    tilted.parallelScale = 0.3;
+    tilted.focalPoint = glm::dvec3(2.0, 2.0, 1.0);
+    tilted.position = tilted.focalPoint + 3.0 * glm::dvec3(-std::sin(theta), 0.0, std::cos(theta));
+    tilted.width = tilted.height = 8;
+    const rs::ReferenceResult r = rs::RenderReference(glass, {}, tilted, &env, s);
+    const double cosT = std::sqrt(1.0 - std::pow(std::sin(theta) / 1.5, 2));
+    const double expected = 2.0 * std::exp(-0.5 / cosT);
+    double worstGlass = r.ok ? 0.0 : 1e30;
+    for (float v : r.radiance)
+    {
+      worstGlass = std::max(worstGlass, std::abs(v / expected - 1.0));
+    }
+    std::printf("refracting slab n = 1.5 at 40 degrees: %.6f expected %.6f (straight: %.6f), max "
+                "relative error %.3g\n",
+      r.ok ? r.radiance[0] : 0.0, expected, 2.0 * std::exp(-0.5 / std::cos(theta)), worstGlass);
+    if (!(worstGlass < 1e-6))
+    {
+      std::printf("ERROR: refraction at the bounds: error %.3g >= 1e-6\n", worstGlass);
+      ok = false;
+    }
   }
 
   // PathTracing: analog, so compare the mean over the image within its standard error.

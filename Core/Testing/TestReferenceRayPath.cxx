@@ -5,6 +5,13 @@
 // within 1e-7 voxel over 50 voxels with a deflection of more than 10 voxels (13.2) at
 // a step of 1 voxel, and its error must fall at least 8x when the step halves
 // (fourth order: 16x).
+// A Luneburg lens (n = sqrt(2 - (r / R)^2) inside radius R, 1 outside; R = 24
+// voxels on a 64^3 grid, trilinear n) focuses parallel rays on the far side
+// of its surface: rays entering at heights 0.1 R to 0.8 R must cross the
+// sphere again within 0.25 voxel of the focus (R, 0, 0), the ray at 0.9 R
+// (grazing the surface, where the trilinear n has its kink) within 1 voxel.
+// (Measured: at most 0.17 and 0.87 voxel, the same with a step of 0.1 voxel:
+// what remains is the trilinear representation of the lens, first order in h.)
 #include "rsAnalytic.h"
 #include "rsReferenceRenderer.h"
 
@@ -64,9 +71,81 @@ PathError Trace(double step)
 }
 }
 
+/** Largest distance (voxels) from the focus where the rays leave the Luneburg lens. */
+double LuneburgFocusError(double& worstGrazing)
+{
+  const int n = 64;
+  const double R = 24.0, c = 31.5;
+  rs::Grid grid;
+  grid.dims = { n, n, n };
+  grid.spacing = glm::dvec3(1.0);
+  const std::size_t np = grid.numberOfPoints();
+  std::vector<float> zero(3 * np, 0.0f), index(np);
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+      {
+        const double r = glm::length(glm::dvec3(x, y, z) - glm::dvec3(c)) / R;
+        index[x + n * (y + n * z)] = static_cast<float>(r < 1.0 ? std::sqrt(2.0 - r * r) : 1.0);
+      }
+  rs::MaterialVolume m;
+  m.grid = grid;
+  m.sigma_s = zero.data();
+  m.sigma_a = zero.data();
+  m.n = index.data();
+  double worst = 0.0;
+  for (int k = 1; k <= 9; ++k)
+  {
+    const double b = 0.1 * k * R;
+    const glm::dvec3 start(1.0, c + b, c);
+    const std::vector<glm::dvec3> path =
+      rs::ReferenceRayPath(m, start, glm::dvec3(1, 0, 0), 0.25, 4000);
+    // The exit: the first point past the lens' entry that is outside radius R again.
+    bool inside = false;
+    for (std::size_t i = 1; i < path.size(); ++i)
+    {
+      const double r0 = glm::length(path[i - 1] - glm::dvec3(c)),
+                   r1 = glm::length(path[i] - glm::dvec3(c));
+      if (r1 < R)
+      {
+        inside = true;
+      }
+      if (inside && r0 < R && r1 >= R)
+      {
+        const glm::dvec3 p = path[i - 1] + (R - r0) / (r1 - r0) * (path[i] - path[i - 1]);
+        const double e = glm::length(p - glm::dvec3(c + R, c, c));
+        if (k == 9)
+        {
+          worstGrazing = e;
+        }
+        else
+        {
+          worst = std::max(worst, e);
+        }
+        break;
+      }
+      if (i + 1 == path.size())
+      {
+        return 1e30; // never left the lens
+      }
+    }
+  }
+  return worst;
+}
+
 int TestReferenceRayPath(int, char*[])
 {
   bool ok = true;
+  double grazing = 1e30;
+  const double focus = LuneburgFocusError(grazing);
+  std::printf("Luneburg lens (R = 24 voxels): rays at 0.1-0.8 R leave within %.3f voxel of the "
+              "focus, the ray at 0.9 R within %.3f voxel\n",
+    focus, grazing);
+  if (!(focus < 0.25) || !(grazing < 1.0))
+  {
+    std::printf("ERROR: Luneburg focus errors %.3f, %.3f voxel (limits 0.25, 1)\n", focus, grazing);
+    ok = false;
+  }
   const PathError coarse = Trace(2.0);
   const PathError fine = Trace(1.0);
   std::printf("step 2 voxels: %d points, deflection %.3f voxels, max error %.3g voxels\n",
