@@ -16,7 +16,9 @@
 //  - the slab scene also checks the grid convention: our point-sample
 //    convention must match (the energy ratio within 4 standard errors), the
 //    naive one (Mitsuba's texel centres spread over our bounds, spacing 2/64
-//    instead of 2/63, 1.6% less optical depth) must not (beyond 5).
+//    instead of 2/63, 1.6% less optical depth) must not (beyond 5); and the
+//    orientation: Mitsuba's image flipped or mirrored must differ from ours
+//    (relative RMSE more than 5 times that of the image as is).
 #include "rsReferenceRenderer.h"
 #include "rsValidationScenes.h"
 
@@ -152,6 +154,30 @@ int TestReferenceMitsuba(int argc, char* argv[])
     if (!(std::abs(cn.energyRatio - 1.0) > 5.0 * energySE))
     {
       std::printf("ERROR: the slab does not tell the grid conventions apart\n");
+      ok = false;
+    }
+    // Orientation: the slab covers the lower right quadrant only; Mitsuba's
+    // image flipped upside down or mirrored must not match.
+    std::vector<float> flipped(truth.size()), mirrored(truth.size());
+    const int w = cam.width, hgt = cam.height;
+    for (int j = 0; j < hgt; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          flipped[3 * (i + w * j) + c] = truth[3 * (i + w * (hgt - 1 - j)) + c];
+          mirrored[3 * (i + w * j) + c] = truth[3 * ((w - 1 - i) + w * j) + c];
+        }
+      }
+    }
+    const double rf = rs::validation::Compare(r.radiance, flipped, nullptr, nullptr).rmse;
+    const double rm = rs::validation::Compare(r.radiance, mirrored, nullptr, nullptr).rmse;
+    std::printf("slab orientation: relative RMSE %.4f as is, %.4f flipped, %.4f mirrored\n",
+      cmp.rmse, rf, rm);
+    if (!(rf > 5.0 * cmp.rmse && rm > 5.0 * cmp.rmse))
+    {
+      std::printf("ERROR: the slab does not pin down the image orientation\n");
       ok = false;
     }
   }
