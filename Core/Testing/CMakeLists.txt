@@ -28,16 +28,21 @@ foreach (test IN LISTS core_tests)
     COMMAND RefractiveScatteringCoreTests ${name})
 endforeach ()
 
-# One test per validation scene: scene, samples per pixel (64 x 64 images).
-foreach (scene_spp IN ITEMS slab:64 sphere_a0500:64 sphere_a0950:64 sphere_a0999:32
-                            two_spheres:64 cloud_spot:64 thin_point:64)
-  string(REPLACE ":" ";" pair "${scene_spp}")
-  list(GET pair 0 scene)
-  list(GET pair 1 spp)
-  add_test(NAME RefractiveScatteringCore-TestReferenceMitsuba-${scene}
-    COMMAND RefractiveScatteringCoreTests TestReferenceMitsuba ${scene} ${spp})
-  set_tests_properties(RefractiveScatteringCore-TestReferenceMitsuba-${scene} PROPERTIES
-    FAIL_REGULAR_EXPRESSION "ERROR: ")
+# One test per validation scene and method: scene:samples per pixel:method (64 x 64 images;
+# PathTracing everywhere, FluenceMarching on the scenes that exercise its photon emitters).
+foreach (case IN ITEMS slab:256:PathTracing sphere_a0500:512:PathTracing
+                       sphere_a0950:512:PathTracing sphere_a0999:512:PathTracing
+                       two_spheres:512:PathTracing cloud_spot:1024:PathTracing
+                       thin_point:1024:PathTracing sphere_a0500:16:FluenceMarching
+                       cloud_spot:16:FluenceMarching thin_point:16:FluenceMarching)
+  string(REPLACE ":" ";" fields "${case}")
+  list(GET fields 0 scene)
+  list(GET fields 1 spp)
+  list(GET fields 2 method)
+  set(name RefractiveScatteringCore-TestReferenceMitsuba-${scene}-${method})
+  add_test(NAME ${name}
+    COMMAND RefractiveScatteringCoreTests TestReferenceMitsuba ${scene} ${spp} ${method})
+  set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR: ")
 endforeach ()
 
 # The core must stay free of VTK.
