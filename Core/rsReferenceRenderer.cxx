@@ -774,14 +774,7 @@ struct Emitter
 struct PhotonBudget
 {
   glm::dvec3 entered{ 0.0 }, absorbed{ 0.0 }, escaped{ 0.0 }, roulette{ 0.0 }, cut{ 0.0 };
-  void add(const PhotonBudget& o)
-  {
-    this->entered += o.entered;
-    this->absorbed += o.absorbed;
-    this->escaped += o.escaped;
-    this->roulette += o.roulette;
-    this->cut += o.cut;
-  }
+  glm::dvec3 escapedUnscattered{ 0.0 };
 };
 
 /** The random walk of one photon of channel c (or RGB when grey) with power P. */
@@ -808,6 +801,10 @@ void WalkPhoton(const Medium& med, const Tracer& tracer, const Tally& tally,
     if (left)
     {
       budget.escaped += P;
+      if (order == 0)
+      {
+        budget.escapedUnscattered += P;
+      }
       return;
     }
     double ss, sa;
@@ -917,6 +914,7 @@ void PhotonPass(const Medium& med, const std::vector<Light>& lights, const Refer
     result.powerEscaped += budgets[t].escaped;
     result.powerRouletteNet += budgets[t].roulette;
     result.powerCut += budgets[t].cut;
+    result.powerEscapedUnscattered += budgets[t].escapedUnscattered;
   }
   for (int z = 0; z < g.dims[2]; ++z)
   {
@@ -1099,7 +1097,16 @@ ReferenceResult RenderReference(const MaterialVolume& material, const std::vecto
     return result;
   }
   const EnvironmentMap* env = (environment && !environment->empty()) ? environment : nullptr;
-  if (!tracing)
+  if (!tracing && s.fluence)
+  {
+    if (s.fluence->size() != 3 * material.grid.numberOfPoints())
+    {
+      result.error = "the given fluence does not match the grid";
+      return result;
+    }
+    result.fluence = *s.fluence;
+  }
+  else if (!tracing)
   {
     PhotonPass(med, lights, s, result);
   }

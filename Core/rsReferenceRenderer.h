@@ -90,6 +90,12 @@ struct ReferenceSettings
   int rouletteOrder = 8;                   //!< Russian roulette from this scattering order on
   std::uint64_t photonsPerLight = 1 << 20; //!< FluenceMarching: photons per light (per channel)
   bool pixelJitter = true; //!< false: every sample through its pixel's centre (test support)
+  /**
+   * FluenceMarching: march with this fluence (3 floats per point, e.g.
+   * ReferenceFluence's) instead of tracing photons, to render several views
+   * of one photon pass. Not owned.
+   */
+  const std::vector<float>* fluence = nullptr;
 };
 
 /** What the reference renderer produces. */
@@ -99,14 +105,15 @@ struct ReferenceResult
   std::string error;
   int width = 0;
   int height = 0;
-  std::vector<float> radiance;        //!< 3 floats per pixel, W / (unit^2 sr), row 0 at the bottom
-  std::vector<float> standardError;   //!< 3 floats per pixel (PathTracing; 0 for FluenceMarching)
-  std::vector<float> fluence;         //!< 3 floats per point, W / unit^2 (FluenceMarching)
-  glm::dvec3 powerEntered{ 0.0 };     //!< photon power entering the points' bounds, W
-  glm::dvec3 powerAbsorbed{ 0.0 };    //!< W
-  glm::dvec3 powerEscaped{ 0.0 };     //!< W
-  glm::dvec3 powerRouletteNet{ 0.0 }; //!< power gained (+) or lost (-) by roulette, W
-  glm::dvec3 powerCut{ 0.0 };         //!< photon power stopped by maxScatteringOrder, W
+  std::vector<float> radiance;      //!< 3 floats per pixel, W / (unit^2 sr), row 0 at the bottom
+  std::vector<float> standardError; //!< 3 floats per pixel (PathTracing; 0 for FluenceMarching)
+  std::vector<float> fluence;       //!< 3 floats per point, W / unit^2 (FluenceMarching)
+  glm::dvec3 powerEntered{ 0.0 };   //!< photon power entering the points' bounds, W
+  glm::dvec3 powerAbsorbed{ 0.0 };  //!< W
+  glm::dvec3 powerEscaped{ 0.0 };   //!< W
+  glm::dvec3 powerEscapedUnscattered{ 0.0 }; //!< the part of powerEscaped that never scattered, W
+  glm::dvec3 powerRouletteNet{ 0.0 };        //!< power gained (+) or lost (-) by roulette, W
+  glm::dvec3 powerCut{ 0.0 };                //!< photon power stopped by maxScatteringOrder, W
   std::uint64_t photons = 0;
   double seconds = 0.0;
 };

@@ -12,6 +12,13 @@
 //  - the photon pass's units: the power entering the box equals E times the
 //    box's projected area within 4 binomial standard errors, and with albedo 1
 //    none is absorbed and all of it escapes (within 1e-9).
+//  - the same balance in a refracting medium with FluenceMarching: the
+//    sphere's n = 1 + 0.4 (1 - r^2 / R^2) bends the light; the power out of
+//    32 parallel images (16 x 16, 2 samples per pixel; radiance in vacuum
+//    from the marched basic radiance L / n^2) must equal the photon power
+//    that scattered at least once (entered - escaped unscattered), within 3%
+//    (photon noise of the fluence and its O(h^2) bias; measured 1.0017).
+//    Dropping the 1 / n^2 of the source term gives 1.26.
 #include "rsLightRays.h"
 #include "rsReferenceRenderer.h"
 #include "rsReferenceTestUtilities.h"
@@ -114,6 +121,68 @@ int TestReferenceEnergy(int, char*[])
   {
     std::printf("ERROR: photon budget does not close at albedo 1\n");
     ok = false;
+  }
+
+  // Refracting sphere, FluenceMarching: one photon pass, many views.
+  {
+    std::vector<float> index(m.grid.numberOfPoints(), 1.0f);
+    for (int z = 0; z < 40; ++z)
+      for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 40; ++x)
+        {
+          const glm::dvec3 q = m.grid.origin + glm::dvec3(x, y, z) * m.grid.spacing;
+          const double r = glm::length(q) / 0.7;
+          if (r < 1.0)
+          {
+            index[x + 40 * (y + 40 * z)] = static_cast<float>(1.0 + 0.4 * (1.0 - r * r));
+          }
+        }
+    rs::MaterialVolume lens = m;
+    lens.n = index.data();
+    rs::ReferenceSettings gs;
+    gs.threads = 2;
+    gs.method = rs::ReferenceSettings::Method::FluenceMarching;
+    gs.photonsPerLight = 1 << 19;
+    const rs::ReferenceResult phi = rs::ReferenceFluence(lens, { sun }, gs);
+    gs.fluence = &phi.fluence;
+    const int KG = 32;
+    double outG = 0.0, secondsG = phi.seconds;
+    for (int k = 0; k < KG; ++k)
+    {
+      const double z = 1.0 - (2.0 * k + 1.0) / KG, r = std::sqrt(1.0 - z * z);
+      const double ang = pi * (3.0 - std::sqrt(5.0)) * k;
+      const glm::dvec3 dir(r * std::cos(ang), r * std::sin(ang), z);
+      rs::Camera cam;
+      cam.parallelProjection = true;
+      cam.parallelScale = 0.8;
+      cam.position = 3.0 * dir;
+      cam.viewUp = std::abs(dir.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
+      cam.width = cam.height = 16;
+      cam.samplesPerPixel = 2;
+      const rs::ReferenceResult img = rs::RenderReference(lens, { sun }, cam, nullptr, gs);
+      if (!img.ok)
+      {
+        std::printf("ERROR: %s\n", img.error.c_str());
+        return 1;
+      }
+      secondsG += img.seconds;
+      const double area = std::pow(2.0 * cam.parallelScale / cam.height, 2);
+      for (std::size_t p3 = 0; p3 < img.radiance.size(); p3 += 3)
+      {
+        outG += 4.0 * pi / KG * area * img.radiance[p3];
+      }
+    }
+    const double scattered = phi.powerEntered.x - phi.powerEscapedUnscattered.x;
+    std::printf(
+      "refracting albedo 1 sphere (n up to 1.4): photon power scattered %.5f W, power out "
+      "of the images %.5f W (ratio %.4f, %.1f s)\n",
+      scattered, outG, outG / scattered, secondsG);
+    if (!(std::abs(outG / scattered - 1.0) < 0.03))
+    {
+      std::printf(
+        "ERROR: refracting sphere: power out %.5f != power scattered %.5f\n", outG, scattered);
+      ok = false;
+    }
   }
   return ok ? 0 : 1;
 }
