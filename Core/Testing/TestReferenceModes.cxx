@@ -6,7 +6,8 @@
 // image: chi2 = sum (a - b)^2 / sum (var_a + var_b) < 2 (var_a the path
 // tracer's per-pixel variance; var_b the marching's, from two photon seeds),
 // and the total energies within 4 combined standard errors plus 1.5% (the
-// fluence's O(h^2) dual-cell bias).
+// fluence's O(h^2) dual-cell bias). Also: PathTracing repeats bit for bit
+// with 1 and 2 threads, FluenceMarching with the same seed and thread count.
 #include "rsReferenceRenderer.h"
 #include "rsReferenceTestUtilities.h"
 #include "rsValidationScenes.h"
@@ -71,6 +72,24 @@ int TestReferenceModes(int, char*[])
     a.seconds, b1.seconds, b2.seconds, static_cast<unsigned long long>(b1.photons), cmp.rmse, ratio,
     se, cmp.chi2, cmp.selected);
   bool ok = true;
+  {
+    rs::Camera small = cam;
+    small.width = small.height = 16;
+    small.samplesPerPixel = 8;
+    rs::ReferenceSettings one = pt;
+    one.threads = 1;
+    const rs::ReferenceResult p1 = rs::RenderReference(m, lights, small, nullptr, one);
+    const rs::ReferenceResult p2 = rs::RenderReference(m, lights, small, nullptr, pt);
+    rs::ReferenceSettings f = fm;
+    f.photonsPerLight = 1 << 16;
+    const rs::ReferenceResult f1 = rs::RenderReference(m, lights, small, nullptr, f);
+    const rs::ReferenceResult f2 = rs::RenderReference(m, lights, small, nullptr, f);
+    if (p1.radiance != p2.radiance || f1.radiance != f2.radiance || f1.fluence != f2.fluence)
+    {
+      std::printf("ERROR: the reference renderer is not deterministic\n");
+      ok = false;
+    }
+  }
   if (!(cmp.chi2 < 2.0))
   {
     std::printf("ERROR: the methods differ beyond their noise (chi2 %.3f)\n", cmp.chi2);
