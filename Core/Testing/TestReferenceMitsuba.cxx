@@ -11,8 +11,10 @@
 // (1 when they agree to within Monte Carlo noise). Asserted:
 //  - both sides built the same grids (the sidecar's sums of sigma_s and
 //    sigma_a within 1e-6);
-//  - chi2 < 1.5 (PathTracing; both standard errors known);
-//  - the energy ratio within 4 combined standard errors of 1, and within 2%;
+//  - chi2 < 1.5 (for FluenceMarching the photon noise and the O(h^2) bias
+//    are not in its standard errors: measured up to 1.31);
+//  - the energy ratio within 4 combined standard errors of 1 (plus 1% for
+//    FluenceMarching's O(h^2) bias; measured at most 0.46%), and within 2%;
 //  - the slab scene also checks the grid convention: our point-sample
 //    convention must match (the energy ratio within 4 standard errors), the
 //    naive one (Mitsuba's texel centres spread over our bounds, spacing 2/64
@@ -124,13 +126,13 @@ int TestReferenceMitsuba(int argc, char* argv[])
     name.c_str(), march ? "FluenceMarching" : "PathTracing", cam.width, cam.height, spp, r.seconds,
     truthSpp.empty() ? 0.0 : truthSpp[0], cmp.rmse, cmp.pixelRmse, cmp.selected, cmp.energyRatio,
     energySE, cmp.chi2);
-  if (!march && !(cmp.chi2 < 1.5))
+  if (!(cmp.chi2 < 1.5))
   {
     std::printf("ERROR: %s differs from Mitsuba beyond Monte Carlo noise (chi2 %.3f >= 1.5)\n",
       name.c_str(), cmp.chi2);
     ok = false;
   }
-  if (!(std::abs(cmp.energyRatio - 1.0) < 4.0 * energySE + (march ? 0.02 : 0.0)) ||
+  if (!(std::abs(cmp.energyRatio - 1.0) < 4.0 * energySE + (march ? 0.01 : 0.0)) ||
     !(std::abs(cmp.energyRatio - 1.0) < 0.02))
   {
     std::printf("ERROR: %s energy ratio %.4f not within 4 standard errors (%.4f) and 2%% of 1\n",
