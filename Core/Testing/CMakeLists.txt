@@ -8,11 +8,13 @@ set(core_tests
   TestLatticeTwoLayer.cxx
   TestLightRays.cxx
   TestReferenceBeerLambert.cxx
+  RenderReferenceTruth.cxx
   TestReferenceMitsuba.cxx
   TestReferenceEnergy.cxx
   TestReferenceModes.cxx
   TestReferenceRayPath.cxx
-  TestReferenceSingleScattering.cxx)
+  TestReferenceSingleScattering.cxx
+  TestReferenceTruth.cxx)
 create_test_sourcelist(core_test_sources RefractiveScatteringCoreTests.cxx ${core_tests})
 add_executable(RefractiveScatteringCoreTests ${core_test_sources} rsLatticeTestUtilities.h
   rsReferenceTestUtilities.h rsValidationScenes.h)
@@ -21,7 +23,7 @@ target_compile_options(RefractiveScatteringCoreTests PRIVATE ${rs_warning_flags}
 # The Mitsuba truth (Testing/Validation) the reference renderer is compared with.
 target_compile_definitions(RefractiveScatteringCoreTests PRIVATE
   RS_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/Testing/Validation")
-list(REMOVE_ITEM core_tests TestReferenceMitsuba.cxx)
+list(REMOVE_ITEM core_tests RenderReferenceTruth.cxx TestReferenceMitsuba.cxx TestReferenceTruth.cxx)
 foreach (test IN LISTS core_tests)
   get_filename_component(name "${test}" NAME_WE)
   add_test(NAME RefractiveScatteringCore-${name}
@@ -43,6 +45,19 @@ foreach (case IN ITEMS slab:256:PathTracing sphere_a0500:512:PathTracing
   add_test(NAME ${name}
     COMMAND RefractiveScatteringCoreTests TestReferenceMitsuba ${scene} ${spp} ${method})
   set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR: ")
+endforeach ()
+
+# The refracting scenes against the reference renderer's own committed truth:
+# scene:samples per pixel:photons per light.
+foreach (case IN ITEMS luneburg_lens:8:1048576 graded_sphere:8:1048576)
+  string(REPLACE ":" ";" fields "${case}")
+  list(GET fields 0 scene)
+  list(GET fields 1 spp)
+  list(GET fields 2 photons)
+  add_test(NAME RefractiveScatteringCore-TestReferenceTruth-${scene}
+    COMMAND RefractiveScatteringCoreTests TestReferenceTruth ${scene} ${spp} ${photons})
+  set_tests_properties(RefractiveScatteringCore-TestReferenceTruth-${scene} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
 endforeach ()
 
 # The core must stay free of VTK.

@@ -44,8 +44,10 @@ struct Scene
   glm::dvec3 environment{ 0.0 };
   int spp = 0;
   std::vector<Shape> shapes;
+  std::vector<Shape> index; //!< luneburg / graded spheres of refractive index
   std::vector<float> sigma_s, sigma_a;
-  EnvironmentMap env; //!< 1 x 1 uniform map when hasEnvironment
+  std::vector<float> refractiveIndex; //!< empty when index-matched
+  EnvironmentMap env;                 //!< 1 x 1 uniform map when hasEnvironment
 
   Grid grid() const
   {
@@ -61,6 +63,7 @@ struct Scene
     m.grid = this->grid();
     m.sigma_s = this->sigma_s.data();
     m.sigma_a = this->sigma_a.data();
+    m.n = this->refractiveIndex.empty() ? nullptr : this->refractiveIndex.data();
     return m;
   }
   const EnvironmentMap* environmentMap() const
@@ -130,6 +133,36 @@ struct Scene
     }
     this->sigma_s.assign(ss.begin(), ss.end());
     this->sigma_a.assign(sa.begin(), sa.end());
+    this->refractiveIndex.clear();
+    if (!this->index.empty())
+    {
+      this->refractiveIndex.assign(np, 1.0f);
+      for (int z = 1; z < n - 1; ++z)
+      {
+        for (int y = 1; y < n - 1; ++y)
+        {
+          for (int x = 1; x < n - 1; ++x)
+          {
+            double value = 1.0;
+            for (const Shape& s : this->index)
+            {
+              const std::vector<double>& v = s.v;
+              const double r =
+                std::sqrt((coord(x) - v[0]) * (coord(x) - v[0]) +
+                  (coord(y) - v[1]) * (coord(y) - v[1]) + (coord(z) - v[2]) * (coord(z) - v[2])) /
+                v[3];
+              if (r < 1.0)
+              {
+                value = s.kind == "luneburg" ? std::sqrt(std::max(2.0 - r * r, 1.0))
+                                             : 1.0 + v[4] * (1.0 - r * r);
+              }
+            }
+            this->refractiveIndex[x + static_cast<std::size_t>(n) * (y + n * z)] =
+              static_cast<float>(value);
+          }
+        }
+      }
+    }
     if (this->hasEnvironment)
     {
       this->env.width = this->env.height = 1;
@@ -138,9 +171,19 @@ struct Scene
     }
   }
 
-  /** Sum of sigma_s (a = 0) or sigma_a (a = 1) of channel c in double, as the sidecar. */
+  /** Sum of sigma_s (a = 0), sigma_a (a = 1) of channel c, or n (a = 2), in double, as the sidecar.
+   */
   double Sum(int a, int c) const
   {
+    if (a == 2)
+    {
+      double t = 0.0;
+      for (float v : this->refractiveIndex)
+      {
+        t += v;
+      }
+      return t;
+    }
     const std::vector<float>& s = a == 0 ? this->sigma_s : this->sigma_a;
     double t = 0.0;
     for (std::size_t i = c; i < s.size(); i += 3)
@@ -224,6 +267,10 @@ inline std::vector<Scene> LoadScenes(const std::string& path)
     else if (key == "spp" && v.size() == 1)
     {
       cur.spp = static_cast<int>(v[0]);
+    }
+    else if (key == "luneburg" || key == "graded")
+    {
+      cur.index.push_back({ key, v });
     }
     else if (key == "sphere" || key == "box" || key == "blob")
     {

@@ -108,12 +108,26 @@ def main():
     ap.add_argument('--variant', default='scalar_rgb')
     ap.add_argument('--out', default=os.path.join(here, 'truth'))
     ap.add_argument('--passes', type=int, default=8, help='independent passes (noise estimate)')
+    ap.add_argument('--previews-only', action='store_true',
+                    help='only (re)write the PNG previews of all truth/*.f32 (also those of '
+                         'RenderReferenceTruth)')
     a = ap.parse_args()
+    if a.previews_only:
+        import glob
+        for f in sorted(glob.glob(os.path.join(a.out, '*.json'))):
+            with open(f) as fh:
+                side = json.load(fh)
+            img = np.fromfile(f[:-5] + '.f32', dtype='<f4').reshape(side['height'], side['width'], 3)
+            preview(f[:-5] + '.png', img)
+        return
     import mitsuba as mi
     mi.set_variant(a.variant)
     os.makedirs(a.out, exist_ok=True)
     for scene in rs_scenes.parse(os.path.join(here, 'scenes.txt')):
         if a.scenes and scene['name'] not in a.scenes:
+            continue
+        if rs_scenes.refractive_index(scene) is not None:
+            print('%-14s skipped: refracting (truth from RenderReferenceTruth)' % scene['name'])
             continue
         ss, sa = rs_scenes.build(scene)
         spp = max(1, int(scene['spp'] * a.spp_scale / a.passes))

@@ -39,6 +39,8 @@ def parse(path):
                 cur['albedo'] = [float(a) for a in v]
             elif k == 'spp':
                 cur['spp'] = int(v[0])
+            elif k in ('luneburg', 'graded'):
+                cur.setdefault('index', []).append((k, [float(a) for a in v]))
             elif k in ('sphere', 'box', 'blob'):
                 cur['shapes'].append((k, [float(a) for a in v]))
             else:
@@ -79,6 +81,25 @@ def build(scene):
         arr[:, 0, :] = arr[:, -1, :] = 0.0
         arr[:, :, 0] = arr[:, :, -1] = 0.0
     return ss.astype(np.float32), sa.astype(np.float32)
+
+
+def refractive_index(scene):
+    """n as float32 [z, y, x], or None when the scene is index-matched."""
+    if not scene.get('index'):
+        return None
+    n = scene['grid'][0]
+    x, y, z = points(scene)
+    idx = np.ones((n, n, n))
+    for kind, v in scene['index']:
+        r = np.sqrt((x - v[0]) ** 2 + (y - v[1]) ** 2 + (z - v[2]) ** 2) / v[3]
+        if kind == 'luneburg':
+            idx = np.where(r < 1.0, np.sqrt(np.maximum(2.0 - r * r, 1.0)), idx)
+        else:
+            idx = np.where(r < 1.0, 1.0 + v[4] * (1.0 - r * r), idx)
+    idx[0, :, :] = idx[-1, :, :] = 1.0
+    idx[:, 0, :] = idx[:, -1, :] = 1.0
+    idx[:, :, 0] = idx[:, :, -1] = 1.0
+    return idx.astype(np.float32)
 
 
 def checksums(ss, sa):

@@ -1,0 +1,116 @@
+// Not a test: renders the truth of a refracting validation scene with the
+// reference renderer (FluenceMarching), as render_mitsuba_truth.py does for
+// the index-matched ones.
+//   RefractiveScatteringCoreTests RenderReferenceTruth <scene> <dir> [photonsPerLight] [spp]
+// Writes <dir>/<scene>.f32 (float32 RGB at the scene's camera size, row 0 at
+// the bottom), <scene>.se64.f32 (standard error of the 2 x 2-downsampled image
+// from 4 passes with independent photon seeds) and <scene>.json.
+#include "rsReferenceRenderer.h"
+#include "rsValidationScenes.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#ifndef RS_VALIDATION_DIR
+#error "RS_VALIDATION_DIR must name Testing/Validation"
+#endif
+
+int RenderReferenceTruth(int argc, char* argv[])
+{
+  if (argc < 3)
+  {
+    std::printf("ERROR: usage: RenderReferenceTruth <scene> <dir> [photonsPerLight] [spp]\n");
+    return 1;
+  }
+  const std::string name = argv[1], dir = argv[2];
+  const std::uint64_t photons = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : (1ull << 23);
+  const int spp = argc > 4 ? std::atoi(argv[4]) : 16;
+  rs::validation::Scene scene;
+  bool found = false;
+  for (const auto& s : rs::validation::LoadScenes(std::string(RS_VALIDATION_DIR) + "/scenes.txt"))
+  {
+    if (s.name == name)
+    {
+      scene = s;
+      found = true;
+    }
+  }
+  if (!found)
+  {
+    std::printf("ERROR: no scene %s\n", name.c_str());
+    return 1;
+  }
+  rs::Camera cam = scene.camera;
+  cam.samplesPerPixel = spp;
+  const int W = cam.width, H = cam.height, passes = 4;
+  const rs::MaterialVolume m = scene.material();
+  std::vector<std::vector<float>> images;
+  double seconds = 0.0;
+  for (int p = 0; p < passes; ++p)
+  {
+    rs::ReferenceSettings s;
+    s.method = rs::ReferenceSettings::Method::FluenceMarching;
+    s.photonsPerLight = photons;
+    s.seed = 1000 + p;
+    const rs::ReferenceResult r =
+      rs::RenderReference(m, scene.lights, cam, scene.environmentMap(), s);
+    if (!r.ok)
+    {
+      std::printf("ERROR: %s\n", r.error.c_str());
+      return 1;
+    }
+    seconds += r.seconds;
+    images.push_back(r.radiance);
+    std::printf("pass %d: %.1f s\n", p, r.seconds);
+  }
+  std::vector<float> mean(images[0].size(), 0.0f);
+  for (std::size_t i = 0; i < mean.size(); ++i)
+  {
+    double s = 0.0;
+    for (const auto& img : images)
+    {
+      s += img[i];
+    }
+    mean[i] = static_cast<float>(s / passes);
+  }
+  std::vector<std::vector<float>> small;
+  for (const auto& img : images)
+  {
+    small.push_back(rs::validation::Downsample(img, W, H));
+  }
+  std::vector<float> se(small[0].size());
+  for (std::size_t i = 0; i < se.size(); ++i)
+  {
+    double s = 0.0, s2 = 0.0;
+    for (const auto& img : small)
+    {
+      s += img[i];
+      s2 += double(img[i]) * img[i];
+    }
+    const double mu = s / passes;
+    se[i] = static_cast<float>(std::sqrt(std::max(0.0, s2 / passes - mu * mu) / (passes - 1)));
+  }
+  std::ofstream(dir + "/" + name + ".f32", std::ios::binary)
+    .write(reinterpret_cast<const char*>(mean.data()),
+      static_cast<std::streamsize>(mean.size() * sizeof(float)));
+  std::ofstream(dir + "/" + name + ".se64.f32", std::ios::binary)
+    .write(reinterpret_cast<const char*>(se.data()),
+      static_cast<std::streamsize>(se.size() * sizeof(float)));
+  std::ofstream js(dir + "/" + name + ".json");
+  js.precision(17);
+  js << "{\n \"scene\": \"" << name << "\",\n \"width\": " << W << ",\n \"height\": " << H
+     << ",\n \"format\": \"float32 RGB, little endian, row 0 at the bottom (pixel (i, j) at 3 (i + "
+        "width j))\",\n \"units\": \"radiance W / (unit^2 sr)\",\n \"renderer\": {\"name\": "
+        "\"rs::RenderReference\", \"method\": \"FluenceMarching\", \"photonsPerLight\": "
+     << photons << ", \"passes\": " << passes << ", \"spp\": " << spp
+     << ", \"stepSize\": 0.25},\n \"seconds\": " << seconds << ",\n \"grid\": {\"sum_sigma_s\": ["
+     << scene.Sum(0, 0) << ", " << scene.Sum(0, 1) << ", " << scene.Sum(0, 2)
+     << "], \"sum_sigma_a\": [" << scene.Sum(1, 0) << ", " << scene.Sum(1, 1) << ", "
+     << scene.Sum(1, 2) << "], \"sum_n\": [" << scene.Sum(2, 0) << "]}\n}\n";
+  std::printf("%s: %d passes, %.1f s\n", name.c_str(), passes, seconds);
+  return 0;
+}
