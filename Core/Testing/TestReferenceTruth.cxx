@@ -5,7 +5,9 @@
 // seeds. Asserted: the grids (sums of sigma_s, sigma_a and n) equal the
 // truth's; chi2 = sum (a - t)^2 / sum (se_a^2 + se_t^2) < 2 over the pixels
 // above 1% of the maximum (se_a covers the pixel jitter only, not our photon
-// noise); the energy ratio within 2%.
+// noise); the energy ratio within 2%. For the Luneburg lens (radius R, light
+// along +x) the fluence maximum must lie within 1.5 voxels of the focus
+// (R, 0, 0) on the far surface.
 //   TestReferenceTruth <scene> <samplesPerPixel> <photonsPerLight>
 #include "rsReferenceRenderer.h"
 #include "rsValidationScenes.h"
@@ -93,6 +95,36 @@ int TestReferenceTruth(int argc, char* argv[])
     std::printf("ERROR: %s differs from its truth (chi2 %.3f, energy ratio %.4f)\n", name.c_str(),
       cmp.chi2, cmp.energyRatio);
     ok = false;
+  }
+  for (const auto& shape : scene.index)
+  {
+    if (shape.kind != "luneburg")
+    {
+      continue;
+    }
+    const rs::Grid g = scene.grid();
+    std::size_t best = 0;
+    for (std::size_t j = 0; j < g.numberOfPoints(); ++j)
+    {
+      if (r.fluence[3 * j] > r.fluence[3 * best])
+      {
+        best = j;
+      }
+    }
+    const int x = static_cast<int>(best % g.dims[0]),
+              y = static_cast<int>((best / g.dims[0]) % g.dims[1]),
+              z = static_cast<int>(best / (static_cast<std::size_t>(g.dims[0]) * g.dims[1]));
+    const glm::dvec3 peak = g.origin + glm::dvec3(x, y, z) * g.spacing;
+    const glm::dvec3 focus(shape.v[0] + shape.v[3], shape.v[1], shape.v[2]);
+    const double err = glm::length(peak - focus) / g.spacing.x;
+    std::printf("Luneburg focus: fluence maximum at (%.3f, %.3f, %.3f), %.2f voxels from (%.3f, "
+                "%.3f, %.3f)\n",
+      peak.x, peak.y, peak.z, err, focus.x, focus.y, focus.z);
+    if (!(err < 1.5))
+    {
+      std::printf("ERROR: the Luneburg lens focuses %.2f voxels from its focus\n", err);
+      ok = false;
+    }
   }
   return ok ? 0 : 1;
 }
