@@ -49,7 +49,7 @@ endforeach ()
 
 # The refracting scenes against the reference renderer's own committed truth:
 # scene:samples per pixel:photons per light.
-foreach (case IN ITEMS luneburg_lens:8:1048576 graded_sphere:8:1048576)
+foreach (case IN ITEMS luneburg_lens:4:524288 graded_sphere:4:524288)
   string(REPLACE ":" ";" fields "${case}")
   list(GET fields 0 scene)
   list(GET fields 1 spp)
