@@ -7,15 +7,80 @@ set(core_tests
   TestLatticeConvergence.cxx
   TestLatticeTwoLayer.cxx
   TestLightRays.cxx
-  TestViewPass.cxx)
+  TestViewPass.cxx
+  TestValidationView.cxx
+  TestReferenceBeerLambert.cxx
+  RenderReferenceTruth.cxx
+  TestReferenceMitsuba.cxx
+  TestReferenceEnergy.cxx
+  TestReferenceModes.cxx
+  TestReferenceRayPath.cxx
+  TestReferenceSingleScattering.cxx
+  TestReferenceTruth.cxx)
 create_test_sourcelist(core_test_sources RefractiveScatteringCoreTests.cxx ${core_tests})
-add_executable(RefractiveScatteringCoreTests ${core_test_sources} rsLatticeTestUtilities.h)
+add_executable(RefractiveScatteringCoreTests ${core_test_sources} rsLatticeTestUtilities.h
+  rsReferenceTestUtilities.h rsValidationScenes.h)
 target_link_libraries(RefractiveScatteringCoreTests PRIVATE RefractiveScatteringCore)
 target_compile_options(RefractiveScatteringCoreTests PRIVATE ${rs_warning_flags})
+# The Mitsuba truth (Testing/Validation) the reference renderer is compared with.
+target_compile_definitions(RefractiveScatteringCoreTests PRIVATE
+  RS_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/Testing/Validation")
+list(REMOVE_ITEM core_tests RenderReferenceTruth.cxx TestReferenceMitsuba.cxx TestReferenceTruth.cxx
+  TestValidationView.cxx)
 foreach (test IN LISTS core_tests)
   get_filename_component(name "${test}" NAME_WE)
   add_test(NAME RefractiveScatteringCore-${name}
     COMMAND RefractiveScatteringCoreTests ${name})
+endforeach ()
+
+# One test per validation scene and method: scene:samples per pixel:method (64 x 64 images;
+# PathTracing everywhere, FluenceMarching on the scenes that exercise its photon emitters).
+foreach (case IN ITEMS slab:256:PathTracing sphere_a0500:512:PathTracing
+                       sphere_a0950:512:PathTracing sphere_a0999:512:PathTracing
+                       two_spheres:512:PathTracing cloud_spot:1024:PathTracing
+                       thin_point:1024:PathTracing sphere_a0500:16:FluenceMarching
+                       cloud_spot:16:FluenceMarching thin_point:16:FluenceMarching)
+  string(REPLACE ":" ";" fields "${case}")
+  list(GET fields 0 scene)
+  list(GET fields 1 spp)
+  list(GET fields 2 method)
+  set(name RefractiveScatteringCore-TestReferenceMitsuba-${scene}-${method})
+  add_test(NAME ${name}
+    COMMAND RefractiveScatteringCoreTests TestReferenceMitsuba ${scene} ${spp} ${method})
+  set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR: ")
+endforeach ()
+
+# The refracting scenes against the reference renderer's own committed truth:
+# scene:samples per pixel:photons per light.
+foreach (case IN ITEMS luneburg_lens:4:524288 graded_sphere:4:524288)
+  string(REPLACE ":" ";" fields "${case}")
+  list(GET fields 0 scene)
+  list(GET fields 1 spp)
+  list(GET fields 2 photons)
+  add_test(NAME RefractiveScatteringCore-TestReferenceTruth-${scene}
+    COMMAND RefractiveScatteringCoreTests TestReferenceTruth ${scene} ${spp} ${photons})
+  set_tests_properties(RefractiveScatteringCore-TestReferenceTruth-${scene} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
+endforeach ()
+
+# Our renderer (light pass, lattice, view pass) against the truth of each
+# validation scene: scene:samples per pixel:relative RMSE limit:energy limit.
+# Limits: the measured value (Documentation/validation.md) plus a margin of
+# about a third, within issue 5's targets (0.10 and 0.05).
+foreach (case IN ITEMS slab:16:0.01:0.005 sphere_a0500:16:0.045:0.025 sphere_a0950:16:0.065:0.03
+                       sphere_a0999:16:0.09:0.035 two_spheres:16:0.055:0.02
+                       cloud_spot:16:0.035:0.01 thin_point:16:0.02:0.01
+                       luneburg_lens:16:0.10:0.05 graded_sphere:16:0.10:0.05)
+  # ours
+  string(REPLACE ":" ";" fields "${case}")
+  list(GET fields 0 scene)
+  list(GET fields 1 spp)
+  list(GET fields 2 rmse)
+  list(GET fields 3 energy)
+  add_test(NAME RefractiveScatteringCore-TestValidationView-${scene}
+    COMMAND RefractiveScatteringCoreTests TestValidationView ${scene} ${spp} ${rmse} ${energy})
+  set_tests_properties(RefractiveScatteringCore-TestValidationView-${scene} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
 endforeach ()
 
 # The core must stay free of VTK.
