@@ -4,7 +4,9 @@
 # starting Xvfb at the same moment do not race for the same display.
 # Creating the first GL window on a freshly started Xvfb occasionally aborts
 # (vtkXOpenGLRenderWindow::CreateAWindow, seen on this 2-core machine under
-# load); only then, the command is run once more on a new server.
+# load), and so does, rarely, Xlib on a GLX request ("X Error of failed
+# request: GLXBadContext", which ends the process without a test result);
+# only then, the command is run once more on a new server.
 log="$(mktemp)"
 trap 'rm -f "$log"' EXIT
 for attempt in 1 2; do
@@ -13,7 +15,7 @@ for attempt in 1 2; do
     "$@" 2>&1 | tee "$log"
   rc=${PIPESTATUS[0]}
   set -e
-  if [ "$rc" -eq 0 ] || ! grep -q "CreateAWindow" "$log"; then
+  if [ "$rc" -eq 0 ] || ! grep -qE "CreateAWindow|X Error of failed request" "$log"; then
     exit "$rc"
   fi
   echo "xvfb-run-test: the GL window could not be created (attempt $attempt)"
