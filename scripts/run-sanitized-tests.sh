@@ -32,6 +32,12 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 # The pvpython, ParaView-GUI and example-pvpython tests load the plugin into
 # uninstrumented executables; all other tests run instrumented executables.
 python_tests="Python|pvpython|GUI"
+# Runs in the normal build only: its corrupt .vdb files make libopenvdb's
+# blosc reader request up to 2^54 bytes. The normal build's operator new
+# throws std::bad_alloc, which the reader turns into an error (asserted by
+# this test); ASan's operator new aborts on such a request instead and cannot
+# be made to throw (Documentation/hardening.md).
+normal_build_only="TestOpenVDBReaderCorrupt"
 
 # 1. Instrumented executables (core, filter and abort tests, the C++ example,
 #    format and no-VTK checks), with leak detection: leaks inside PoCL/LLVM
@@ -39,7 +45,7 @@ python_tests="Python|pvpython|GUI"
 cd "$build"
 ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1" \
 LSAN_OPTIONS="suppressions=$root/Testing/Sanitizers/lsan.supp:print_suppressions=0" \
-  ctest --output-on-failure --timeout 600 -E "$python_tests"
+  ctest --output-on-failure --timeout 600 -E "$python_tests|$normal_build_only"
 
 # 2. pvpython and paraview: the ASan runtime must come first in the library
 #    list, so it is preloaded (the plugin links it, but an executable that
