@@ -440,6 +440,38 @@ struct LightTransport::Internals
 
   struct Lattice;
 
+  /** The message for an OpenCL failure: out of device memory, or the call that failed. */
+  static std::string Describe(const cl::Error& e)
+  {
+    const cl_int code = e.err();
+    if (code == CL_MEM_OBJECT_ALLOCATION_FAILURE || code == CL_OUT_OF_RESOURCES ||
+      code == CL_OUT_OF_HOST_MEMORY || code == CL_INVALID_BUFFER_SIZE)
+    {
+      return std::string("out of device memory (") + e.what() + ": " + ClErrorName(code) + ")";
+    }
+    return std::string("OpenCL call ") + e.what() + " failed: " + ClErrorName(code);
+  }
+
+  /**
+   * After a failed or aborted pass: waits for both queues so that the device
+   * is usable for the next run, and forgets the device if even that fails.
+   */
+  void Recover()
+  {
+    try
+    {
+      if (this->Queue())
+      {
+        this->Queue.finish();
+        this->Queue2.finish();
+      }
+    }
+    catch (const cl::Error&)
+    {
+      this->DeviceKey.clear();
+    }
+  }
+
   /** The ground plane's deposit map on the device (rs_plane_deposit). */
   struct PlaneArgs
   {
@@ -1798,16 +1830,7 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
   }
   catch (const cl::Error& e)
   {
-    const cl_int code = e.err();
-    if (code == CL_MEM_OBJECT_ALLOCATION_FAILURE || code == CL_OUT_OF_RESOURCES ||
-      code == CL_OUT_OF_HOST_MEMORY || code == CL_INVALID_BUFFER_SIZE)
-    {
-      I.Error = std::string("out of device memory (") + e.what() + ": " + ClErrorName(code) + ")";
-    }
-    else
-    {
-      I.Error = std::string("OpenCL call ") + e.what() + " failed: " + ClErrorName(code);
-    }
+    I.Error = Internals::Describe(e);
   }
   catch (const std::bad_alloc&)
   {
@@ -1815,19 +1838,7 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
   }
   if (!I.Error.empty())
   {
-    // A failed or aborted run leaves the device usable for the next one.
-    try
-    {
-      if (I.Queue())
-      {
-        I.Queue.finish();
-        I.Queue2.finish();
-      }
-    }
-    catch (const cl::Error&)
-    {
-      I.DeviceKey.clear();
-    }
+    I.Recover();
     result = TransportResult();
     return false;
   }
@@ -2215,16 +2226,7 @@ bool LightTransport::Render(const MaterialVolume& material, const std::vector<fl
   }
   catch (const cl::Error& e)
   {
-    const cl_int code = e.err();
-    if (code == CL_MEM_OBJECT_ALLOCATION_FAILURE || code == CL_OUT_OF_RESOURCES ||
-      code == CL_OUT_OF_HOST_MEMORY || code == CL_INVALID_BUFFER_SIZE)
-    {
-      I.Error = std::string("out of device memory (") + e.what() + ": " + ClErrorName(code) + ")";
-    }
-    else
-    {
-      I.Error = std::string("OpenCL call ") + e.what() + " failed: " + ClErrorName(code);
-    }
+    I.Error = Internals::Describe(e);
   }
   catch (const std::bad_alloc&)
   {
@@ -2232,17 +2234,7 @@ bool LightTransport::Render(const MaterialVolume& material, const std::vector<fl
   }
   if (!I.Error.empty())
   {
-    try
-    {
-      if (I.Queue())
-      {
-        I.Queue.finish();
-      }
-    }
-    catch (const cl::Error&)
-    {
-      I.DeviceKey.clear();
-    }
+    I.Recover();
     result = ViewResult();
     return false;
   }
