@@ -14,9 +14,10 @@
  * scattering fraction s = 2 tau_t / (2 + tau_t), tau_t = sigma_t h, which
  * makes the lattice's diffusion coefficient h (2 - s) / (6 s) equal to
  * D = 1 / (3 sigma_t). At albedo 1 (a = 1) the collision conserves sum_i f_i
- * exactly. T is the transmitted fraction of a hop: (n_to / n_from)^2 towards a
- * lower index (the rest is reflected back), 1 otherwise, which makes the
- * equilibrium density proportional to n^2. The lattice holds the medium's
+ * exactly. T is the transmitted fraction of a hop (rs_transmit; the rest is
+ * reflected back): it makes the equilibrium density proportional to n^2 and
+ * the reflection of diffuse flux at an index step that of Snell's law, and
+ * leaves diffusion across a smooth gradient unhindered. The lattice holds the medium's
  * sites (sigma_t > 0 in some channel); outside it, in the grid's empty
  * voxels and beyond the grid, is vacuum (n = 1): the transmitted part of a
  * hop out of the medium escapes (or, in the test-only reflecting mode,
@@ -66,11 +67,31 @@ inline int rs_inside(int4 p, int4 d)
   return p.x >= 0 && p.y >= 0 && p.z >= 0 && p.x < d.x && p.y < d.y && p.z < d.z;
 }
 
-/* Transmitted fraction of a hop from index n0 to n1. */
+/* Transmitted fraction of a hop from index n0 to n1 (n1 = 1 for a hop out
+ * of the medium into vacuum); the rest, 1 - T, is reflected back into the
+ * opposite direction at the same site (a negative share for T > 1: the hop
+ * up an index step draws it from the opposite direction). With
+ * q2 = (n_low / n_high)^2 and m = (1 - q2)^(3/2),
+ *   T_down = 2 q2 / (1 + q2 + m),   T_up = 2 / (1 + q2 + m).
+ * Diffuse light at a step without Fresnel reflection (P1 radiance
+ * (phi + 3 mu J) / 4 pi on each side) loses by total internal reflection the
+ * share 1 - q2 of the isotropic part of the partial current going down and
+ * only m of its flux part (the rays beyond the critical angle carry little
+ * normal flux); going up everything is transmitted. These T make the
+ * lattice's two-stream balance across a hop reproduce both conditions:
+ * T_down / T_up = q2 is detailed balance for an equilibrium density
+ * proportional to n^2, and (2 - T_down - T_up) / T_up = m is the flux part's
+ * reflection (Documentation/lattice-boltzmann.md). Across a smooth gradient
+ * m = O(dn^(3/2)) per hop, so the lattice's diffusion coefficient stays
+ * 1 / (3 sigma_t), as in the diffusion equation of a graded index,
+ * J = -D (grad phi - phi grad ln n^2); at a large step T -> (q2, 1). */
 inline float rs_transmit(float n0, float n1)
 {
-  const float q = n1 / n0;
-  return n1 < n0 ? q * q : 1.0f;
+  const float lo = fmin(n0, n1), hi = fmax(n0, n1);
+  const float q2 = (lo / hi) * (lo / hi);
+  const float c2 = 1.0f - q2;
+  const float up = 2.0f / (1.0f + q2 + c2 * sqrt(c2));
+  return n1 < n0 ? q2 * up : up;
 }
 
 /* Per-site lattice parameters from sigma (per h) and n. */

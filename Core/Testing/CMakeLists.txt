@@ -9,6 +9,7 @@ set(core_tests
   TestLightRays.cxx
   TestViewPass.cxx
   TestValidationView.cxx
+  TestValidationFluence.cxx
   TestReferenceBeerLambert.cxx
   RenderReferenceTruth.cxx
   TestReferenceMitsuba.cxx
@@ -26,7 +27,7 @@ target_compile_options(RefractiveScatteringCoreTests PRIVATE ${rs_warning_flags}
 target_compile_definitions(RefractiveScatteringCoreTests PRIVATE
   RS_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/Testing/Validation")
 list(REMOVE_ITEM core_tests RenderReferenceTruth.cxx TestReferenceMitsuba.cxx TestReferenceTruth.cxx
-  TestValidationView.cxx)
+  TestValidationView.cxx TestValidationFluence.cxx)
 foreach (test IN LISTS core_tests)
   get_filename_component(name "${test}" NAME_WE)
   add_test(NAME RefractiveScatteringCore-${name}
@@ -66,13 +67,11 @@ endforeach ()
 # Our renderer (light pass, lattice, view pass) against the truth of each
 # validation scene: scene:samples per pixel:relative RMSE limit:energy limit.
 # Limits: the measured value (Documentation/validation.md) plus a margin of
-# about a third, within issue 5's targets (0.10 and 0.05), except
-# graded_sphere, whose image is 7.4% brighter than the reference's (energy
-# 1.0745, relative RMSE 0.0945): a known discrepancy, open in issue 5.
+# about a third, within issue 5's targets (0.10 and 0.05).
 foreach (case IN ITEMS slab:16:0.01:0.005 sphere_a0500:16:0.045:0.025 sphere_a0950:16:0.065:0.03
                        sphere_a0999:16:0.09:0.035 two_spheres:16:0.055:0.02
                        cloud_spot:16:0.035:0.01 thin_point:16:0.02:0.01
-                       luneburg_lens:16:0.10:0.05 graded_sphere:16:0.12:0.09)
+                       luneburg_lens:16:0.10:0.025 graded_sphere:16:0.065:0.04)
   # ours
   string(REPLACE ":" ";" fields "${case}")
   list(GET fields 0 scene)
@@ -82,6 +81,25 @@ foreach (case IN ITEMS slab:16:0.01:0.005 sphere_a0500:16:0.045:0.025 sphere_a09
   add_test(NAME RefractiveScatteringCore-TestValidationView-${scene}
     COMMAND RefractiveScatteringCoreTests TestValidationView ${scene} ${spp} ${rmse} ${energy})
   set_tests_properties(RefractiveScatteringCore-TestValidationView-${scene} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
+endforeach ()
+
+# Our fluence rate against the reference renderer's photon fluence:
+# scene:photons per light:radius:absorbed-power limit:core-fluence limit,
+# limits the measured deviation plus about a third (Documentation/validation.md).
+# The lattice's former index rule measured 1.110 and 1.197 in graded_sphere.
+foreach (case IN ITEMS sphere_a0950:262144:0.7:0.02:0.065 luneburg_lens:262144:0.75:0.02:0.065
+                       graded_sphere:262144:0.7:0.065:0.14)
+  string(REPLACE ":" ";" fields "${case}")
+  list(GET fields 0 scene)
+  list(GET fields 1 photons)
+  list(GET fields 2 radius)
+  list(GET fields 3 absorbed)
+  list(GET fields 4 core)
+  add_test(NAME RefractiveScatteringCore-TestValidationFluence-${scene}
+    COMMAND RefractiveScatteringCoreTests TestValidationFluence ${scene} ${photons} ${radius}
+            ${absorbed} ${core})
+  set_tests_properties(RefractiveScatteringCore-TestValidationFluence-${scene} PROPERTIES
     FAIL_REGULAR_EXPRESSION "ERROR: ")
 endforeach ()
 

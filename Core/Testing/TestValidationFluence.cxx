@@ -1,0 +1,161 @@
+// Our fluence rate phi (light pass + lattice, rs::LightTransport) against the
+// reference renderer's photon fluence (rs::ReferenceFluence: curved RK4
+// flights, delta tracking, track-length tallies) in a validation scene: the
+// check of the multiple-scattering model itself, without the view pass.
+//
+// Usage: TestValidationFluence <scene> <photonsPerLight> <radius> <absorbedLimit> <coreLimit>
+// Reported: the absorbed power sum(sigma_a phi V) of both (channel 0), and
+// the ratio of the mean phi over the points within radius / 2 of the origin
+// (the core) and over radius / 2 < r < radius (the shell). Asserted:
+// |absorbed ratio - 1| <= absorbedLimit and |core ratio - 1| <= coreLimit,
+// limits set from the measured values in Core/Testing/CMakeLists.txt.
+// graded_sphere is the scene that showed the lattice's old index rule
+// (T = q^2 down a step, 1 up) holding diffuse light back where n is high
+// (core ratio 1.20, absorbed 0.401 W against 0.361 W); see
+// Documentation/lattice-boltzmann.md.
+#include "rsLightTransport.h"
+#include "rsReferenceRenderer.h"
+#include "rsValidationScenes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#ifndef RS_VALIDATION_DIR
+#error "RS_VALIDATION_DIR must name Testing/Validation"
+#endif
+
+namespace
+{
+struct Tally
+{
+  double absorbed = 0.0, core = 0.0, shell = 0.0;
+  int coreCount = 0, shellCount = 0;
+};
+
+Tally Measure(const rs::MaterialVolume& m, const std::vector<float>& phi, double radius)
+{
+  Tally t;
+  const rs::Grid& g = m.grid;
+  const double volume = g.spacing.x * g.spacing.y * g.spacing.z;
+  for (int z = 0; z < g.dims[2]; ++z)
+    for (int y = 0; y < g.dims[1]; ++y)
+      for (int x = 0; x < g.dims[0]; ++x)
+      {
+        const std::size_t i = x + static_cast<std::size_t>(g.dims[0]) * (y + g.dims[1] * z);
+        // Boundary points are vacuum in every validation scene: full dual cells suffice.
+        t.absorbed += m.sigma_a[3 * i] * phi[3 * i] * volume;
+        const double r = glm::length(g.origin + glm::dvec3(x, y, z) * g.spacing);
+        if (r < 0.5 * radius)
+        {
+          t.core += phi[3 * i];
+          ++t.coreCount;
+        }
+        else if (r < radius)
+        {
+          t.shell += phi[3 * i];
+          ++t.shellCount;
+        }
+      }
+  t.core /= t.coreCount > 0 ? t.coreCount : 1;
+  t.shell /= t.shellCount > 0 ? t.shellCount : 1;
+  return t;
+}
+}
+
+int TestValidationFluence(int argc, char* argv[])
+{
+  if (argc < 6)
+  {
+    std::printf("ERROR: usage: TestValidationFluence <scene> <photonsPerLight> <radius> "
+                "<absorbedLimit> <coreLimit>\n");
+    return 1;
+  }
+  const std::string name = argv[1];
+  const double radius = std::atof(argv[3]);
+  const double absorbedLimit = std::atof(argv[4]), coreLimit = std::atof(argv[5]);
+  rs::validation::Scene scene;
+  bool found = false;
+  for (const auto& s : rs::validation::LoadScenes(std::string(RS_VALIDATION_DIR) + "/scenes.txt"))
+  {
+    if (s.name == name)
+    {
+      scene = s;
+      found = true;
+    }
+  }
+  if (!found || scene.lights.empty())
+  {
+    std::printf("ERROR: no lit scene %s in scenes.txt\n", name.c_str());
+    return 1;
+  }
+  const rs::MaterialVolume m = scene.material();
+
+  rs::ReferenceSettings rs;
+  rs.method = rs::ReferenceSettings::Method::FluenceMarching;
+  rs.threads = 2;
+  rs.seed = 19;
+  rs.photonsPerLight = std::strtoull(argv[2], nullptr, 10);
+  const rs::ReferenceResult ref = rs::ReferenceFluence(m, scene.lights, rs);
+  if (!ref.ok)
+  {
+    std::printf("ERROR: reference fluence failed: %s\n", ref.error.c_str());
+    return 1;
+  }
+
+  rs::TransportSettings settings;
+  settings.raysPerVoxel = 16.0;
+  settings.convergenceThreshold = 1e-4;
+  settings.maxIterations = 100000;
+  rs::LightTransport transport;
+  rs::TransportResult light;
+  if (!transport.Run(m, scene.lights, settings, light))
+  {
+    std::printf("ERROR: light pass failed: %s\n", transport.LastError().c_str());
+    return 1;
+  }
+  std::vector<float> phi(light.directIrradiance.size());
+  for (std::size_t i = 0; i < phi.size(); ++i)
+  {
+    phi[i] = light.directIrradiance[i] + light.scatteredIrradiance[i];
+  }
+  // The lattice's hop up an index step draws up to 10% from the opposite
+  // direction (T_up > 1): its fluence must still be a fluence, >= 0.
+  float lowest = 0.0f, highest = 0.0f;
+  for (float v : light.scatteredIrradiance)
+  {
+    lowest = std::min(lowest, v);
+    highest = std::max(highest, v);
+  }
+  const Tally ours = Measure(m, phi, radius), truth = Measure(m, ref.fluence, radius);
+  const double absorbedRatio = ours.absorbed / truth.absorbed;
+  const double coreRatio = ours.core / truth.core, shellRatio = ours.shell / truth.shell;
+  std::printf("%s: absorbed power ours %.4f W, reference %.4f W (%llu photons, %.1f s): ratio "
+              "%.4f; mean phi ours / reference: core (r < %.3f) %.4f, shell %.4f\n",
+    name.c_str(), ours.absorbed, truth.absorbed, static_cast<unsigned long long>(rs.photonsPerLight),
+    ref.seconds, absorbedRatio, 0.5 * radius, coreRatio, shellRatio);
+  std::printf("VALIDATION-FLUENCE,%s,%.5f,%.5f,%.5f\n", name.c_str(), absorbedRatio, coreRatio,
+    shellRatio);
+  std::printf("%s: scattered phi in [%g, %g]\n", name.c_str(), lowest, highest);
+  bool ok = true;
+  if (!(lowest >= -1e-6f * highest))
+  {
+    std::printf("ERROR: negative scattered fluence %g (largest %g)\n", lowest, highest);
+    ok = false;
+  }
+  if (!(std::abs(absorbedRatio - 1.0) <= absorbedLimit))
+  {
+    std::printf("ERROR: absorbed power ratio %.4f off by more than %.4f\n", absorbedRatio,
+      absorbedLimit);
+    ok = false;
+  }
+  if (!(std::abs(coreRatio - 1.0) <= coreLimit))
+  {
+    std::printf("ERROR: core fluence ratio %.4f off by more than %.4f\n", coreRatio, coreLimit);
+    ok = false;
+  }
+  return ok ? 0 : 1;
+}
