@@ -163,6 +163,36 @@ inline int rs_clip(float3 a, float3 b, float3 lo, float3 hi, float* t0, float* t
   return s0 < s1;
 }
 
+/* End of the piece of a march segment u(t) = ua + du t (voxel units, t up
+ * to t1) that starts at t: the first crossing of a plane u = k + offset
+ * (integer k) after it. offset 0.5: the faces of the points' dual cells (the
+ * light rays' deposit voxels); 0: the grid planes, between which the
+ * trilinear fields are smooth (the view rays). The start is nudged past the
+ * plane just crossed, by more than the float spacing. */
+inline float rs_piece_end(float3 ua, float3 du, float t, float t1, float offset)
+{
+  const float3 base = ua + du * t;
+  const float3 p = base + sign(du) * (1e-5f + 5e-7f * fabs(base)) + offset;
+  float tn = t1;
+  if (du.x != 0.0f) tn = fmin(tn, ((du.x > 0.0f ? floor(p.x) + 1.0f : ceil(p.x) - 1.0f) - offset - ua.x) / du.x);
+  if (du.y != 0.0f) tn = fmin(tn, ((du.y > 0.0f ? floor(p.y) + 1.0f : ceil(p.y) - 1.0f) - offset - ua.y) / du.y);
+  if (du.z != 0.0f) tn = fmin(tn, ((du.z > 0.0f ? floor(p.z) + 1.0f : ceil(p.z) - 1.0f) - offset - ua.z) / du.z);
+  return fmax(tn, t);
+}
+
+/* Path weight of a piece of length l with constant sigma_t and
+ * transmittance T = exp(-sigma_t l): w = int_0^l exp(-sigma_t s) ds, with its
+ * series for small optical depth. */
+inline float3 rs_piece_path(float3 st, float l, float3 T)
+{
+  const float3 tau = st * l;
+  float3 w;
+  w.x = tau.x > 1e-3f ? (1.0f - T.x) / st.x : l * (1.0f - 0.5f * tau.x);
+  w.y = tau.y > 1e-3f ? (1.0f - T.y) / st.y : l * (1.0f - 0.5f * tau.y);
+  w.z = tau.z > 1e-3f ? (1.0f - T.z) / st.z : l * (1.0f - 0.5f * tau.z);
+  return w;
+}
+
 #ifdef cl_khr_int64_base_atomics
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
 inline void rs_add_fixed(__global ulong* acc, float value, float scale)
@@ -401,20 +431,13 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
       float t = t0;
       for (int piece = 0; piece < RS_MAX_PIECES && t < t1; ++piece)
       {
-        /* Voxel (dual cell) holding the start of this piece. */
-        /* nudged past the face just crossed, by more than the float spacing */
+        /* Voxel (dual cell) holding the start of this piece (nudged past the
+         * face just crossed, as in rs_piece_end). */
         const float3 base = ua + du * t;
         const float3 p = base + sgn * (1e-5f + 5e-7f * fabs(base));
         const int3 j = convert_int3(clamp(floor(p + 0.5f), (float3)(0.0f), idx_hi));
-        float tn = t1;
-        if (du.x != 0.0f) tn = fmin(tn, (convert_float(j.x) + 0.5f * sgn.x - ua.x) / du.x);
-        if (du.y != 0.0f) tn = fmin(tn, (convert_float(j.y) + 0.5f * sgn.y - ua.y) / du.y);
-        if (du.z != 0.0f) tn = fmin(tn, (convert_float(j.z) + 0.5f * sgn.z - ua.z) / du.z);
-        if (piece == RS_MAX_PIECES - 1)
-        {
-          tn = t1; /* never reached for |dx| <= 2 delta; keeps all path */
-        }
-        tn = fmax(tn, t);
+        /* never reached for |dx| <= 2 delta; the last piece keeps all path */
+        const float tn = piece == RS_MAX_PIECES - 1 ? t1 : rs_piece_end(ua, du, t, t1, 0.5f);
         const float l = (tn - t) * L;
         if (l > 0.0f)
         {
@@ -422,14 +445,8 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
           const float3 ss = rs_trilinear(sigma_s, um, dims).xyz;
           const float3 sa = rs_trilinear(sigma_a, um, dims).xyz;
           const float3 st = ss + sa;
-          const float3 tau = st * l;
-          const float3 T = exp(-tau);
-          /* w = int_0^l exp(-sigma_t s) ds, with its series for small tau. */
-          float3 w;
-          w.x = tau.x > 1e-3f ? (1.0f - T.x) / st.x : l * (1.0f - 0.5f * tau.x);
-          w.y = tau.y > 1e-3f ? (1.0f - T.y) / st.y : l * (1.0f - 0.5f * tau.y);
-          w.z = tau.z > 1e-3f ? (1.0f - T.z) / st.z : l * (1.0f - 0.5f * tau.z);
-          const float3 wP = w * P;
+          const float3 T = exp(-st * l);
+          const float3 wP = rs_piece_path(st, l, T) * P;
           absorbed += sa * wP;
           scattered += ss * wP;
           const int vox = rs_lin3(j, dims);
@@ -880,34 +897,18 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
           const float L = length(x1 - x);
           const float3 ua = x * inv_s - (float)pad;
           const float3 du = x1 * inv_s - (float)pad - ua;
-          const float3 sgn = sign(du);
           float t = t0;
           for (int piece = 0; piece < RS_MAX_PIECES && t < t1; ++piece)
           {
-            const float3 base = ua + du * t;
-            const float3 p = base + sgn * (1e-5f + 5e-7f * fabs(base));
-            float tn = t1;
-            if (du.x != 0.0f) tn = fmin(tn, ((du.x > 0.0f ? floor(p.x) + 1.0f : ceil(p.x) - 1.0f) - ua.x) / du.x);
-            if (du.y != 0.0f) tn = fmin(tn, ((du.y > 0.0f ? floor(p.y) + 1.0f : ceil(p.y) - 1.0f) - ua.y) / du.y);
-            if (du.z != 0.0f) tn = fmin(tn, ((du.z > 0.0f ? floor(p.z) + 1.0f : ceil(p.z) - 1.0f) - ua.z) / du.z);
-            if (piece == RS_MAX_PIECES - 1)
-            {
-              tn = t1;
-            }
-            tn = fmax(tn, t);
+            const float tn = piece == RS_MAX_PIECES - 1 ? t1 : rs_piece_end(ua, du, t, t1, 0.0f);
             const float l = (tn - t) * L;
             if (l > 0.0f)
             {
               const float3 um = ua + du * (0.5f * (t + tn));
               const float3 st = rs_trilinear(sigma_t, um, dims).xyz;
               const float3 S = rs_trilinear(source, um, dims).xyz;
-              const float3 tau = st * l;
-              const float3 Tp = exp(-tau);
-              float3 w;
-              w.x = tau.x > 1e-3f ? (1.0f - Tp.x) / st.x : l * (1.0f - 0.5f * tau.x);
-              w.y = tau.y > 1e-3f ? (1.0f - Tp.y) / st.y : l * (1.0f - 0.5f * tau.y);
-              w.z = tau.z > 1e-3f ? (1.0f - Tp.z) / st.z : l * (1.0f - 0.5f * tau.z);
-              Lb += T * S * w;
+              const float3 Tp = exp(-st * l);
+              Lb += T * S * rs_piece_path(st, l, Tp);
               T *= Tp;
             }
             t = tn;

@@ -135,10 +135,11 @@ int TestValidationFluence(int argc, char* argv[])
   const double coreRatio = ours.core / truth.core, shellRatio = ours.shell / truth.shell;
   std::printf("%s: absorbed power ours %.4f W, reference %.4f W (%llu photons, %.1f s): ratio "
               "%.4f; mean phi ours / reference: core (r < %.3f) %.4f, shell %.4f\n",
-    name.c_str(), ours.absorbed, truth.absorbed, static_cast<unsigned long long>(rs.photonsPerLight),
-    ref.seconds, absorbedRatio, 0.5 * radius, coreRatio, shellRatio);
-  std::printf("VALIDATION-FLUENCE,%s,%.5f,%.5f,%.5f\n", name.c_str(), absorbedRatio, coreRatio,
-    shellRatio);
+    name.c_str(), ours.absorbed, truth.absorbed,
+    static_cast<unsigned long long>(rs.photonsPerLight), ref.seconds, absorbedRatio, 0.5 * radius,
+    coreRatio, shellRatio);
+  std::printf(
+    "VALIDATION-FLUENCE,%s,%.5f,%.5f,%.5f\n", name.c_str(), absorbedRatio, coreRatio, shellRatio);
   std::printf("%s: scattered phi in [%g, %g]\n", name.c_str(), lowest, highest);
   bool ok = true;
   if (!(lowest >= -1e-6f * highest))
@@ -148,8 +149,8 @@ int TestValidationFluence(int argc, char* argv[])
   }
   if (!(std::abs(absorbedRatio - 1.0) <= absorbedLimit))
   {
-    std::printf("ERROR: absorbed power ratio %.4f off by more than %.4f\n", absorbedRatio,
-      absorbedLimit);
+    std::printf(
+      "ERROR: absorbed power ratio %.4f off by more than %.4f\n", absorbedRatio, absorbedLimit);
     ok = false;
   }
   if (!(std::abs(coreRatio - 1.0) <= coreLimit))

@@ -44,6 +44,21 @@ for scene, spp, rmse_limit, energy_limit in cases:
             focus[line.split(",")[1]] = float(line.split(",")[2])
     sys.stdout.write(run.stdout)
 
+# Our fluence against the reference renderer's photons (TestValidationFluence).
+fluence_cases = re.search(r"foreach \(case IN ITEMS ([^)]*)\)\n  string\(REPLACE \":\" \";\" fields \"\$\{case\}\"\)\n"
+                          r"  list\(GET fields 0 scene\)\n  list\(GET fields 1 photons\)", cmake)
+fluence_rows = []
+for case in (fluence_cases.group(1).split() if fluence_cases else []):
+    scene, photons, radius, absorbed_limit, core_limit = case.split(":")
+    run = subprocess.run([exe, "TestValidationFluence", scene, photons, radius, absorbed_limit,
+                          core_limit], capture_output=True, text=True)
+    for line in run.stdout.splitlines():
+        if line.startswith("VALIDATION-FLUENCE,"):
+            f = line.split(",")
+            fluence_rows.append((f[1], int(photons), float(f[2]), float(f[3]), float(f[4]),
+                                 float(absorbed_limit), float(core_limit)))
+    sys.stdout.write(run.stdout)
+
 
 def tonemap(a, exposure):
     c = 1.0 - np.exp(-exposure * np.maximum(a, 0.0))
@@ -99,7 +114,38 @@ for r in rows:
 if focus:
     lines += ["", "Focus of the Luneburg lens (brightest voxel of our direct irradiance against",
               "the analytic focus on the lens's far surface): %.2f voxels." % focus.get("luneburg_lens", float("nan"))]
-lines += ["", "Each strip: ours | truth | 4 x |ours - truth|, same exposure.", ""]
+lines += [
+    "",
+    "The refracting scenes' truth is our own reference renderer (FluenceMarching), which agrees",
+    "with Mitsuba on the index-matched scenes (chi2 0.92-1.31, `TestReferenceMitsuba`).",
+    "",
+    "## The multiple-scattering model in a graded index",
+    "",
+    "Our fluence rate (direct + lattice) against the reference renderer's photon fluence",
+    "(`RefractiveScatteringCore-TestValidationFluence-<scene>`): the absorbed power",
+    "sum(sigma_a phi V) and the mean phi within half the sphere's radius (core) and outside it",
+    "(shell), ours / reference. `sphere_a0950` (n = 1) is the control.",
+    "",
+    "| scene | photons | absorbed ratio | core phi ratio | shell phi ratio | absorbed limit | core limit |",
+    "|---|---|---|---|---|---|---|",
+]
+for r in fluence_rows:
+    lines.append("| `%s` | %d | %.4f | %.4f | %.4f | %.3f | %.3f |" % r)
+lines += [
+    "",
+    "`graded_sphere` first failed the energy target (image 7.4% too bright, absorbed power",
+    "1.110, core fluence 1.197 x the reference's). The cause was the lattice's rule for a hop",
+    "between indices, which reflected diffuse flux at every small step of a smooth gradient and",
+    "so slowed diffusion out of the dense core. The rule is now derived from the P1 condition at",
+    "an index step (Documentation/lattice-boltzmann.md, section Refractive index, with the",
+    "before/after table): image energy 1.0745 -> 1.0301, relative RMSE 0.0945 -> 0.0476;",
+    "luneburg_lens 1.0395 -> 1.0175.",
+    "",
+    "## Images",
+    "",
+    "Each strip: ours | truth | 4 x |ours - truth|, same exposure.",
+    "",
+]
 for r in rows:
     lines += ["**%s**" % r[0], "", "![%s](images/validation/%s.png)" % (r[0], r[0]), ""]
 with open(os.path.join(root, "Documentation", "validation.md"), "w") as f:
