@@ -27,7 +27,9 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <vector>
 
@@ -154,7 +156,9 @@ bool TestEnvironmentFilesAndErrors()
         a[c] = static_cast<float>(sa);
       }
     });
-  const std::string hdr = "rs_test_environment.hdr", png = "rs_test_environment.png";
+  // Written to the temporary directory (never into the source tree) and removed afterwards.
+  const std::string tmp = std::filesystem::temp_directory_path().string();
+  const std::string hdr = tmp + "/rs_test_environment.hdr", png = tmp + "/rs_test_environment.png";
   {
     std::ofstream out(hdr, std::ios::binary);
     out << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8 +X 16\n";
@@ -208,6 +212,8 @@ bool TestEnvironmentFilesAndErrors()
         L->GetComponent(5, c), expected[k][c], 1e-4);
     }
   }
+  std::remove(hdr.c_str());
+  std::remove(png.c_str());
 
   auto expectError = [&](const char* what, const char* needle)
   {
