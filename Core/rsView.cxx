@@ -220,4 +220,34 @@ std::string ValidateView(const ViewSettings& view)
   return std::string();
 }
 
+double AutoExposure(const std::vector<float>& radiance)
+{
+  std::vector<float> bright;
+  for (std::size_t p = 0; p < radiance.size() / 3; ++p)
+  {
+    const float m = std::max(radiance[3 * p], std::max(radiance[3 * p + 1], radiance[3 * p + 2]));
+    if (m > 0.0f)
+    {
+      bright.push_back(m);
+    }
+  }
+  if (bright.empty())
+  {
+    return 1.0;
+  }
+  const std::size_t k = std::min(bright.size() - 1, bright.size() * 995 / 1000);
+  std::nth_element(bright.begin(), bright.begin() + k, bright.end());
+  return std::log(10.0) / bright[k];
+}
+
+void ToneMap(const std::vector<float>& radiance, double exposure, unsigned char* rgb)
+{
+  for (std::size_t i = 0; i < radiance.size(); ++i)
+  {
+    const double t =
+      std::min(std::max(1.0 - std::exp(-exposure * static_cast<double>(radiance[i])), 0.0), 1.0);
+    const double c = t <= 0.0031308 ? 12.92 * t : 1.055 * std::pow(t, 1.0 / 2.4) - 0.055; // sRGB
+    rgb[i] = static_cast<unsigned char>(std::lround(255.0 * c));
+  }
+}
 }

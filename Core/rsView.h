@@ -166,6 +166,19 @@ std::vector<Light> EnvironmentLights(const EnvironmentMap& env, int count,
 /** Checks the view settings; returns an empty string when valid, else the reason. */
 std::string ValidateView(const ViewSettings& view);
 
+/**
+ * Auto exposure of a radiance image (3 floats per pixel): ln 10 over the
+ * 99.5th percentile of the pixels' brightest channel, so that this radiance
+ * maps to 1 - 1/10 in ToneMap; 1 for a black image.
+ */
+double AutoExposure(const std::vector<float>& radiance);
+
+/**
+ * Tone maps radiance (3 floats per pixel) to 8-bit sRGB, 3 bytes per pixel:
+ * 255 sRGB(1 - exp(-exposure L)).
+ */
+void ToneMap(const std::vector<float>& radiance, double exposure, unsigned char* rgb);
+
 }
 
 #endif

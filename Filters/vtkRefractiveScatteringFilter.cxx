@@ -420,12 +420,6 @@ int vtkRefractiveScatteringFilter::RequestUpdateExtent(
 
 namespace
 {
-/** sRGB transfer curve of a linear value in [0, 1]. */
-double SRGB(double c)
-{
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
-
 /** Inverse sRGB transfer curve. */
 double LinearFromSRGB(double c)
 {
@@ -911,23 +905,7 @@ int vtkRefractiveScatteringFilter::RequestData(
     }
     if (this->AutoExposure)
     {
-      std::vector<float> bright;
-      for (std::size_t p = 0; p < view.radiance.size() / 3; ++p)
-      {
-        const float m = std::max(
-          view.radiance[3 * p], std::max(view.radiance[3 * p + 1], view.radiance[3 * p + 2]));
-        if (m > 0.0f)
-        {
-          bright.push_back(m);
-        }
-      }
-      exposure = 1.0;
-      if (!bright.empty())
-      {
-        const std::size_t k = std::min(bright.size() - 1, bright.size() * 995 / 1000);
-        std::nth_element(bright.begin(), bright.begin() + k, bright.end());
-        exposure = std::log(10.0) / bright[k];
-      }
+      exposure = rs::AutoExposure(view.radiance);
     }
   }
 
@@ -1031,12 +1009,7 @@ int vtkRefractiveScatteringFilter::RequestData(
     color->SetName("Color");
     color->SetNumberOfComponents(3);
     color->SetNumberOfTuples(static_cast<vtkIdType>(W) * H);
-    unsigned char* c = color->GetPointer(0);
-    for (std::size_t i = 0; i < view.radiance.size(); ++i)
-    {
-      const double t = 1.0 - std::exp(-exposure * static_cast<double>(view.radiance[i]));
-      c[i] = static_cast<unsigned char>(std::lround(255.0 * SRGB(std::min(std::max(t, 0.0), 1.0))));
-    }
+    rs::ToneMap(view.radiance, exposure, color->GetPointer(0));
     image->GetPointData()->AddArray(radiance);
     image->GetPointData()->AddArray(PointArray("Transmittance", view.transmittance));
     image->GetPointData()->SetScalars(color);

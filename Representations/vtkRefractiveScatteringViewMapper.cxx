@@ -69,12 +69,6 @@ struct vtkRefractiveScatteringViewMapper::vtkInternals
 
 namespace
 {
-/** sRGB transfer curve of a linear value in [0, 1]. */
-double SRGB(double c)
-{
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
-
 /**
  * Reads the array `name` as `comps` floats per point (a 1-component array
  * fills every channel): a point array, else a cell array averaged to the
@@ -456,23 +450,7 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
   double exposure = this->Exposure;
   if (this->AutoExposure)
   {
-    std::vector<float> bright;
-    for (std::size_t q = 0; q < result.radiance.size() / 3; ++q)
-    {
-      const float m = std::max(
-        result.radiance[3 * q], std::max(result.radiance[3 * q + 1], result.radiance[3 * q + 2]));
-      if (m > 0.0f)
-      {
-        bright.push_back(m);
-      }
-    }
-    exposure = 1.0;
-    if (!bright.empty())
-    {
-      const std::size_t k = std::min(bright.size() - 1, bright.size() * 995 / 1000);
-      std::nth_element(bright.begin(), bright.begin() + k, bright.end());
-      exposure = std::log(10.0) / bright[k];
-    }
+    exposure = rs::AutoExposure(result.radiance);
   }
   this->LastExposure = exposure;
 
@@ -488,12 +466,7 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
   radiance->SetNumberOfComponents(3);
   radiance->SetNumberOfTuples(static_cast<vtkIdType>(W) * H);
   std::copy(result.radiance.begin(), result.radiance.end(), radiance->GetPointer(0));
-  unsigned char* c = color->GetPointer(0);
-  for (std::size_t i = 0; i < result.radiance.size(); ++i)
-  {
-    const double t = 1.0 - std::exp(-exposure * static_cast<double>(result.radiance[i]));
-    c[i] = static_cast<unsigned char>(std::lround(255.0 * SRGB(std::min(std::max(t, 0.0), 1.0))));
-  }
+  rs::ToneMap(result.radiance, exposure, color->GetPointer(0));
   image->GetPointData()->SetScalars(color);
   image->GetPointData()->AddArray(radiance);
   I.Image->ShallowCopy(image);
