@@ -87,6 +87,49 @@ struct RaySet
   void append(const RaySet& other);
 };
 
+/**
+ * Point values from cell values on a grid of `dims` points: each point takes
+ * the mean of the (up to 8) cells that share it. `cell(id, c)` returns
+ * component c of cell id (x fastest); `out` gets comps floats per point.
+ */
+template<typename CellValue>
+void CellsToPoints(
+  const std::array<int, 3>& dims, int comps, CellValue cell, std::vector<float>& out)
+{
+  const std::size_t np = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
+  std::vector<double> sum(np * comps, 0.0);
+  std::vector<int> count(np, 0);
+  for (int k = 0; k < dims[2] - 1; ++k)
+  {
+    for (int j = 0; j < dims[1] - 1; ++j)
+    {
+      for (int i = 0; i < dims[0] - 1; ++i)
+      {
+        const std::size_t id = i + static_cast<std::size_t>(dims[0] - 1) * (j + (dims[1] - 1) * k);
+        for (int corner = 0; corner < 8; ++corner)
+        {
+          const std::size_t p = (i + (corner & 1)) +
+            static_cast<std::size_t>(dims[0]) *
+              ((j + ((corner >> 1) & 1)) + dims[1] * (k + (corner >> 2)));
+          for (int c = 0; c < comps; ++c)
+          {
+            sum[p * comps + c] += cell(id, c);
+          }
+          ++count[p];
+        }
+      }
+    }
+  }
+  out.assign(np * comps, 0.0f);
+  for (std::size_t p = 0; p < np; ++p)
+  {
+    for (int c = 0; c < comps; ++c)
+    {
+      out[p * comps + c] = static_cast<float>(sum[p * comps + c] / (count[p] > 0 ? count[p] : 1));
+    }
+  }
+}
+
 }
 
 #endif

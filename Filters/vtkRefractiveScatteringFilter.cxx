@@ -136,36 +136,11 @@ bool FetchArray(vtkImageData* image, const char* name, const char* role, int com
     return true;
   }
   // Cell data: each point takes the average of the cells that share it.
-  std::vector<double> sum(out.size(), 0.0);
-  std::vector<int> count(np, 0);
-  for (int k = 0; k < dims[2] - 1; ++k)
-  {
-    for (int j = 0; j < dims[1] - 1; ++j)
-    {
-      for (int i = 0; i < dims[0] - 1; ++i)
-      {
-        const vtkIdType cell = i + static_cast<vtkIdType>(dims[0] - 1) * (j + (dims[1] - 1) * k);
-        for (int corner = 0; corner < 8; ++corner)
-        {
-          const vtkIdType p = (i + (corner & 1)) +
-            static_cast<vtkIdType>(dims[0]) *
-              ((j + ((corner >> 1) & 1)) + dims[1] * (k + (corner >> 2)));
-          for (int c = 0; c < comps; ++c)
-          {
-            sum[p * comps + c] += array->GetComponent(cell, nc == 1 ? 0 : c);
-          }
-          ++count[p];
-        }
-      }
-    }
-  }
-  for (vtkIdType p = 0; p < np; ++p)
-  {
-    for (int c = 0; c < comps; ++c)
-    {
-      out[p * comps + c] = static_cast<float>(sum[p * comps + c] / std::max(count[p], 1));
-    }
-  }
+  rs::CellsToPoints(
+    { { dims[0], dims[1], dims[2] } }, comps,
+    [&](std::size_t id, int c)
+    { return array->GetComponent(static_cast<vtkIdType>(id), nc == 1 ? 0 : c); },
+    out);
   return true;
 }
 
