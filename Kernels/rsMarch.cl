@@ -12,15 +12,17 @@
  * Ray equation. With arc length s and v = n dx/ds (so |v| = n), the eikonal
  * equation d/ds (n dx/ds) = grad n becomes the first-order system
  *   dx/ds = v / n,    dv/ds = grad n,
- * integrated explicitly with a fixed step delta (paper Eq. 2-3):
- *   x += delta v / n,  v += delta grad n.
+ * integrated with a fixed step delta (paper Eq. 2-3) by the leapfrog step
+ * rs_ray_step (second order, one gradient sample per step, like the paper's
+ * explicit Euler step, which was first order):
+ *   x_m = x + (delta/2) v/|v|,  v += delta grad n(x_m),  x += delta/2 (v/|v| + old v/|v|).
  * v is scaled by n so that x advances by the arc length delta per step and v
  * changes by the plain gradient; in a layered medium the component of v across
  * grad n (= n cos theta, Snell's invariant) is then conserved exactly. The
- * exact equation also keeps |v| = n; the explicit step lets |v| drift by
- * O(delta) through steep index changes (a ray crossing a smoothed interface
- * then leaves in a wrong direction), so after each step v is rescaled to the
- * index at the new point, to first order n + grad n . dx.
+ * exact equation also keeps |v| = n; a discrete step lets |v| drift through
+ * steep index changes (a ray crossing a smoothed interface then leaves in a
+ * wrong direction), so after each step v is rescaled to the index at the new
+ * point, to first order n(x_m) + grad n . (x - x_m).
  *
  * Attenuation. sigma_t = sigma_s + sigma_a is taken constant on each piece of
  * a step inside one voxel (sampled trilinearly at the piece midpoint), and the
@@ -106,6 +108,24 @@ inline float4 rs_trilinear(__global const float4* f, float3 u, int4 d)
 }
 
 /* PCG-style generator, one 32-bit state per ray. */
+/* One step delta of the ray equation dx/ds = v / n, dv/ds = grad n, second
+ * order: drift half a step along the direction, kick v with the gradient at
+ * that midpoint, drift the other half along the new direction (leapfrog in arc
+ * length; the system is separable, dx/ds depending on v only and dv/ds on x
+ * only). One gradient sample per step, like the explicit Euler step of paper
+ * Eq. 2-3 that it replaces (first order: it bent rays too little, a 5% energy
+ * error in the graded-index validation scenes, halving with the step). |v| is
+ * set to n at the new point, to first order n(x_m) + grad n . (x1 - x_m). */
+inline float3 rs_ray_step(float3 x, float3* v, __global const float4* grad_n, float3 inv_s, int4 pd)
+{
+  const float3 xm = x + (0.5f * RS_STEP) * normalize(*v);
+  const float4 g = rs_trilinear(grad_n, xm * inv_s, pd);
+  const float3 d1 = normalize(*v + RS_STEP * g.xyz);
+  const float3 x1 = xm + (0.5f * RS_STEP) * d1;
+  *v = d1 * (g.w + dot(g.xyz, x1 - xm));
+  return x1;
+}
+
 inline float rs_uniform(uint* state)
 {
   *state = *state * 747796405u + 2891336453u;
@@ -398,19 +418,9 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
     }
     else
     {
-      /* One explicit step of the ray equation (Eq. 2-3). The step length is
-       * capped at 2 delta, which bounds the pieces per step (RS_MAX_PIECES). */
-      const float4 g = rs_trilinear(grad_n, up, pd);
-      float3 dx = (RS_STEP / g.w) * v;
-      const float len = length(dx);
-      if (len > 2.0f * RS_STEP)
-      {
-        dx *= 2.0f * RS_STEP / len;
-      }
-      x1 = x + dx;
-      v += RS_STEP * g.xyz;
-      /* Keep |v| = n(x1) (first order: n + grad n . dx), see the file comment. */
-      v = normalize(v) * (g.w + dot(g.xyz, dx));
+      /* One step of the ray equation (Eq. 2-3, second order); |x1 - x| <=
+       * delta bounds the pieces per step (RS_MAX_PIECES). */
+      x1 = rs_ray_step(x, &v, grad_n, inv_s, pd);
       bend = 1;
       meta.z += 1u;
     }
@@ -876,17 +886,7 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
         }
         else
         {
-          /* The ray equation, as for the light rays. */
-          const float4 g = rs_trilinear(grad_n, up, pd);
-          float3 dx = (RS_STEP / g.w) * v;
-          const float len = length(dx);
-          if (len > 2.0f * RS_STEP)
-          {
-            dx *= 2.0f * RS_STEP / len;
-          }
-          x1 = x + dx;
-          v += RS_STEP * g.xyz;
-          v = normalize(v) * (g.w + dot(g.xyz, dx)); /* |v| = n, see the file comment */
+          x1 = rs_ray_step(x, &v, grad_n, inv_s, pd); /* as for the light rays */
           ++nsteps;
         }
         float t0, t1;

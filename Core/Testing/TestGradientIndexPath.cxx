@@ -2,7 +2,7 @@
 // catenary n(y) = alpha cosh(g x / alpha) (Snell's invariant n cos(theta) is
 // conserved in a layered medium). The marching kernel's path must match it
 // within 0.5 voxel over 50 voxels with a deflection of at least 10 voxels, and
-// its error must shrink when the step halves (first-order explicit scheme).
+// its error must fall as the step squared (the second-order leapfrog step).
 #include "rsAnalytic.h"
 #include "rsLightTransport.h"
 
@@ -74,32 +74,43 @@ int TestGradientIndexPath(int, char*[])
 {
   rs::LightTransport transport;
   bool ok = true;
-  const PathError coarse = Trace(transport, 0.5);
-  const PathError fine = Trace(transport, 0.25);
-  std::printf("delta 0.5 : %d points, deflection %.3f voxels, max error %.4f voxels\n",
-    coarse.points, coarse.deflection, coarse.maxError);
-  std::printf("delta 0.25: %d points, deflection %.3f voxels, max error %.4f voxels\n", fine.points,
-    fine.deflection, fine.maxError);
-  if (coarse.points < 90 || fine.points < 190)
+  const double steps[4] = { 4.0, 2.0, 1.0, 0.5 };
+  PathError e[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    e[k] = Trace(transport, steps[k]);
+    std::printf("delta %.2f: %d points, deflection %.3f voxels, max error %.3e voxels\n", steps[k],
+      e[k].points, e[k].deflection, e[k].maxError);
+  }
+  if (e[3].points < 90 || e[2].points < 45)
   {
     std::printf("ERROR: the path was cut short\n");
     ok = false;
   }
-  if (!(coarse.deflection >= 10.0))
+  if (!(e[3].deflection >= 10.0))
   {
     std::printf("ERROR: deflection below 10 voxels: the ray does not bend enough\n");
     ok = false;
   }
-  if (!(coarse.maxError < 0.5))
+  // Measured with the leapfrog step: 8.2e-4, 2.1e-4, 4.2e-5, 2.2e-5 voxel at
+  // delta 4, 2, 1, 0.5; the explicit Euler step before it: 0.81, 0.42, 0.21, 0.107.
+  if (!(e[3].maxError < 1e-4))
   {
-    std::printf("ERROR: path error %.4f >= 0.5 voxel\n", coarse.maxError);
+    std::printf("ERROR: path error %.3e >= 1e-4 voxel at the default step\n", e[3].maxError);
     ok = false;
   }
-  if (!(fine.maxError < 0.75 * coarse.maxError))
+  // Second order: halving the step divides the error by about 4 (at steps
+  // where it is above float rounding, about 2e-5 voxel here).
+  for (int k = 0; k < 2; ++k)
   {
-    std::printf("ERROR: error does not shrink with the step (%.4f -> %.4f)\n", coarse.maxError,
-      fine.maxError);
-    ok = false;
+    const double ratio = e[k].maxError / e[k + 1].maxError;
+    std::printf(
+      "error ratio delta %.2f / %.2f: %.2f (second order: 4)\n", steps[k], steps[k + 1], ratio);
+    if (!(ratio > 3.0 && ratio < 6.0))
+    {
+      std::printf("ERROR: the path error does not fall as delta^2\n");
+      ok = false;
+    }
   }
   return ok ? 0 : 1;
 }
