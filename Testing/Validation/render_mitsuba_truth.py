@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Renders the Mitsuba 3 ground truth of the index-matched validation scenes.
 
-Usage: render_mitsuba_truth.py [--spp-scale F] [--variant V] [scene ...]
+Usage: render_mitsuba_truth.py [--spp-scale F] [--variant V] [--grid N] [scene ...]
 Writes truth/<scene>.f32 (float32 RGB, width x height, row 0 at the BOTTOM as
 rs::Camera / VTK), truth/<scene>.json (scene, camera, Mitsuba settings, grid
 checksums, timing) and truth/<scene>.png (a preview, tone-mapped).
@@ -22,6 +22,10 @@ Conventions matched to ours (each checked; see README's validation section):
  * camera: perspective, fov_axis 'y', fov = viewAngle, look_at(position,
    focalPoint, viewUp), box reconstruction filter (pixel averages). Mitsuba's
    row 0 is the top; rows are flipped before saving.
+ * scenes marked `continuum` (the resolution study's truth) are rendered from
+   the shape itself, not from its grid: Mitsuba's analytic `sphere` with a
+   `null` BSDF around a `homogeneous` medium (sigma_t = sigma_s + sigma_a,
+   albedo sigma_s / sigma_t), so the truth is that of the continuous scene.
 """
 import argparse
 import json
@@ -53,6 +57,21 @@ def medium_dict(mi, scene, ss, sa):
             'phase': {'type': 'isotropic'}}
 
 
+def continuum_dict(mi, scene):
+    """The analytic sphere of a `continuum` scene (exactly one `sphere` shape)."""
+    if len(scene['shapes']) != 1 or scene['shapes'][0][0] != 'sphere':
+        raise ValueError('%s: a continuum scene holds exactly one sphere' % scene['name'])
+    v = scene['shapes'][0][1]
+    st = [v[4 + c] + v[7 + c] for c in range(3)]
+    alb = [v[4 + c] / st[c] if st[c] > 0 else scene['albedo'][c] for c in range(3)]
+    scale = max(st)  # Mitsuba's RGB values must lie in [0, 1]: sigma_t = scale * value
+    return {'type': 'sphere', 'center': v[0:3], 'radius': v[3], 'bsdf': {'type': 'null'},
+            'interior': {'type': 'homogeneous',
+                         'sigma_t': {'type': 'rgb', 'value': [x / scale for x in st]},
+                         'albedo': {'type': 'rgb', 'value': alb}, 'scale': scale,
+                         'phase': {'type': 'isotropic'}}}
+
+
 def scene_dict(mi, scene, spp, ss, sa):
     n, lo, hi = scene['grid']
     cam = scene['camera']
@@ -69,6 +88,8 @@ def scene_dict(mi, scene, spp, ss, sa):
                         'interior': medium_dict(mi, scene, ss, sa),
                         'to_world': mi.ScalarTransform4f().translate(
                             [0.5 * (lo + hi)] * 3).scale([0.5 * (hi - lo)] * 3)}}
+    if scene.get('continuum'):
+        d['medium_box'] = continuum_dict(mi, scene)
     for k, l in enumerate(scene['lights']):
         col = [c * l['intensity'] for c in l['color']]
         spec = {'type': 'rgb', 'value': col}
@@ -108,6 +129,9 @@ def main():
     ap.add_argument('--variant', default='scalar_rgb')
     ap.add_argument('--out', default=os.path.join(here, 'truth'))
     ap.add_argument('--passes', type=int, default=8, help='independent passes (noise estimate)')
+    ap.add_argument('--grid', type=int, default=0,
+                    help='render the scenes on N^3 grid points instead of their grid line; '
+                         'writes truth/<scene>_n<N>.* (resolution study)')
     ap.add_argument('--previews-only', action='store_true',
                     help='only (re)write the PNG previews of all truth/*.f32 (also those of '
                          'RenderReferenceTruth)')
@@ -129,6 +153,9 @@ def main():
         if rs_scenes.refractive_index(scene) is not None:
             print('%-14s skipped: refracting (truth from RenderReferenceTruth)' % scene['name'])
             continue
+        if a.grid:
+            scene = dict(scene, name='%s_n%d' % (scene['name'], a.grid),
+                         grid=(a.grid, scene['grid'][1], scene['grid'][2]))
         ss, sa = rs_scenes.build(scene)
         spp = max(1, int(scene['spp'] * a.spp_scale / a.passes))
         t0 = time.time()
@@ -159,6 +186,9 @@ def main():
                 'mean_relative_standard_error': float(np.sqrt((sem ** 2).mean()) /
                                                       max(img.mean(), 1e-30)),
                 'grid': rs_scenes.checksums(ss, sa)}
+        if scene.get('continuum'):
+            del side['grid']  # the truth does not depend on a grid
+            side['continuum'] = {'shape': scene['shapes'][0][0], 'values': scene['shapes'][0][1]}
         with open(os.path.join(a.out, scene['name'] + '.json'), 'w') as f:
             json.dump(side, f, indent=1)
         preview(os.path.join(a.out, scene['name'] + '.png'), img)

@@ -39,6 +39,8 @@ def parse(path):
                 cur['albedo'] = [float(a) for a in v]
             elif k == 'spp':
                 cur['spp'] = int(v[0])
+            elif k == 'continuum':
+                cur['continuum'] = True
             elif k in ('luneburg', 'graded'):
                 cur.setdefault('index', []).append((k, [float(a) for a in v]))
             elif k in ('sphere', 'box', 'blob'):
