@@ -9,6 +9,7 @@ set(core_tests
   TestLightRays.cxx
   TestViewPass.cxx
   TestValidationView.cxx
+  TestValidationConvergence.cxx
   TestReferenceBeerLambert.cxx
   RenderReferenceTruth.cxx
   TestReferenceMitsuba.cxx
@@ -26,7 +27,7 @@ target_compile_options(RefractiveScatteringCoreTests PRIVATE ${rs_warning_flags}
 target_compile_definitions(RefractiveScatteringCoreTests PRIVATE
   RS_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/Testing/Validation")
 list(REMOVE_ITEM core_tests RenderReferenceTruth.cxx TestReferenceMitsuba.cxx TestReferenceTruth.cxx
-  TestValidationView.cxx)
+  TestValidationView.cxx TestValidationConvergence.cxx)
 foreach (test IN LISTS core_tests)
   get_filename_component(name "${test}" NAME_WE)
   add_test(NAME RefractiveScatteringCore-${name}
@@ -82,6 +83,16 @@ foreach (case IN ITEMS slab:16:0.01:0.005 sphere_a0500:16:0.045:0.025 sphere_a09
   add_test(NAME RefractiveScatteringCore-TestValidationView-${scene}
     COMMAND RefractiveScatteringCoreTests TestValidationView ${scene} ${spp} ${rmse} ${energy})
   set_tests_properties(RefractiveScatteringCore-TestValidationView-${scene} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
+endforeach ()
+
+# Convergence studies (error against grid size, StepSize, ConvergenceThreshold), the CI
+# subsets; the full sweeps for Documentation/validation.md are
+# Testing/Validation/make_convergence_plots.py --run BUILD_DIR (not tests).
+foreach (study IN ITEMS resolution stepsize threshold)
+  add_test(NAME RefractiveScatteringCore-TestValidationConvergence-${study}
+    COMMAND RefractiveScatteringCoreTests TestValidationConvergence ${study})
+  set_tests_properties(RefractiveScatteringCore-TestValidationConvergence-${study} PROPERTIES
     FAIL_REGULAR_EXPRESSION "ERROR: ")
 endforeach ()
 
