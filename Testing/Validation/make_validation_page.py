@@ -102,6 +102,12 @@ if focus:
 lines += ["", "Each strip: ours | truth | 4 x |ours - truth|, same exposure.", ""]
 for r in rows:
     lines += ["**%s**" % r[0], "", "![%s](images/validation/%s.png)" % (r[0], r[0]), ""]
-with open(os.path.join(root, "Documentation", "validation.md"), "w") as f:
+# Keep the Convergence section (written by make_convergence_plots.py between its markers).
+page = os.path.join(root, "Documentation", "validation.md")
+old = open(page).read() if os.path.exists(page) else ""
+begin, end = "<!-- convergence -->", "<!-- end convergence -->"
+if begin in old and end in old:
+    lines += ["", old[old.index(begin):old.index(end) + len(end)], ""]
+with open(page, "w") as f:
     f.write("\n".join(lines))
 print("wrote Documentation/validation.md with %d scenes" % len(rows))
