@@ -10,6 +10,7 @@ set(core_tests
   TestViewPass.cxx
   TestValidationView.cxx
   TestValidationFluence.cxx
+  TestValidationConvergence.cxx
   TestReferenceBeerLambert.cxx
   RenderReferenceTruth.cxx
   TestReferenceMitsuba.cxx
@@ -27,7 +28,7 @@ target_compile_options(RefractiveScatteringCoreTests PRIVATE ${rs_warning_flags}
 target_compile_definitions(RefractiveScatteringCoreTests PRIVATE
   RS_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/Testing/Validation")
 list(REMOVE_ITEM core_tests RenderReferenceTruth.cxx TestReferenceMitsuba.cxx TestReferenceTruth.cxx
-  TestValidationView.cxx TestValidationFluence.cxx)
+  TestValidationView.cxx TestValidationFluence.cxx TestValidationConvergence.cxx)
 foreach (test IN LISTS core_tests)
   get_filename_component(name "${test}" NAME_WE)
   add_test(NAME RefractiveScatteringCore-${name}
@@ -100,6 +101,16 @@ foreach (case IN ITEMS sphere_a0950:262144:0.7:0.02:0.065 luneburg_lens:262144:0
     COMMAND RefractiveScatteringCoreTests TestValidationFluence ${scene} ${photons} ${radius}
             ${absorbed} ${core})
   set_tests_properties(RefractiveScatteringCore-TestValidationFluence-${scene} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
+endforeach ()
+
+# Convergence studies (error against grid size, StepSize, ConvergenceThreshold), the CI
+# subsets; the full sweeps for Documentation/validation.md are
+# Testing/Validation/make_convergence_plots.py --run BUILD_DIR (not tests).
+foreach (study IN ITEMS resolution stepsize threshold)
+  add_test(NAME RefractiveScatteringCore-TestValidationConvergence-${study}
+    COMMAND RefractiveScatteringCoreTests TestValidationConvergence ${study})
+  set_tests_properties(RefractiveScatteringCore-TestValidationConvergence-${study} PROPERTIES
     FAIL_REGULAR_EXPRESSION "ERROR: ")
 endforeach ()
 
