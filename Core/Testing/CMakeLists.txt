@@ -9,6 +9,7 @@ set(core_tests
   TestLightRays.cxx
   TestViewPass.cxx
   TestValidationView.cxx
+  TestValidationBlocked.cxx
   TestReferenceBeerLambert.cxx
   RenderReferenceTruth.cxx
   TestReferenceMitsuba.cxx
@@ -26,7 +27,7 @@ target_compile_options(RefractiveScatteringCoreTests PRIVATE ${rs_warning_flags}
 target_compile_definitions(RefractiveScatteringCoreTests PRIVATE
   RS_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/Testing/Validation")
 list(REMOVE_ITEM core_tests RenderReferenceTruth.cxx TestReferenceMitsuba.cxx TestReferenceTruth.cxx
-  TestValidationView.cxx)
+  TestValidationView.cxx TestValidationBlocked.cxx)
 foreach (test IN LISTS core_tests)
   get_filename_component(name "${test}" NAME_WE)
   add_test(NAME RefractiveScatteringCore-${name}
@@ -38,7 +39,8 @@ endforeach ()
 foreach (case IN ITEMS slab:256:PathTracing sphere_a0500:512:PathTracing
                        sphere_a0950:512:PathTracing sphere_a0999:512:PathTracing
                        two_spheres:512:PathTracing cloud_spot:1024:PathTracing
-                       thin_point:1024:PathTracing sphere_a0500:16:FluenceMarching
+                       thin_point:1024:PathTracing sphere_spot:1024:PathTracing
+                       sphere_a0500:16:FluenceMarching
                        cloud_spot:16:FluenceMarching thin_point:16:FluenceMarching)
   string(REPLACE ":" ";" fields "${case}")
   list(GET fields 0 scene)
@@ -69,10 +71,15 @@ endforeach ()
 # about a third, within issue 5's targets (0.10 and 0.05), except
 # graded_sphere, whose image is 7.4% brighter than the reference's (energy
 # 1.0745, relative RMSE 0.0945): a known discrepancy, open in issue 5.
+# sphere_spot is the paper's Fig. 7 (measured 0.0649, 0.9681); sphere_spot_n13, the
+# same sphere with n = 1.3 inside, is 6.7% brighter than the reference renderer's
+# truth (measured 0.0764, 1.0669), beyond the 5% target: open in issue 5, to be
+# re-measured when the lattice's hop rule at index steps changes.
 foreach (case IN ITEMS slab:16:0.01:0.005 sphere_a0500:16:0.045:0.025 sphere_a0950:16:0.065:0.03
                        sphere_a0999:16:0.09:0.035 two_spheres:16:0.055:0.02
                        cloud_spot:16:0.035:0.01 thin_point:16:0.02:0.01
-                       luneburg_lens:16:0.10:0.05 graded_sphere:16:0.12:0.09)
+                       luneburg_lens:16:0.10:0.05 graded_sphere:16:0.12:0.09
+                       sphere_spot:16:0.085:0.045 sphere_spot_n13:16:0.10:0.09)
   # ours
   string(REPLACE ":" ";" fields "${case}")
   list(GET fields 0 scene)
@@ -82,6 +89,27 @@ foreach (case IN ITEMS slab:16:0.01:0.005 sphere_a0500:16:0.045:0.025 sphere_a09
   add_test(NAME RefractiveScatteringCore-TestValidationView-${scene}
     COMMAND RefractiveScatteringCoreTests TestValidationView ${scene} ${spp} ${rmse} ${energy})
   set_tests_properties(RefractiveScatteringCore-TestValidationView-${scene} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
+endforeach ()
+
+# The paper's Fig. 6: blocked against global lattice through the whole renderer
+# (Core/Testing/TestValidationBlocked.cxx): scene:samples per pixel:converged
+# relative RMSE limit:converged energy limit:fixed step counts. Converged limits:
+# each run stops with an estimated remaining fluence under 1e-4 of its total and
+# both tend to the same fluence, so 2e-4 (measured: below 1e-5).
+foreach (case IN ITEMS sphere_a0500:16:2e-4:2e-4:16,32,64 sphere_a0999:16:2e-4:2e-4:32,128)
+  # Fig. 6
+  string(REPLACE ":" ";" fields "${case}")
+  list(GET fields 0 scene)
+  list(GET fields 1 spp)
+  list(GET fields 2 rmse)
+  list(GET fields 3 energy)
+  list(GET fields 4 steps)
+  string(REPLACE "," ";" steps "${steps}")
+  add_test(NAME RefractiveScatteringCore-TestValidationBlocked-${scene}
+    COMMAND RefractiveScatteringCoreTests TestValidationBlocked ${scene} ${spp} ${rmse} ${energy}
+            ${steps})
+  set_tests_properties(RefractiveScatteringCore-TestValidationBlocked-${scene} PROPERTIES
     FAIL_REGULAR_EXPRESSION "ERROR: ")
 endforeach ()
 

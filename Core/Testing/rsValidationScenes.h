@@ -44,7 +44,7 @@ struct Scene
   glm::dvec3 environment{ 0.0 };
   int spp = 0;
   std::vector<Shape> shapes;
-  std::vector<Shape> index; //!< luneburg / graded spheres of refractive index
+  std::vector<Shape> index; //!< luneburg / graded / uniform spheres of refractive index
   std::vector<float> sigma_s, sigma_a;
   std::vector<float> refractiveIndex; //!< empty when index-matched
   EnvironmentMap env;                 //!< 1 x 1 uniform map when hasEnvironment
@@ -154,6 +154,7 @@ struct Scene
               if (r < 1.0)
               {
                 value = s.kind == "luneburg" ? std::sqrt(std::max(2.0 - r * r, 1.0))
+                  : s.kind == "uniform"      ? v[4]
                                              : 1.0 + v[4] * (1.0 - r * r);
               }
             }
@@ -268,7 +269,7 @@ inline std::vector<Scene> LoadScenes(const std::string& path)
     {
       cur.spp = static_cast<int>(v[0]);
     }
-    else if (key == "luneburg" || key == "graded")
+    else if (key == "luneburg" || key == "graded" || key == "uniform")
     {
       cur.index.push_back({ key, v });
     }

@@ -39,7 +39,7 @@ def parse(path):
                 cur['albedo'] = [float(a) for a in v]
             elif k == 'spp':
                 cur['spp'] = int(v[0])
-            elif k in ('luneburg', 'graded'):
+            elif k in ('luneburg', 'graded', 'uniform'):
                 cur.setdefault('index', []).append((k, [float(a) for a in v]))
             elif k in ('sphere', 'box', 'blob'):
                 cur['shapes'].append((k, [float(a) for a in v]))
@@ -94,6 +94,8 @@ def refractive_index(scene):
         r = np.sqrt((x - v[0]) ** 2 + (y - v[1]) ** 2 + (z - v[2]) ** 2) / v[3]
         if kind == 'luneburg':
             idx = np.where(r < 1.0, np.sqrt(np.maximum(2.0 - r * r, 1.0)), idx)
+        elif kind == 'uniform':
+            idx = np.where(r < 1.0, v[4], idx)
         else:
             idx = np.where(r < 1.0, 1.0 + v[4] * (1.0 - r * r), idx)
     idx[0, :, :] = idx[-1, :, :] = 1.0
