@@ -102,6 +102,13 @@ if focus:
 lines += ["", "Each strip: ours | truth | 4 x |ours - truth|, same exposure.", ""]
 for r in rows:
     lines += ["**%s**" % r[0], "", "![%s](images/validation/%s.png)" % (r[0], r[0]), ""]
-with open(os.path.join(root, "Documentation", "validation.md"), "w") as f:
-    f.write("\n".join(lines))
+# Keep the page's "## " sections, written by other scripts (make_paper_figures.py).
+page = os.path.join(root, "Documentation", "validation.md")
+kept = ""
+if os.path.exists(page):
+    old = open(page).read()
+    m = re.search(r"^## ", old, re.M)
+    kept = "\n" + old[m.start():] if m else ""
+with open(page, "w") as f:
+    f.write("\n".join(lines) + kept)
 print("wrote Documentation/validation.md with %d scenes" % len(rows))
