@@ -77,7 +77,7 @@ foreach (case IN ITEMS slab:16:0.01:0.005 sphere_a0500:16:0.045:0.025 sphere_a09
                        sphere_a0999:16:0.09:0.035 two_spheres:16:0.055:0.02
                        cloud_spot:16:0.035:0.01 thin_point:16:0.02:0.01
                        luneburg_lens:16:0.10:0.04 graded_sphere:16:0.075:0.05
-                       sphere_spot:16:0.085:0.045 sphere_spot_n13:16:0.10:0.09)
+                       sphere_spot:16:0.085:0.045 sphere_spot_n13:16:0.09:0.04)
   # ours
   string(REPLACE ":" ";" fields "${case}")
   list(GET fields 0 scene)
@@ -92,10 +92,11 @@ endforeach ()
 
 # Our fluence rate against the reference renderer's photon fluence:
 # scene:photons per light:radius:absorbed-power limit:core-fluence limit,
-# limits the measured deviation plus about a third (Documentation/validation.md).
-# The lattice's former index rule measured 1.110 and 1.197 in graded_sphere.
-foreach (case IN ITEMS sphere_a0950:262144:0.7:0.02:0.065 luneburg_lens:262144:0.75:0.02:0.065
-                       graded_sphere:262144:0.7:0.065:0.14)
+# limits the measured deviation plus about a third (Documentation/validation.md;
+# the reference's photon noise on these sums is about 1% at 2^18 photons). The
+# lattice's former index rule measured 1.110 and 1.197 in graded_sphere.
+foreach (case IN ITEMS sphere_a0950:4194304:0.7:0.01:0.05 luneburg_lens:1048576:0.75:0.03:0.10
+                       graded_sphere:1048576:0.7:0.075:0.17)
   string(REPLACE ":" ";" fields "${case}")
   list(GET fields 0 scene)
   list(GET fields 1 photons)

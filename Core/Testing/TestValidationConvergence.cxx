@@ -39,9 +39,10 @@
 //    and its error at 32^3 >= 1.5 x that at 64^3 (0.9493: 2.3 x).
 //  stepsize: sphere_a0950's energy changes by <= 0.3% from delta 1 to 0.25
 //    (0.11%), its RMSE against Mitsuba <= 0.065 at delta 1 ... 0.25 (0.047);
-//    luneburg_lens within RMSE 0.10 of its truth at delta 0.25 (0.086), its
-//    error against our delta 0.25 image >= 2 x smaller at 0.5 than at 1 (3.2 x;
-//    a first-order integrator gives 3).
+//    luneburg_lens within RMSE 0.10 of its truth at delta 0.25 (0.0878), its
+//    error against our delta 0.25 image >= 2 x smaller at 0.5 than at 1
+//    (0.0009 to 0.0002 with the leapfrog step, second order: 5 x; the Euler
+//    step before it gave 3.2 x, first order 3).
 //  threshold: converged, the steps grow as the threshold falls; where the
 //    threshold is in [100 x reference, 1e-2] the scattered fluence still
 //    missing is 0.5-1.5 x the threshold (0.93-0.98) and the estimate is within

@@ -317,8 +317,9 @@ def STEP_TEXT(s):
          "Its error against Mitsuba (%.4f) is the solver's bias at 64^3, not the step's."
          % get("sphere_a0950", 0.5, "rmse"),
          "",
-         "In the refracting scenes the rays curve and the integration of the ray equation",
-         "(x += delta v / n, v += delta grad n: first order) errs by O(delta). Against our own",
+         "In the refracting scenes the rays curve and the integration of the ray equation errs:",
+         "the leapfrog step (Kernels/rsMarch.cl, rs_ray_step) is second order, O(delta^2); the",
+         "explicit Euler step it replaced was first order. Against our own",
          "smallest step the Luneburg lens's error falls from %.4f (StepSize 1) to %.4f (0.5):"
          % (get("luneburg_lens", 1.0, "rmse_vs_finest"), get("luneburg_lens", 0.5, "rmse_vs_finest")),
          "a ratio of %.2f, where first order predicts (1 - %g) / (0.5 - %g) = %.2f and second"
@@ -340,12 +341,12 @@ def STEP_TEXT(s):
           "(first order: 2 E(%g) - E(%g)):" % (hmin, 2 * hmin), ""]
     L += table(["scene", "2", "1", "0.5", "0.25", "%g" % hmin, "extrapolated to 0"], rows)
     L += ["",
-          "The refracting scenes' energies converge at first order (the differences to the",
-          "smallest step shrink as delta - %g) to values further from their truth than at the" % hmin,
-          "default StepSize 0.5: the 7.4% excess of `graded_sphere` (above) and the 4% of",
-          "`luneburg_lens` are not marching-step errors; at the default step the first-order",
-          "error partly cancels them. (Their truth is the reference renderer's; the source of",
-          "the excess is open, issue 5.) The Luneburg focus (brightest voxel of the direct",
+          "With the leapfrog step the refracting scenes' energies hardly depend on the step",
+          "(within 0.001 from StepSize 2 to %g), so their remaining excess over the truth" % hmin,
+          "(`graded_sphere` 4.0%, `luneburg_lens` 3.1% at the default 0.5) is not a marching-step",
+          "error. With the Euler step they converged at first order, from 1.0745 (graded_sphere,",
+          "Euler step and the old lattice hop rule, StepSize 0.5) to 1.0858 extrapolated to step 0:",
+          "its error had partly cancelled the lattice's. The Luneburg focus (brightest voxel of the direct",
           "irradiance) stays %.2f-%.2f voxels from the analytic one at every step."
           % (np.min(s["focus_voxels"][s["focus_voxels"] >= 0]),
              np.max(s["focus_voxels"][s["focus_voxels"] >= 0])), ""]
@@ -403,8 +404,8 @@ CI_TEXT = "\n".join([
     "  at 32^3 at least 1.5 x that at 64^3 (0.9493: 2.3 x).",
     "* stepsize (1, 0.5, 0.25 at 64^3): `sphere_a0950` (n = 1) changes by <= 0.3% in energy",
     "  from StepSize 1 to 0.25 (0.11%) and stays within RMSE 0.065 of Mitsuba (0.047);",
-    "  `luneburg_lens` within RMSE 0.10 of its truth at 0.25 (0.086), and its error against our",
-    "  0.25 image falls at least 2 x from StepSize 1 to 0.5 (3.2 x; first order: 3).",
+    "  `luneburg_lens` within RMSE 0.10 of its truth at 0.25 (0.0878), and its error against our",
+    "  0.25 image falls at least 2 x from StepSize 1 to 0.5 (0.0009 to 0.0002; second order: 5 x).",
     "* threshold (1e-2 ... 1e-6, reference 1e-6): steps grow; the fluence missing within 0.5-1.5 x",
     "  the threshold and the estimate within 10% of it (1e-2 ... 1e-4); steps per decade within",
     "  10% of their mean; at 1e-5 the RMSE and energy against Mitsuba within 1e-4 of 1e-6's;",
