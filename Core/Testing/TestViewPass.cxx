@@ -7,7 +7,9 @@
 //     (v_z = n(y0)) and follows n(y(z)) = n(y0) cosh(g z / n(y0)); it leaves
 //     through the far face (where only v_z changes) at
 //       sin(theta_out) = sqrt(n(y1)^2 - n(y0)^2) = n(y0) sinh(g D / n(y0)).
-//     The exit angle must match within 0.5 degree; without bending it is 0.
+//     The exit angle must match within 0.05 degree (measured 0.022 with the
+//     leapfrog step, 0.079 with the explicit Euler step before it); without
+//     bending it is 0.
 //     D is the thickness the index field has: its point samples, trilinear
 //     between the last material point and the vacuum point next to it (and
 //     then smoothed, which keeps the integral), put the index step half a
@@ -164,7 +166,7 @@ bool TestGradientIndex(rs::LightTransport& t)
   std::printf("Gradient-index slab: worst exit-angle error %.3f deg (largest angle %.2f deg)\n",
     worst, largest);
   ok &= Check(largest > 10.0, "the test slab does not deflect enough to be meaningful");
-  ok &= Check(worst < 0.5, "exit angle off by more than 0.5 degree");
+  ok &= Check(worst < 0.05, "exit angle off by more than 0.05 degree");
   return ok;
 }
 
