@@ -30,18 +30,8 @@ int RenderReferenceTruth(int argc, char* argv[])
   const std::uint64_t photons = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : (1ull << 23);
   const int spp = argc > 4 ? std::atoi(argv[4]) : 16;
   rs::validation::Scene scene;
-  bool found = false;
-  for (const auto& s : rs::validation::LoadScenes(std::string(RS_VALIDATION_DIR) + "/scenes.txt"))
+  if (!rs::validation::FindScene(name, scene))
   {
-    if (s.name == name)
-    {
-      scene = s;
-      found = true;
-    }
-  }
-  if (!found)
-  {
-    std::printf("ERROR: no scene %s\n", name.c_str());
     return 1;
   }
   rs::Camera cam = scene.camera;

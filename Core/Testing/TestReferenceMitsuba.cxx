@@ -47,18 +47,8 @@ int TestReferenceMitsuba(int argc, char* argv[])
   const std::string dir = RS_VALIDATION_DIR;
   bool ok = true;
   rs::validation::Scene scene;
-  bool found = false;
-  for (const auto& s : rs::validation::LoadScenes(dir + "/scenes.txt"))
+  if (!rs::validation::FindScene(name, scene))
   {
-    if (s.name == name)
-    {
-      scene = s;
-      found = true;
-    }
-  }
-  if (!found)
-  {
-    std::printf("ERROR: no scene %s in %s/scenes.txt\n", name.c_str(), dir.c_str());
     return 1;
   }
   const std::string side = rs::validation::ReadText(dir + "/truth/" + name + ".json");

@@ -31,12 +31,9 @@ int TestReferenceTruth(int argc, char* argv[])
   }
   const std::string name = argv[1], dir = RS_VALIDATION_DIR;
   rs::validation::Scene scene;
-  for (const auto& s : rs::validation::LoadScenes(dir + "/scenes.txt"))
+  if (!rs::validation::FindScene(name, scene))
   {
-    if (s.name == name)
-    {
-      scene = s;
-    }
+    return 1;
   }
   const std::string side = rs::validation::ReadText(dir + "/truth/" + name + ".json");
   const std::vector<double> sumS = rs::validation::JsonNumbers(side, "sum_sigma_s");

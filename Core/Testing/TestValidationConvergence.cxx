@@ -82,20 +82,6 @@ struct Render
   double seconds = 0.0;
 };
 
-bool FindScene(const std::string& name, rs::validation::Scene& scene)
-{
-  for (const auto& s : rs::validation::LoadScenes(std::string(RS_VALIDATION_DIR) + "/scenes.txt"))
-  {
-    if (s.name == name)
-    {
-      scene = s;
-      return true;
-    }
-  }
-  std::printf("ERROR: no scene %s in scenes.txt\n", name.c_str());
-  return false;
-}
-
 bool LoadTruth(const std::string& name, const rs::validation::Scene& scene, Truth& t)
 {
   const std::string dir = std::string(RS_VALIDATION_DIR) + "/truth/" + name;
@@ -285,7 +271,7 @@ bool Resolution(bool full)
 {
   rs::validation::Scene scene;
   Truth truth;
-  if (!FindScene("sphere_a0950_continuum", scene) ||
+  if (!rs::validation::FindScene("sphere_a0950_continuum", scene) ||
     !LoadTruth("sphere_a0950_continuum", scene, truth))
   {
     return false;
@@ -412,7 +398,7 @@ bool StepSize(bool full)
   {
     rs::validation::Scene scene;
     Truth truth;
-    if (!FindScene(name, scene) || !LoadTruth(name, scene, truth))
+    if (!rs::validation::FindScene(name, scene) || !LoadTruth(name, scene, truth))
     {
       return false;
     }
@@ -497,7 +483,7 @@ bool Threshold(bool full)
 {
   rs::validation::Scene scene;
   Truth truth;
-  if (!FindScene("sphere_a0999", scene) || !LoadTruth("sphere_a0999", scene, truth))
+  if (!rs::validation::FindScene("sphere_a0999", scene) || !LoadTruth("sphere_a0999", scene, truth))
   {
     return false;
   }

@@ -78,18 +78,13 @@ int TestValidationFluence(int argc, char* argv[])
   const double radius = std::atof(argv[3]);
   const double absorbedLimit = std::atof(argv[4]), coreLimit = std::atof(argv[5]);
   rs::validation::Scene scene;
-  bool found = false;
-  for (const auto& s : rs::validation::LoadScenes(std::string(RS_VALIDATION_DIR) + "/scenes.txt"))
+  if (!rs::validation::FindScene(name, scene))
   {
-    if (s.name == name)
-    {
-      scene = s;
-      found = true;
-    }
+    return 1;
   }
-  if (!found || scene.lights.empty())
+  if (scene.lights.empty())
   {
-    std::printf("ERROR: no lit scene %s in scenes.txt\n", name.c_str());
+    std::printf("ERROR: scene %s has no light\n", name.c_str());
     return 1;
   }
   const rs::MaterialVolume m = scene.material();

@@ -43,18 +43,8 @@ int TestValidationView(int argc, char* argv[])
   const double rmseLimit = std::atof(argv[3]), energyLimit = std::atof(argv[4]);
   const std::string dir = RS_VALIDATION_DIR;
   rs::validation::Scene scene;
-  bool found = false;
-  for (const auto& s : rs::validation::LoadScenes(dir + "/scenes.txt"))
+  if (!rs::validation::FindScene(name, scene))
   {
-    if (s.name == name)
-    {
-      scene = s;
-      found = true;
-    }
-  }
-  if (!found)
-  {
-    std::printf("ERROR: no scene %s in %s/scenes.txt\n", name.c_str(), dir.c_str());
     return 1;
   }
   const int W = scene.camera.width, H = scene.camera.height;

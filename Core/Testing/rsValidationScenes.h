@@ -282,6 +282,29 @@ inline std::vector<Scene> LoadScenes(const std::string& path)
 }
 
 /**
+ * The scene `name` of Testing/Validation/scenes.txt (RS_VALIDATION_DIR) into
+ * `scene`; false, with an "ERROR: " line printed, when there is none.
+ */
+inline bool FindScene(const std::string& name, Scene& scene)
+{
+#ifdef RS_VALIDATION_DIR
+  const std::string path = std::string(RS_VALIDATION_DIR) + "/scenes.txt";
+#else
+  const std::string path = "scenes.txt";
+#endif
+  for (const auto& s : LoadScenes(path))
+  {
+    if (s.name == name)
+    {
+      scene = s;
+      return true;
+    }
+  }
+  std::printf("ERROR: no scene %s in %s\n", name.c_str(), path.c_str());
+  return false;
+}
+
+/**
  * Independent trilinear sampling of a MaterialVolume for the tests' quadratures
  * (point samples, vacuum outside the points' bounds).
  */

@@ -27,9 +27,9 @@ import subprocess
 import sys
 
 import numpy as np
-from vtkmodules.util.numpy_support import numpy_to_vtk
-from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkIOImage import vtkPNGWriter
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from rs_images import tonemap, write_png  # noqa: E402
 
 FIG6_STEPS = "32"           # the fixed step count shown in fig6.png (must be one of the tests')
 FIG6_SCALE_CONVERGED = 10000.0
@@ -65,12 +65,6 @@ def run(args):
     return r.stdout.splitlines()
 
 
-def tonemap(a, exposure):
-    c = 1.0 - np.exp(-exposure * np.maximum(a, 0.0))
-    c = np.where(c <= 0.0031308, 12.92 * c, 1.055 * np.power(c, 1 / 2.4) - 0.055)
-    return (255 * np.clip(c, 0, 1) + 0.5).astype(np.uint8)
-
-
 def signed(a, b, scale, exposure):
     """Red: a brighter than b, blue: a darker; |a - b| (channel mean) times scale."""
     d = scale * (a - b).mean(axis=2)
@@ -78,20 +72,6 @@ def signed(a, b, scale, exposure):
     rgb[..., 0] = np.maximum(d, 0.0)
     rgb[..., 2] = np.maximum(-d, 0.0)
     return tonemap(rgb, exposure)
-
-
-def write_png(rgb, path):
-    rgb = np.ascontiguousarray(np.repeat(np.repeat(rgb, 2, axis=0), 2, axis=1))  # 128 px panels
-    h, w, _ = rgb.shape
-    img = vtkImageData()
-    img.SetDimensions(w, h, 1)
-    arr = numpy_to_vtk(rgb.reshape(-1, 3), deep=1)
-    arr.SetName("rgb")
-    img.GetPointData().SetScalars(arr)
-    writer = vtkPNGWriter()
-    writer.SetInputData(img)
-    writer.SetFileName(path)
-    writer.Write()
 
 
 def load(name, size=64):
@@ -130,7 +110,7 @@ sep = np.full((2, rows[0].shape[1], 3), 255, np.uint8)
 stack = []
 for r in rows[::-1]:
     stack += [r, sep]
-write_png(np.concatenate(stack[:-1]), os.path.join(images, "fig6.png"))
+write_png(np.concatenate(stack[:-1]), os.path.join(images, "fig6.png"), zoom=2)
 
 # Fig. 7: ours against the truth.
 fig7 = []
@@ -159,7 +139,7 @@ for scene, spp, rmse, energy in cases("ours"):
     strip = np.concatenate([tonemap(ours, e), gap(64), tonemap(truth, e), gap(64),
                             signed(ours, truth, FIG7_SCALE, e)], axis=1)
     write_png(strip, os.path.join(images, "fig7.png" if scene == FIG7_SCENES[0]
-                                  else "fig7_%s.png" % scene))
+                                  else "fig7_%s.png" % scene), zoom=2)
 
 truth_json = {}
 for r in fig7:

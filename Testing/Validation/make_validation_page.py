@@ -14,9 +14,9 @@ import subprocess
 import sys
 
 import numpy as np
-from vtkmodules.util.numpy_support import numpy_to_vtk
-from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkIOImage import vtkPNGWriter
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from rs_images import tonemap, write_png  # noqa: E402
 
 build = os.path.abspath(sys.argv[1])
 root = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
@@ -58,25 +58,6 @@ for case in (fluence_cases.group(1).split() if fluence_cases else []):
             fluence_rows.append((f[1], int(photons), float(f[2]), float(f[3]), float(f[4]),
                                  float(absorbed_limit), float(core_limit)))
     sys.stdout.write(run.stdout)
-
-
-def tonemap(a, exposure):
-    c = 1.0 - np.exp(-exposure * np.maximum(a, 0.0))
-    c = np.where(c <= 0.0031308, 12.92 * c, 1.055 * np.power(c, 1 / 2.4) - 0.055)
-    return (255 * np.clip(c, 0, 1) + 0.5).astype(np.uint8)
-
-
-def write_png(rgb, path):
-    h, w, _ = rgb.shape
-    img = vtkImageData()
-    img.SetDimensions(w, h, 1)
-    arr = numpy_to_vtk(rgb.reshape(-1, 3), deep=1)
-    arr.SetName("rgb")
-    img.GetPointData().SetScalars(arr)
-    writer = vtkPNGWriter()
-    writer.SetInputData(img)
-    writer.SetFileName(path)
-    writer.Write()
 
 
 for row in rows:
