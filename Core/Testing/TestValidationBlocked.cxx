@@ -66,10 +66,7 @@ Rendered Render(rs::LightTransport& transport, const rs::validation::Scene& scen
   Rendered out;
   const auto start = std::chrono::steady_clock::now();
   const rs::MaterialVolume m = scene.material();
-  rs::TransportSettings settings;
-  settings.raysPerVoxel = 16.0;
-  settings.convergenceThreshold = 1e-4;
-  settings.maxIterations = 100000;
+  rs::TransportSettings settings = rs::validation::Settings();
   settings.materialVersion = 1;
   settings.lattice = mode;
   if (fixedSteps > 0)

@@ -137,11 +137,7 @@ bool RenderScene(rs::LightTransport& transport, const rs::validation::Scene& sce
 
 rs::TransportSettings Defaults()
 {
-  rs::TransportSettings s;
-  s.raysPerVoxel = 16.0;
-  s.convergenceThreshold = 1e-4;
-  s.maxIterations = 1000000;
-  return s;
+  return rs::validation::Settings();
 }
 
 /** Our own noise: half the relative RMSE between `r` and a run with another seed, times sqrt 2. */

@@ -101,10 +101,7 @@ int TestValidationFluence(int argc, char* argv[])
     return 1;
   }
 
-  rs::TransportSettings settings;
-  settings.raysPerVoxel = 16.0;
-  settings.convergenceThreshold = 1e-4;
-  settings.maxIterations = 100000;
+  rs::TransportSettings settings = rs::validation::Settings();
   rs::LightTransport transport;
   rs::TransportResult light;
   if (!transport.Run(m, scene.lights, settings, light))

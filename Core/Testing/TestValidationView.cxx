@@ -63,10 +63,7 @@ int TestValidationView(int argc, char* argv[])
 
   const auto start = std::chrono::steady_clock::now();
   const rs::MaterialVolume m = scene.material();
-  rs::TransportSettings settings;
-  settings.raysPerVoxel = 16.0;
-  settings.convergenceThreshold = 1e-4;
-  settings.maxIterations = 100000;
+  rs::TransportSettings settings = rs::validation::Settings();
   settings.materialVersion = 1;
   rs::LightTransport transport;
   rs::TransportResult light;

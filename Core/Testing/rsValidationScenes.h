@@ -10,6 +10,7 @@
 #ifndef rsValidationScenes_h
 #define rsValidationScenes_h
 
+#include "rsLightTransport.h"
 #include "rsScene.h"
 #include "rsView.h"
 
@@ -279,6 +280,21 @@ inline std::vector<Scene> LoadScenes(const std::string& path)
     }
   }
   return scenes;
+}
+
+/**
+ * Our renderer's settings in every validation comparison: RaysPerVoxel 16,
+ * the lattice to ConvergenceThreshold 1e-4 (MaxIterations high enough never to
+ * stop it first), everything else the filter's defaults. materialVersion
+ * stays 0 (no device cache) for callers that change the grid.
+ */
+inline rs::TransportSettings Settings()
+{
+  rs::TransportSettings s;
+  s.raysPerVoxel = 16.0;
+  s.convergenceThreshold = 1e-4;
+  s.maxIterations = 1000000;
+  return s;
 }
 
 /**

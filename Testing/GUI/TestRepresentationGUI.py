@@ -32,8 +32,8 @@ from paraview.simple import (GetActiveViewOrCreate, LoadPlugin, Render, SaveScre
 sys.path.insert(0, os.path.join(os.environ["RS_SOURCE_DIR"], "Examples", "pvpython"))
 LoadPlugin(os.environ["RS_PLUGIN"], remote=False, ns=globals())
 import rs_scenes  # noqa: E402
-from vtkmodules.vtkImagingCore import vtkImageDifference  # noqa: E402, F401
-from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402
+sys.path.insert(0, os.path.join(os.environ["RS_SOURCE_DIR"], "Testing", "Python"))
+from rs_image_compare import png_difference  # noqa: E402
 
 failures = []
 
@@ -77,19 +77,7 @@ def screenshot(name):
 
 
 def difference(a, b):
-    readers = []
-    for path in (a, b):
-        r = vtkPNGReader()
-        r.SetFileName(path)
-        r.Update()
-        readers.append(r)
-    diff = vtkImageDifference()
-    diff.SetInputConnection(readers[0].GetOutputPort())
-    diff.SetImageConnection(readers[1].GetOutputPort())
-    diff.SetThreshold(16)
-    diff.AllowShiftOff()
-    diff.AveragingOff()
-    diff.Update()
+    diff = png_difference(a, b)
     return diff.GetThresholdedError()
 
 

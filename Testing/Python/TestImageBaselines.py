@@ -18,14 +18,15 @@ import os
 import sys
 
 from paraview.simple import LoadPlugin
-from vtkmodules.vtkImagingCore import vtkImageDifference  # noqa: F401
-from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+from vtkmodules.vtkIOImage import vtkPNGWriter
 
 plugin, baselines, outdir = sys.argv[1], sys.argv[2], sys.argv[3]
 LoadPlugin(plugin, remote=False)
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "Examples", "pvpython"))
+sys.path.insert(0, here)
 import rs_scenes  # noqa: E402
+from rs_image_compare import png_difference  # noqa: E402
 
 
 def say(text):
@@ -50,19 +51,7 @@ for name in ("translucent_sphere", "sphere_with_lens", "caustics"):
         say("ERROR: no baseline %s" % baseline)
         failed.append(name)
         continue
-    readers = []
-    for path in (current, baseline):
-        r = vtkPNGReader()
-        r.SetFileName(path)
-        r.Update()
-        readers.append(r)
-    diff = vtkImageDifference()
-    diff.SetInputConnection(readers[0].GetOutputPort())
-    diff.SetImageConnection(readers[1].GetOutputPort())
-    diff.SetThreshold(16)
-    diff.AllowShiftOff()
-    diff.AveragingOff()
-    diff.Update()
+    diff = png_difference(current, baseline)
     error = diff.GetThresholdedError()
     say("%s: thresholded error %.4f (raw %.4f)" % (name, error, diff.GetError()))
     if not (error <= 1.0):

@@ -25,8 +25,8 @@ state, baselines, outdir = sys.argv[2:5]
 os.makedirs(outdir, exist_ok=True)
 LoadState(state)
 
-from vtkmodules.vtkImagingCore import vtkImageDifference  # noqa: E402, F401
-from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from rs_image_compare import png_difference  # noqa: E402
 
 failures = []
 
@@ -56,19 +56,7 @@ baseline = os.path.join(baselines, "state_wavelet.png")
 if os.environ.get("RS_UPDATE_BASELINES") == "1":
     shutil.copyfile(shot, baseline)
     print("baseline rewritten: %s" % baseline)
-readers = []
-for path in (shot, baseline):
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    readers.append(r)
-diff = vtkImageDifference()
-diff.SetInputConnection(readers[0].GetOutputPort())
-diff.SetImageConnection(readers[1].GetOutputPort())
-diff.SetThreshold(16)
-diff.AllowShiftOff()
-diff.AveragingOff()
-diff.Update()
+diff = png_difference(shot, baseline)
 check(diff.GetThresholdedError() <= 1.0,
       "screenshot against the baseline: thresholded error %.4f" % diff.GetThresholdedError())
 

@@ -1,0 +1,25 @@
+"""Baseline comparison shared by the image tests (pvpython): VTK's
+vtkImageDifference with a per-channel threshold of 16 levels, no shift and no
+averaging, so that only real changes count. The tests accept a thresholded
+error <= 1."""
+from vtkmodules.vtkImagingCore import vtkImageDifference
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+
+def png_difference(a, b):
+    """The updated vtkImageDifference of PNG file a against PNG file b
+    (GetThresholdedError, GetError, and its output: the difference image)."""
+    readers = []
+    for path in (a, b):
+        r = vtkPNGReader()
+        r.SetFileName(path)
+        r.Update()
+        readers.append(r)
+    diff = vtkImageDifference()
+    diff.SetInputConnection(readers[0].GetOutputPort())
+    diff.SetImageConnection(readers[1].GetOutputPort())
+    diff.SetThreshold(16)
+    diff.AllowShiftOff()
+    diff.AveragingOff()
+    diff.Update()
+    return diff
