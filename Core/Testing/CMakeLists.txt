@@ -19,7 +19,8 @@ set(core_tests
   TestReferenceModes.cxx
   TestReferenceRayPath.cxx
   TestReferenceSingleScattering.cxx
-  TestReferenceTruth.cxx)
+  TestReferenceTruth.cxx
+  TestRegressionBaseline.cxx)
 create_test_sourcelist(core_test_sources RefractiveScatteringCoreTests.cxx ${core_tests})
 add_executable(RefractiveScatteringCoreTests ${core_test_sources} rsLatticeTestUtilities.h
   rsReferenceTestUtilities.h rsValidationScenes.h)
@@ -27,7 +28,8 @@ target_link_libraries(RefractiveScatteringCoreTests PRIVATE RefractiveScattering
 target_compile_options(RefractiveScatteringCoreTests PRIVATE ${rs_warning_flags})
 # The Mitsuba truth (Testing/Validation) the reference renderer is compared with.
 target_compile_definitions(RefractiveScatteringCoreTests PRIVATE
-  RS_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/Testing/Validation")
+  RS_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/Testing/Validation"
+  RS_REGRESSION_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/RegressionBaseline")
 list(REMOVE_ITEM core_tests RenderReferenceTruth.cxx TestReferenceMitsuba.cxx TestReferenceTruth.cxx
   TestValidationView.cxx TestValidationFluence.cxx TestValidationConvergence.cxx
   TestValidationBlocked.cxx)

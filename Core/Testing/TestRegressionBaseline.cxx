@@ -1,0 +1,406 @@
+// Outputs of the OpenCL passes against outputs saved from an earlier commit
+// of the code (Testing/Data/RegressionBaseline/, written by
+//   RefractiveScatteringCoreTests TestRegressionBaseline record DIR).
+// A refactoring that keeps the physics must keep:
+//  - the 64-bit fixed-point tallies bit for bit: the direct irradiance (the
+//    track-length deposits divided by a voxel volume), the ground plane's
+//    deposits and the ray budget (entered, scattered, absorbed, escaped, in
+//    flight, roulette), all summed with integer atomics, so independent of
+//    the order of the work items;
+//  - every float output within 1e-6 relative: the lattice fluence and budget,
+//    the rendered radiance and transmittance and the traced ray paths, whose
+//    float arithmetic may be contracted differently (fma) when code moves.
+// The scenes cover every kernel and option: three light types, a refracting
+// lens inside a scattering sphere, the ground plane, the blocked and global
+// lattices, the concurrent and sequential schedules, a perspective and a
+// parallel camera with an environment map, RunLattice and TracePaths.
+#include "rsLatticeTestUtilities.h"
+#include "rsLightTransport.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr double FloatTolerance = 1e-6;
+
+/** A named array of doubles or floats, as it is saved. */
+struct Record
+{
+  bool exact = false; //!< compared bit for bit
+  std::vector<double> values;
+};
+using Records = std::map<std::string, Record>;
+
+void Add(Records& r, const std::string& name, const std::vector<float>& v, bool exact)
+{
+  Record& rec = r[name];
+  rec.exact = exact;
+  rec.values.assign(v.begin(), v.end());
+}
+
+void Add(Records& r, const std::string& name, const glm::dvec3& v, bool exact)
+{
+  Record& rec = r[name];
+  rec.exact = exact;
+  rec.values = { v.x, v.y, v.z };
+}
+
+/** The sphere (r = 8 voxels, albedo 0.95) holding a parabolic-index lens (n 1.0 to 1.4). */
+rslt::Medium SphereWithLens(int n)
+{
+  const double c = 0.5 * (n - 1);
+  return rslt::MakeMedium(n, n, n,
+    [&](int x, int y, int z, float& s, float& a, float& idx)
+    {
+      const double r = std::sqrt((x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c));
+      if (r <= 0.42 * n)
+      {
+        s = 0.38f;
+        a = 0.02f;
+      }
+      const double lens = 0.25 * n;
+      if (r <= lens)
+      {
+        idx = static_cast<float>(1.0 + 0.4 * (1.0 - (r / lens) * (r / lens)));
+      }
+    });
+}
+
+std::vector<rs::Light> Lights(const rs::Grid& g)
+{
+  const glm::dvec3 mid = 0.5 * (g.lower() + g.upper());
+  rs::Light sun;
+  sun.type = rs::Light::Type::Directional;
+  sun.position = mid + glm::dvec3(0.3, 1.0, 0.6) * 40.0;
+  sun.focalPoint = mid;
+  sun.color = glm::dvec3(1.0, 0.9, 0.7);
+  sun.intensity = 2.0;
+  rs::Light point;
+  point.type = rs::Light::Type::Point;
+  point.position = mid + glm::dvec3(-20.0, 6.0, 3.0);
+  point.focalPoint = mid;
+  point.color = glm::dvec3(0.4, 0.6, 1.0);
+  point.intensity = 300.0;
+  rs::Light spot;
+  spot.type = rs::Light::Type::Spot;
+  spot.position = mid + glm::dvec3(4.0, -3.0, 25.0);
+  spot.focalPoint = mid;
+  spot.color = glm::dvec3(1.0, 0.5, 0.2);
+  spot.intensity = 500.0;
+  spot.coneAngle = 12.0;
+  return { sun, point, spot };
+}
+
+rs::GroundPlane Plane(const rs::Grid& g)
+{
+  rs::GroundPlane p;
+  p.enabled = true;
+  p.origin = glm::dvec3(0.0, g.lower().y - 2.0, 0.0);
+  p.normal = glm::dvec3(0.0, 1.0, 0.0);
+  p.albedo = glm::dvec3(0.7, 0.75, 0.8);
+  p.checkerboard = true;
+  p.checkerSize = 3.0;
+  return p;
+}
+
+rs::EnvironmentMap Environment()
+{
+  rs::EnvironmentMap env;
+  env.width = 16;
+  env.height = 8;
+  for (int j = 0; j < env.height; ++j)
+  {
+    for (int i = 0; i < env.width; ++i)
+    {
+      env.radiance.push_back(0.05f + 0.01f * i);
+      env.radiance.push_back(0.02f + 0.02f * j);
+      env.radiance.push_back(0.1f);
+    }
+  }
+  return env;
+}
+
+bool RunCase(rs::LightTransport& t, const std::string& name, const rslt::Medium& m,
+  const rs::TransportSettings& s, bool render, Records& out)
+{
+  const std::vector<rs::Light> lights = Lights(m.grid);
+  rs::TransportResult r;
+  if (!t.Run(m.volume(), lights, s, r))
+  {
+    std::printf("ERROR: %s: Run failed: %s\n", name.c_str(), t.LastError().c_str());
+    return false;
+  }
+  Add(out, name + ".direct", r.directIrradiance, true);
+  Add(out, name + ".scattered", r.scatteredIrradiance, false);
+  Add(out, name + ".plane", r.plane.irradiance, true);
+  Add(out, name + ".plane.deposited", r.plane.deposited, true);
+  Add(out, name + ".plane.missed", r.plane.missed, true);
+  Add(out, name + ".budget.entered", r.budget.entered, true);
+  Add(out, name + ".budget.scattered", r.budget.scattered, true);
+  Add(out, name + ".budget.absorbed", r.budget.absorbed, true);
+  Add(out, name + ".budget.escaped", r.budget.escaped, true);
+  Add(out, name + ".budget.inFlight", r.budget.inFlight, true);
+  Add(out, name + ".budget.rouletteNet", r.budget.rouletteNet, true);
+  Add(out, name + ".budget.latticeInjected", r.budget.latticeInjected, false);
+  Add(out, name + ".budget.latticeAbsorbed", r.budget.latticeAbsorbed, false);
+  Add(out, name + ".budget.latticeEscaped", r.budget.latticeEscaped, false);
+  Add(out, name + ".budget.latticeRemaining", r.budget.latticeRemaining, false);
+  Add(out, name + ".counts",
+    std::vector<float>{ static_cast<float>(r.raysTraced), static_cast<float>(r.steps),
+      static_cast<float>(r.chunks), static_cast<float>(r.lattice.iterations) },
+    true);
+  if (!render)
+  {
+    return true;
+  }
+  std::vector<float> irradiance(r.directIrradiance.size());
+  for (std::size_t i = 0; i < irradiance.size(); ++i)
+  {
+    irradiance[i] = r.directIrradiance[i] + r.scatteredIrradiance[i];
+  }
+  const rs::EnvironmentMap env = Environment();
+  const glm::dvec3 mid = 0.5 * (m.grid.lower() + m.grid.upper());
+  for (int parallel = 0; parallel < 2; ++parallel)
+  {
+    rs::ViewSettings view;
+    view.camera.position = mid + glm::dvec3(10.0, 12.0, 45.0);
+    view.camera.focalPoint = mid;
+    view.camera.viewAngle = 35.0;
+    view.camera.parallelProjection = parallel == 1;
+    view.camera.parallelScale = 16.0;
+    view.camera.width = 48;
+    view.camera.height = 36;
+    view.camera.samplesPerPixel = 2;
+    view.plane = s.plane;
+    view.environment = &env;
+    rs::ViewResult v;
+    if (!t.Render(m.volume(), irradiance, lights, r.plane, s, view, v))
+    {
+      std::printf("ERROR: %s: Render failed: %s\n", name.c_str(), t.LastError().c_str());
+      return false;
+    }
+    const std::string key = name + (parallel ? ".parallel" : ".perspective");
+    Add(out, key + ".radiance", v.radiance, false);
+    Add(out, key + ".transmittance", v.transmittance, false);
+  }
+  return true;
+}
+
+bool Collect(Records& out)
+{
+  rs::LightTransport t;
+  const rslt::Medium sphere = SphereWithLens(20);
+
+  rs::TransportSettings s;
+  s.seed = 7;
+  s.materialVersion = 1;
+  s.plane = Plane(sphere.grid);
+  if (!RunCase(t, "blocked-concurrent", sphere, s, true, out))
+  {
+    return false;
+  }
+  s.lattice = rs::TransportSettings::LatticeMode::Global;
+  s.schedule = rs::TransportSettings::Schedule::Sequential;
+  s.plane.enabled = false;
+  s.stepSize = 0.35;
+  s.raysPerVoxel = 2.0;
+  if (!RunCase(t, "global-sequential", sphere, s, false, out))
+  {
+    return false;
+  }
+
+  // The lattice alone from a point source, reflecting walls and fixed steps.
+  const rslt::Medium cube = rslt::HomogeneousCube(12, 0.9);
+  rs::TransportSettings ls;
+  ls.reflectingBoundary = true;
+  ls.fixedSteps = 40;
+  rs::TransportResult lr;
+  if (!t.RunLattice(cube.volume(), rslt::PointSource(cube, 5, 6, 7), ls, lr))
+  {
+    std::printf("ERROR: RunLattice failed: %s\n", t.LastError().c_str());
+    return false;
+  }
+  Add(out, "lattice.scattered", lr.scatteredIrradiance, false);
+  Add(out, "lattice.density", lr.latticeDensity, false);
+
+  // Ray paths through the lens.
+  std::vector<std::vector<glm::dvec3>> paths;
+  const glm::dvec3 mid = 0.5 * (sphere.grid.lower() + sphere.grid.upper());
+  const std::vector<glm::dvec3> origins = { mid + glm::dvec3(-12.0, 1.5, 0.5),
+    mid + glm::dvec3(-12.0, -2.5, 1.0) };
+  const std::vector<glm::dvec3> directions = { glm::dvec3(1, 0, 0),
+    glm::normalize(glm::dvec3(1, 0.1, 0)) };
+  if (!t.TracePaths(sphere.volume(), origins, directions, rs::TransportSettings(), 60, paths))
+  {
+    std::printf("ERROR: TracePaths failed: %s\n", t.LastError().c_str());
+    return false;
+  }
+  std::vector<float> flat;
+  for (const auto& p : paths)
+  {
+    for (const auto& q : p)
+    {
+      flat.insert(flat.end(),
+        { static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z) });
+    }
+  }
+  Add(out, "paths", flat, false);
+  return true;
+}
+
+// File format: per record, the name's length (uint32), the name, exact (uint8),
+// the value count (uint64), the values (doubles), little endian as written.
+bool Save(const Records& r, const std::string& file)
+{
+  std::ofstream f(file, std::ios::binary);
+  for (const auto& kv : r)
+  {
+    const std::uint32_t len = static_cast<std::uint32_t>(kv.first.size());
+    const std::uint8_t exact = kv.second.exact ? 1 : 0;
+    const std::uint64_t count = kv.second.values.size();
+    f.write(reinterpret_cast<const char*>(&len), sizeof(len));
+    f.write(kv.first.data(), len);
+    f.write(reinterpret_cast<const char*>(&exact), sizeof(exact));
+    f.write(reinterpret_cast<const char*>(&count), sizeof(count));
+    f.write(reinterpret_cast<const char*>(kv.second.values.data()),
+      static_cast<std::streamsize>(count * sizeof(double)));
+  }
+  return static_cast<bool>(f);
+}
+
+bool Load(const std::string& file, Records& r)
+{
+  std::ifstream f(file, std::ios::binary);
+  if (!f)
+  {
+    return false;
+  }
+  for (;;)
+  {
+    std::uint32_t len = 0;
+    if (!f.read(reinterpret_cast<char*>(&len), sizeof(len)))
+    {
+      return true;
+    }
+    std::string name(len, '\0');
+    std::uint8_t exact = 0;
+    std::uint64_t count = 0;
+    f.read(&name[0], len);
+    f.read(reinterpret_cast<char*>(&exact), sizeof(exact));
+    f.read(reinterpret_cast<char*>(&count), sizeof(count));
+    if (!f || count > (1u << 26))
+    {
+      return false;
+    }
+    Record& rec = r[name];
+    rec.exact = exact != 0;
+    rec.values.resize(count);
+    f.read(reinterpret_cast<char*>(rec.values.data()),
+      static_cast<std::streamsize>(count * sizeof(double)));
+    if (!f)
+    {
+      return false;
+    }
+  }
+}
+
+/** Compares one record: bit for bit, or each value within FloatTolerance of its magnitude. */
+bool Compare(const std::string& name, const Record& want, const Record& got)
+{
+  if (want.values.size() != got.values.size())
+  {
+    std::printf("ERROR: %s: %zu values, expected %zu\n", name.c_str(), got.values.size(),
+      want.values.size());
+    return false;
+  }
+  double peak = 0.0;
+  for (double v : want.values)
+  {
+    peak = std::max(peak, std::abs(v));
+  }
+  std::size_t bad = 0, first = 0;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < want.values.size(); ++i)
+  {
+    const double a = want.values[i], b = got.values[i];
+    bool ok;
+    if (want.exact)
+    {
+      ok = std::memcmp(&a, &b, sizeof(double)) == 0;
+    }
+    else
+    {
+      // Relative to the value, with a floor far below the float resolution of
+      // the array's peak for values that are zero up to rounding.
+      const double scale = std::max(std::abs(a), 1e-6 * peak);
+      const double rel = scale > 0.0 ? std::abs(a - b) / scale : std::abs(a - b);
+      worst = std::max(worst, rel);
+      ok = rel <= FloatTolerance;
+    }
+    if (!ok && bad++ == 0)
+    {
+      first = i;
+    }
+  }
+  std::printf("%s %-44s %8zu values, %s, %zu differ", bad ? "FAIL" : "  ok", name.c_str(),
+    want.values.size(), want.exact ? "bit for bit" : "1e-6 relative", bad);
+  if (!want.exact)
+  {
+    std::printf(" (largest relative difference %.2e)", worst);
+  }
+  std::printf("\n");
+  if (bad)
+  {
+    std::printf("ERROR: %s[%zu] = %.17g, expected %.17g\n", name.c_str(), first,
+      got.values[first], want.values[first]);
+  }
+  return bad == 0;
+}
+}
+
+int TestRegressionBaseline(int argc, char* argv[])
+{
+  Records got;
+  if (!Collect(got))
+  {
+    return 1;
+  }
+  if (argc >= 3 && std::string(argv[1]) == "record")
+  {
+    const std::string file = std::string(argv[2]) + "/outputs.bin";
+    if (!Save(got, file))
+    {
+      std::printf("ERROR: cannot write %s\n", file.c_str());
+      return 1;
+    }
+    std::printf("recorded %zu arrays into %s\n", got.size(), file.c_str());
+    return 0;
+  }
+  const std::string file = std::string(RS_REGRESSION_BASELINE_DIR) + "/outputs.bin";
+  Records want;
+  if (!Load(file, want) || want.empty())
+  {
+    std::printf("ERROR: cannot read the baseline %s\n", file.c_str());
+    return 1;
+  }
+  bool ok = true;
+  for (const auto& kv : want)
+  {
+    const auto it = got.find(kv.first);
+    if (it == got.end())
+    {
+      std::printf("ERROR: %s is not produced any more\n", kv.first.c_str());
+      ok = false;
+      continue;
+    }
+    ok = Compare(kv.first, kv.second, it->second) && ok;
+  }
+  return ok ? 0 : 1;
+}
