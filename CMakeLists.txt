@@ -49,9 +49,10 @@ if (RS_WARNINGS_AS_ERRORS)
   list(APPEND rs_warning_flags -Werror)
 endif ()
 
-# The OpenCL kernels (plain .cl files) and the pure C++ core (no VTK).
-add_subdirectory(Kernels)
+# The pure C++ core (no VTK, no OpenCL) and the device layer (OpenCL host
+# code and kernels, no VTK).
 add_subdirectory(Core)
+add_subdirectory(Device)
 
 # The ParaView plugin with its VTK module (Filters/).
 paraview_plugin_scan(

@@ -1,27 +1,27 @@
-# The pure C++ core: host orchestration of the OpenCL passes, light-ray
-# launching and scene math (GLM). It includes no VTK header (checked by the
-# test RefractiveScatteringCore-NoVTK) and keeps OpenCL types out of its headers.
+# The pure C++ core: the scene model (materials, lights, view), the settings
+# and results of a run, light-ray launching and scene math (GLM). It includes
+# no VTK, no OpenCL and no MPI header (checked by the test
+# RefractiveScatteringCore-NoVTK); the device layer is Device/.
 add_library(RefractiveScatteringCore STATIC
   rsAnalytic.h
+  rsGroundPlaneMap.cxx
+  rsGroundPlaneMap.h
   rsLightRays.cxx
   rsLightRays.h
-  rsLightTransport.cxx
-  rsLightTransport.h
   rsReferenceRenderer.cxx
   rsReferenceRenderer.h
+  rsResults.h
   rsScene.h
+  rsSettings.cxx
+  rsSettings.h
   rsView.cxx
   rsView.h
   rsNoise.h
   rsVoxelize.cxx
   rsVoxelize.h)
 target_include_directories(RefractiveScatteringCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(RefractiveScatteringCore
-  PUBLIC glm::glm
-  PRIVATE OpenCL::OpenCL RefractiveScatteringKernels)
+target_link_libraries(RefractiveScatteringCore PUBLIC glm::glm)
 target_compile_options(RefractiveScatteringCore PRIVATE ${rs_warning_flags})
-# CL/opencl.hpp: silence the ignored-attributes warnings of its templates.
-target_compile_options(RefractiveScatteringCore PRIVATE -Wno-ignored-attributes)
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)

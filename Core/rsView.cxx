@@ -16,19 +16,20 @@ bool Finite(const glm::dvec3& v)
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-/** The camera's orthonormal frame: forward, right, up (vtkCamera orthogonalises up). */
-void Frame(const Camera& c, glm::dvec3& forward, glm::dvec3& right, glm::dvec3& up)
+}
+
+//------------------------------------------------------------------------------
+void CameraFrame(const Camera& c, glm::dvec3& forward, glm::dvec3& right, glm::dvec3& up)
 {
   forward = glm::normalize(c.focalPoint - c.position);
   right = glm::normalize(glm::cross(forward, c.viewUp));
   up = glm::cross(right, forward);
 }
-}
 
 void CameraRay(const Camera& c, double sx, double sy, glm::dvec3& origin, glm::dvec3& direction)
 {
   glm::dvec3 f, r, u;
-  Frame(c, f, r, u);
+  CameraFrame(c, f, r, u);
   if (c.parallelProjection)
   {
     origin = c.position + c.parallelScale * (sx * r + sy * u);

@@ -145,6 +145,9 @@ struct ViewResult
   double totalSeconds = 0.0; //!< wall clock of the view pass
 };
 
+/** The camera's orthonormal frame: forward, right, up (vtkCamera orthogonalises up). */
+void CameraFrame(const Camera& c, glm::dvec3& forward, glm::dvec3& right, glm::dvec3& up);
+
 /** Ray of the pixel sample at screen position (sx, sy) (see the file comment). */
 void CameraRay(
   const Camera& camera, double sx, double sy, glm::dvec3& origin, glm::dvec3& direction);

@@ -7,5 +7,5 @@ set(classes
 vtk_module_add_module(RefractiveScattering::Representations
   FORCE_STATIC
   CLASSES ${classes})
-vtk_module_link(RefractiveScattering::Representations PRIVATE RefractiveScatteringCore)
+vtk_module_link(RefractiveScattering::Representations PRIVATE RefractiveScatteringDevice)
 vtk_module_compile_options(RefractiveScattering::Representations PRIVATE ${rs_warning_flags})

@@ -32,6 +32,7 @@ find_program(RS_CLANG_FORMAT NAMES clang-format clang-format-14)
 if (RS_CLANG_FORMAT)
   file(GLOB_RECURSE rs_format_files
     "${PROJECT_SOURCE_DIR}/Core/*.h" "${PROJECT_SOURCE_DIR}/Core/*.cxx"
+    "${PROJECT_SOURCE_DIR}/Device/*.h" "${PROJECT_SOURCE_DIR}/Device/*.cxx"
     "${PROJECT_SOURCE_DIR}/Filters/*.h" "${PROJECT_SOURCE_DIR}/Filters/*.cxx"
     "${PROJECT_SOURCE_DIR}/IO/*.h" "${PROJECT_SOURCE_DIR}/IO/*.cxx"
     "${PROJECT_SOURCE_DIR}/Representations/*.h" "${PROJECT_SOURCE_DIR}/Representations/*.cxx"

@@ -26,7 +26,7 @@ fi
 
 tests=("$@")
 if [ ${#tests[@]} -eq 0 ]; then
-  tests=(Core:TestLightRays Core:TestGradientIndexPath
+  tests=(Core:TestLightRays Device:TestGradientIndexPath
     Filter:TestRefractiveScatteringBadInput Filter:TestRefractiveScatteringNoDevice
     Filter:TestRefractiveScatteringBeerLambert)
 fi

@@ -1,13 +1,6 @@
 # Tests of the core (no VTK): one driver, as VTK's create_test_sourcelist style.
 set(core_tests
-  TestGradientIndexPath.cxx
-  TestLatticeConservation.cxx
-  TestLatticeDiffusion.cxx
-  TestLatticeRefractiveIndex.cxx
-  TestLatticeConvergence.cxx
-  TestLatticeTwoLayer.cxx
   TestLightRays.cxx
-  TestViewPass.cxx
   TestValidationView.cxx
   TestValidationFluence.cxx
   TestValidationConvergence.cxx
@@ -19,17 +12,15 @@ set(core_tests
   TestReferenceModes.cxx
   TestReferenceRayPath.cxx
   TestReferenceSingleScattering.cxx
-  TestReferenceTruth.cxx
-  TestRegressionBaseline.cxx)
+  TestReferenceTruth.cxx)
 create_test_sourcelist(core_test_sources RefractiveScatteringCoreTests.cxx ${core_tests})
-add_executable(RefractiveScatteringCoreTests ${core_test_sources} rsLatticeTestUtilities.h
-  rsReferenceTestUtilities.h rsValidationScenes.h)
-target_link_libraries(RefractiveScatteringCoreTests PRIVATE RefractiveScatteringCore)
+add_executable(RefractiveScatteringCoreTests ${core_test_sources} rsReferenceTestUtilities.h
+  rsValidationScenes.h)
+target_link_libraries(RefractiveScatteringCoreTests PRIVATE RefractiveScatteringDevice)
 target_compile_options(RefractiveScatteringCoreTests PRIVATE ${rs_warning_flags})
 # The Mitsuba truth (Testing/Validation) the reference renderer is compared with.
 target_compile_definitions(RefractiveScatteringCoreTests PRIVATE
-  RS_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/Testing/Validation"
-  RS_REGRESSION_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/RegressionBaseline")
+  RS_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/Testing/Validation")
 list(REMOVE_ITEM core_tests RenderReferenceTruth.cxx TestReferenceMitsuba.cxx TestReferenceTruth.cxx
   TestValidationView.cxx TestValidationFluence.cxx TestValidationConvergence.cxx
   TestValidationBlocked.cxx)
@@ -143,7 +134,8 @@ foreach (case IN ITEMS sphere_a0500:16:2e-4:2e-4:16,32,64 sphere_a0999:16:2e-4:2
     FAIL_REGULAR_EXPRESSION "ERROR: ")
 endforeach ()
 
-# The core must stay free of VTK.
+# The include rules of the layers: Core includes no VTK, OpenCL or MPI header,
+# Device no VTK header, and only Device/ includes the OpenCL headers.
 add_test(NAME RefractiveScatteringCore-NoVTK
-  COMMAND "${CMAKE_COMMAND}" -DDIR=${PROJECT_SOURCE_DIR}/Core
+  COMMAND "${CMAKE_COMMAND}" -DROOT=${PROJECT_SOURCE_DIR}
           -P "${PROJECT_SOURCE_DIR}/cmake/rsCheckNoVTK.cmake")

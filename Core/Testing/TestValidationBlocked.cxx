@@ -30,6 +30,7 @@
 // <scattered-fluence ratio>,<global steps>,<blocked steps>,<global s>,<blocked s>.
 // With RS_VALIDATION_OUTPUT set, the 64 x 64 float32 RGB images (row 0 at the
 // bottom) are written there as <scene>.fig6.<global|blocked>.<steps|converged>.f32.
+#include "rsDeviceTesting.h"
 #include "rsLightTransport.h"
 #include "rsValidationScenes.h"
 
@@ -69,11 +70,13 @@ Rendered Render(rs::LightTransport& transport, const rs::validation::Scene& scen
   rs::TransportSettings settings = rs::validation::Settings();
   settings.materialVersion = 1;
   settings.lattice = mode;
+  rs::testing::LatticeControls controls;
   if (fixedSteps > 0)
   {
     settings.schedule = rs::TransportSettings::Schedule::Sequential;
-    settings.fixedSteps = fixedSteps;
+    controls.fixedSteps = fixedSteps;
   }
+  rs::testing::SetLatticeControls(transport, controls);
   rs::TransportResult light;
   if (!transport.Run(m, scene.lights, settings, light))
   {

@@ -2,6 +2,7 @@
 // output, never a crash; valid variants (double, integer, grey, cell data)
 // work; the input is never modified; after a failure (device not found,
 // kernel build failure, out of device memory) the next execution works.
+#include "rsDeviceTesting.h"
 #include "rsTestUtilities.h"
 #include "vtkRefractiveScatteringFilter.h"
 
@@ -326,12 +327,12 @@ int TestRefractiveScatteringBadInput(int, char*[])
     "unknown device", Good(),
     [](vtkRefractiveScatteringFilter* f) { f->SetDevice("no-such-device-xyz"); },
     "No OpenCL device");
-  setenv("RS_TEST_KERNEL_DEFINES", "-DRS_INJECT_BUILD_ERROR", 1);
+  rs::testing::SetExtraBuildOptions(rs::testing::FailingBuildOptions());
   ExpectError("kernel build failure (injected)", Good(), none, "kernel build failed");
-  unsetenv("RS_TEST_KERNEL_DEFINES");
-  setenv("RS_TEST_DEVICE_MEMORY_CAP", "200000", 1);
+  rs::testing::SetExtraBuildOptions("");
+  rs::testing::SetDeviceMemoryCap(200000);
   ExpectError("volume beyond device memory (capped)", Good(), none, "out of device memory");
-  unsetenv("RS_TEST_DEVICE_MEMORY_CAP");
+  rs::testing::SetDeviceMemoryCap(0);
 
   // Out-of-range settings are clamped to the documented ranges (the XML
   // domains are the same) and the filter runs.
@@ -380,9 +381,9 @@ int TestRefractiveScatteringBadInput(int, char*[])
   {
     vtkNew<vtkRefractiveScatteringFilter> same;
     same->RenderImageOff(); // the irradiance volume only
-    setenv("RS_TEST_DEVICE_MEMORY_CAP", "200000", 1);
+    rs::testing::SetDeviceMemoryCap(200000);
     const Outcome a = Run(Good(), none, same);
-    unsetenv("RS_TEST_DEVICE_MEMORY_CAP");
+    rs::testing::SetDeviceMemoryCap(0);
     const Outcome b = Run(Good(), none, same);
     const bool ok = a.failed && !a.hasOutput && !b.failed && b.hasOutput;
     std::printf("%s same filter: fails under a memory cap, then runs\n", ok ? "  ok " : "ERROR: ");

@@ -19,6 +19,7 @@
 //    says (catenary inside, straight after): the checker edges appear where
 //    predicted within 0.5 world units (2 pixels), against a shift of about 20
 //    for a renderer that does not bend.
+#include "rsDeviceTesting.h"
 #include "rsTestUtilities.h"
 
 #include "vtkCamera.h"
@@ -241,9 +242,9 @@ bool TestEnvironmentFilesAndErrors()
   ok &= expectError("view-up along the view direction", "view-up");
   f->SetCameraViewUp(0, 1, 0);
   f->SetImageSize(4096, 4096);
-  setenv("RS_TEST_DEVICE_MEMORY_CAP", "60000000", 1);
+  rs::testing::SetDeviceMemoryCap(60000000);
   ok &= expectError("view pass beyond the device memory", "out of device memory");
-  unsetenv("RS_TEST_DEVICE_MEMORY_CAP");
+  rs::testing::SetDeviceMemoryCap(0);
   f->SetImageSize(4, 4);
   errors->Clear();
   f->Update();

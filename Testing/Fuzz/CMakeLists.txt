@@ -1,7 +1,7 @@
 # libFuzzer harnesses (Documentation/hardening.md). A project of its own, built
 # with clang (-fsanitize=fuzzer,address,undefined) by scripts/build-fuzzers.sh:
 #   cmake -S Testing/Fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++
-# The core's sources are compiled into the fuzzer with the same
+# The core's sources (no OpenCL) are compiled into the fuzzer with the same
 # instrumentation (the main build uses g++, whose sanitizer runtime cannot be
 # mixed with clang's); the core itself is not changed.
 cmake_minimum_required(VERSION 3.16)
@@ -17,30 +17,16 @@ if (NOT CMAKE_BUILD_TYPE)
 endif ()
 
 get_filename_component(rs_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
-find_package(OpenCL REQUIRED)
 include("${rs_root}/cmake/rsFindGLM.cmake")
-
-# The kernels, embedded as in Kernels/CMakeLists.txt (every Kernels/*.cl).
-include("${rs_root}/cmake/rsEncodeKernel.cmake")
-file(GLOB rs_kernel_files CONFIGURE_DEPENDS "${rs_root}/Kernels/*.cl")
-set(rs_kernel_sources)
-foreach (file IN LISTS rs_kernel_files)
-  get_filename_component(kernel "${file}" NAME_WE)
-  rs_encode_kernel(INPUT "${file}" NAME "${kernel}Kernel" SOURCE_OUTPUT source HEADER_OUTPUT header)
-  list(APPEND rs_kernel_sources "${source}" "${header}")
-endforeach ()
 
 set(rs_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
   -fno-omit-frame-pointer)
 file(GLOB rs_core_sources CONFIGURE_DEPENDS "${rs_root}/Core/*.cxx")
 
-add_executable(FuzzMaterialValidation FuzzMaterialValidation.cxx ${rs_core_sources}
-  ${rs_kernel_sources})
-target_include_directories(FuzzMaterialValidation PRIVATE "${rs_root}/Core"
-  "${CMAKE_CURRENT_BINARY_DIR}")
-target_link_libraries(FuzzMaterialValidation PRIVATE glm::glm OpenCL::OpenCL)
-target_compile_options(FuzzMaterialValidation PRIVATE ${rs_fuzz_flags} -Wall -Wextra
-  -Wno-ignored-attributes)
+add_executable(FuzzMaterialValidation FuzzMaterialValidation.cxx ${rs_core_sources})
+target_include_directories(FuzzMaterialValidation PRIVATE "${rs_root}/Core")
+target_link_libraries(FuzzMaterialValidation PRIVATE glm::glm)
+target_compile_options(FuzzMaterialValidation PRIVATE ${rs_fuzz_flags} -Wall -Wextra)
 target_link_options(FuzzMaterialValidation PRIVATE ${rs_fuzz_flags})
 
 # The OpenVDB reader's core (IO/rsOpenVDBFile.cxx) against Debian's libopenvdb

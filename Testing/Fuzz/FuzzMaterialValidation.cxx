@@ -22,8 +22,8 @@
  *   build-fuzz/FuzzMaterialValidation -runs=1000000 build-fuzz/corpus
  */
 #include "rsLightRays.h"
-#include "rsLightTransport.h"
 #include "rsScene.h"
+#include "rsSettings.h"
 
 #include <fuzzer/FuzzedDataProvider.h>
 

@@ -6,6 +6,7 @@
 // c) With vacuum walls, injected = absorbed + escaped + remaining within 1%
 //    at albedo 0.5, 0.9, 0.99 and 0.999, and the absorbed tally equals
 //    sum(sigma_a phi V) within 1%. Each for both lattices.
+#include "rsDeviceTesting.h"
 #include "rsLatticeTestUtilities.h"
 
 int TestLatticeConservation(int, char*[])
@@ -26,11 +27,12 @@ int TestLatticeConservation(int, char*[])
       src[3 * m.index(5, 7, 9) + 1] = 1.0f;
       src[3 * m.index(5, 7, 9) + 2] = 0.5f;
       rs::TransportSettings s;
+      rs::testing::LatticeControls sControls;
       s.lattice = mode;
-      s.reflectingBoundary = true;
-      s.fixedSteps = 1000;
+      sControls.reflectingBoundary = true;
+      sControls.fixedSteps = 1000;
       rs::TransportResult r;
-      if (!transport.RunLattice(m.volume(), src, s, r))
+      if (!rs::testing::RunLattice(transport, m.volume(), src, s, sControls, r))
       {
         std::printf("FAIL: %s\n", transport.LastError().c_str());
         return 1;
@@ -54,12 +56,13 @@ int TestLatticeConservation(int, char*[])
         });
       std::vector<float> src(m.ss.size(), 0.3f);
       rs::TransportSettings s;
+      rs::testing::LatticeControls sControls;
       s.lattice = mode;
-      s.reflectingBoundary = true;
+      sControls.reflectingBoundary = true;
       s.convergenceThreshold = 1e-6;
       s.maxIterations = 100000;
       rs::TransportResult r;
-      if (!transport.RunLattice(m.volume(), src, s, r))
+      if (!rs::testing::RunLattice(transport, m.volume(), src, s, sControls, r))
       {
         std::printf("FAIL: %s\n", transport.LastError().c_str());
         return 1;
@@ -84,10 +87,11 @@ int TestLatticeConservation(int, char*[])
       const auto m = rslt::HomogeneousCube(20, albedo);
       const std::vector<float> src = rslt::PointSource(m, 10, 9, 8);
       rs::TransportSettings s;
+      rs::testing::LatticeControls sControls;
       s.lattice = mode;
       s.convergenceThreshold = 1e-4;
       rs::TransportResult r;
-      if (!transport.RunLattice(m.volume(), src, s, r))
+      if (!rs::testing::RunLattice(transport, m.volume(), src, s, sControls, r))
       {
         std::printf("FAIL: %s\n", transport.LastError().c_str());
         return 1;

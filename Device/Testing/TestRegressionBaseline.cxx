@@ -14,6 +14,7 @@
 // lens inside a scattering sphere, the ground plane, the blocked and global
 // lattices, the concurrent and sequential schedules, a perspective and a
 // parallel camera with an environment map, RunLattice and TracePaths.
+#include "rsDeviceTesting.h"
 #include "rsLatticeTestUtilities.h"
 #include "rsLightTransport.h"
 
@@ -219,10 +220,12 @@ bool Collect(Records& out)
   // The lattice alone from a point source, reflecting walls and fixed steps.
   const rslt::Medium cube = rslt::HomogeneousCube(12, 0.9);
   rs::TransportSettings ls;
-  ls.reflectingBoundary = true;
-  ls.fixedSteps = 40;
+  rs::testing::LatticeControls lsControls;
+  lsControls.reflectingBoundary = true;
+  lsControls.fixedSteps = 40;
   rs::TransportResult lr;
-  if (!t.RunLattice(cube.volume(), rslt::PointSource(cube, 5, 6, 7), ls, lr))
+  if (!rs::testing::RunLattice(
+        t, cube.volume(), rslt::PointSource(cube, 5, 6, 7), ls, lsControls, lr))
   {
     std::printf("ERROR: RunLattice failed: %s\n", t.LastError().c_str());
     return false;
@@ -237,7 +240,8 @@ bool Collect(Records& out)
     mid + glm::dvec3(-12.0, -2.5, 1.0) };
   const std::vector<glm::dvec3> directions = { glm::dvec3(1, 0, 0),
     glm::normalize(glm::dvec3(1, 0.1, 0)) };
-  if (!t.TracePaths(sphere.volume(), origins, directions, rs::TransportSettings(), 60, paths))
+  if (!rs::testing::TracePaths(
+        t, sphere.volume(), origins, directions, rs::TransportSettings(), 60, paths))
   {
     std::printf("ERROR: TracePaths failed: %s\n", t.LastError().c_str());
     return false;
@@ -247,8 +251,8 @@ bool Collect(Records& out)
   {
     for (const auto& q : p)
     {
-      flat.insert(flat.end(),
-        { static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z) });
+      flat.insert(
+        flat.end(), { static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z) });
     }
   }
   Add(out, "paths", flat, false);
@@ -316,8 +320,8 @@ bool Compare(const std::string& name, const Record& want, const Record& got)
 {
   if (want.values.size() != got.values.size())
   {
-    std::printf("ERROR: %s: %zu values, expected %zu\n", name.c_str(), got.values.size(),
-      want.values.size());
+    std::printf(
+      "ERROR: %s: %zu values, expected %zu\n", name.c_str(), got.values.size(), want.values.size());
     return false;
   }
   double peak = 0.0;
@@ -358,8 +362,8 @@ bool Compare(const std::string& name, const Record& want, const Record& got)
   std::printf("\n");
   if (bad)
   {
-    std::printf("ERROR: %s[%zu] = %.17g, expected %.17g\n", name.c_str(), first,
-      got.values[first], want.values[first]);
+    std::printf("ERROR: %s[%zu] = %.17g, expected %.17g\n", name.c_str(), first, got.values[first],
+      want.values[first]);
   }
   return bad == 0;
 }

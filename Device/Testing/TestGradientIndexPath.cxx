@@ -4,6 +4,7 @@
 // within 0.5 voxel over 50 voxels with a deflection of at least 10 voxels, and
 // its error must fall as the step squared (the second-order leapfrog step).
 #include "rsAnalytic.h"
+#include "rsDeviceTesting.h"
 #include "rsLightTransport.h"
 
 #include <cmath>
@@ -46,7 +47,8 @@ PathError Trace(rs::LightTransport& transport, double stepSize)
   std::vector<std::vector<glm::dvec3>> paths;
   PathError out;
   const int maxSteps = static_cast<int>(length / stepSize) + 2;
-  if (!transport.TracePaths(m, { start }, { glm::dvec3(1, 0, 0) }, settings, maxSteps, paths))
+  if (!rs::testing::TracePaths(
+        transport, m, { start }, { glm::dvec3(1, 0, 0) }, settings, maxSteps, paths))
   {
     std::printf("TracePaths failed: %s\n", transport.LastError().c_str());
     return out;

@@ -9,6 +9,7 @@
 //    behave the same. (A snapshot of the blocked lattice's density is not
 //    comparable: density in transit waits in the interface buffers for up to
 //    a launch; the converged, time-integrated fluence is.)
+#include "rsDeviceTesting.h"
 #include "rsLatticeTestUtilities.h"
 
 namespace
@@ -57,8 +58,9 @@ int TestLatticeRefractiveIndex(int, char*[])
         continue;
       }
       rs::TransportSettings s;
+      rs::testing::LatticeControls sControls;
       s.lattice = mode;
-      s.reflectingBoundary = true;
+      sControls.reflectingBoundary = true;
       if (absorbing)
       {
         s.convergenceThreshold = 1e-6;
@@ -66,10 +68,10 @@ int TestLatticeRefractiveIndex(int, char*[])
       }
       else
       {
-        s.fixedSteps = 4000;
+        sControls.fixedSteps = 4000;
       }
       rs::TransportResult r;
-      if (!transport.RunLattice(m.volume(), src, s, r))
+      if (!rs::testing::RunLattice(transport, m.volume(), src, s, sControls, r))
       {
         std::printf("FAIL: %s\n", transport.LastError().c_str());
         return 1;

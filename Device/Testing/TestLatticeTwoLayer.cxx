@@ -5,6 +5,7 @@
 // D phi', D = 1 / (3 sigma_t), zero flux at the walls) within 5% away from
 // the source, the walls and the interface's boundary layer (on the dense side
 // up to 4.5 of its diffusion lengths from the interface).
+#include "rsDeviceTesting.h"
 #include "rsLatticeTestUtilities.h"
 
 #include <array>
@@ -59,12 +60,13 @@ int TestLatticeTwoLayer(int, char*[])
       for (int c = 0; c < 3; ++c)
         src[3 * m.index(xs, y, z) + c] = static_cast<float>(q);
   rs::TransportSettings s;
-  s.reflectingBoundary = true;
+  rs::testing::LatticeControls sControls;
+  sControls.reflectingBoundary = true;
   s.convergenceThreshold = 1e-8;
   s.maxIterations = 2000000;
   rs::LightTransport t;
   rs::TransportResult r;
-  if (!t.RunLattice(m.volume(), src, s, r))
+  if (!rs::testing::RunLattice(t, m.volume(), src, s, sControls, r))
   {
     std::printf("FAIL: %s\n", t.LastError().c_str());
     return 1;

@@ -7,6 +7,7 @@
 // give 10x); the residual estimate falls geometrically; and the result at
 // albedo 0.999 with threshold 1e-3 differs from a run to 1e-7 by less than
 // 2 * 1e-3.
+#include "rsDeviceTesting.h"
 #include "rsLatticeTestUtilities.h"
 
 namespace
@@ -19,7 +20,7 @@ rs::TransportResult Run(rs::LightTransport& t, double albedo, double threshold, 
   s.convergenceThreshold = threshold;
   s.maxIterations = 1000000;
   rs::TransportResult r;
-  if (!t.RunLattice(m.volume(), src, s, r))
+  if (!rs::testing::RunLattice(t, m.volume(), src, s, rs::testing::LatticeControls(), r))
   {
     std::printf("FAIL: %s\n", t.LastError().c_str());
     ok = false;

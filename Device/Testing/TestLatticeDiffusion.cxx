@@ -4,6 +4,7 @@
 // ln(r phi) against r must equal -mu_eff = -sqrt(3 sigma_a sigma_t) within 5%,
 // along an axis and along the body diagonal. The naive mapping of the lattice
 // scattering parameter (s = sigma_s h) is printed for comparison.
+#include "rsDeviceTesting.h"
 #include "rsLatticeTestUtilities.h"
 
 namespace
@@ -43,7 +44,7 @@ int TestLatticeDiffusion(int, char*[])
   s.convergenceThreshold = 1e-5;
   rs::LightTransport transport;
   rs::TransportResult r;
-  if (!transport.RunLattice(m.volume(), src, s, r))
+  if (!rs::testing::RunLattice(transport, m.volume(), src, s, rs::testing::LatticeControls(), r))
   {
     std::printf("FAIL: %s\n", transport.LastError().c_str());
     return 1;

@@ -1,0 +1,24 @@
+# Tests of the device layer (the OpenCL passes, no VTK): one driver, as VTK's
+# create_test_sourcelist style. They reach the passes through the testing
+# interface rsDeviceTesting.h.
+set(device_tests
+  TestGradientIndexPath.cxx
+  TestLatticeConservation.cxx
+  TestLatticeDiffusion.cxx
+  TestLatticeRefractiveIndex.cxx
+  TestLatticeConvergence.cxx
+  TestLatticeTwoLayer.cxx
+  TestViewPass.cxx
+  TestRegressionBaseline.cxx)
+create_test_sourcelist(device_test_sources RefractiveScatteringDeviceTests.cxx ${device_tests})
+add_executable(RefractiveScatteringDeviceTests ${device_test_sources} rsLatticeTestUtilities.h)
+target_link_libraries(RefractiveScatteringDeviceTests PRIVATE RefractiveScatteringDevice)
+target_compile_options(RefractiveScatteringDeviceTests PRIVATE ${rs_warning_flags})
+# The outputs of the passes saved from an earlier commit (TestRegressionBaseline).
+target_compile_definitions(RefractiveScatteringDeviceTests PRIVATE
+  RS_REGRESSION_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/RegressionBaseline")
+foreach (test IN LISTS device_tests)
+  get_filename_component(name "${test}" NAME_WE)
+  add_test(NAME RefractiveScatteringDevice-${name}
+    COMMAND RefractiveScatteringDeviceTests ${name})
+endforeach ()

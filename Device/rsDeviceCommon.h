@@ -1,0 +1,104 @@
+/**
+ * @file rsDeviceCommon.h
+ * @brief Constants and small helpers shared by the passes (device layer, internal).
+ */
+#ifndef rsDeviceCommon_h
+#define rsDeviceCommon_h
+
+#include "rsCLBuffer.h"
+#include "rsScene.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+namespace rs
+{
+namespace device
+{
+
+// Russian roulette starts below this fraction of a ray's initial power.
+constexpr double RouletteThreshold = 1e-4;
+// Cells per brick edge for empty-space skipping.
+constexpr int BrickSize = 4;
+// Fixed-point units per unit of normalised power times h (see rsMarch.cl).
+constexpr double FixedScale = 72057594037927936.0; // 2^56
+
+inline cl::NDRange Range3(int x, int y, int z)
+{
+  return cl::NDRange(
+    static_cast<std::size_t>(x), static_cast<std::size_t>(y), static_cast<std::size_t>(z));
+}
+
+inline std::size_t RoundUp(std::size_t n, std::size_t m)
+{
+  return (n + m - 1) / m * m;
+}
+
+inline cl_int4 Int4(int x, int y, int z, int w = 0)
+{
+  cl_int4 v;
+  v.s[0] = x;
+  v.s[1] = y;
+  v.s[2] = z;
+  v.s[3] = w;
+  return v;
+}
+
+inline cl_float4 Float4(double x, double y, double z, double w = 0.0)
+{
+  cl_float4 v;
+  v.s[0] = static_cast<float>(x);
+  v.s[1] = static_cast<float>(y);
+  v.s[2] = static_cast<float>(z);
+  v.s[3] = static_cast<float>(w);
+  return v;
+}
+
+inline glm::dvec3 Vec3(const cl_float4& v)
+{
+  return glm::dvec3(v.s[0], v.s[1], v.s[2]);
+}
+
+/** A float literal for a build option that reproduces the float exactly. */
+inline std::string FloatLiteral(double v)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.9ef", v);
+  return buf;
+}
+
+/** A non-zero 32-bit seed from a 64-bit value (SplitMix64 finaliser). */
+inline std::uint32_t Hash32(std::uint64_t x)
+{
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  x ^= x >> 31;
+  const auto v = static_cast<std::uint32_t>(x);
+  return v ? v : 1u;
+}
+
+/** Volume of the dual cell of point (x, y, z), clipped to the points' bounds. */
+inline double DualCellVolume(const Grid& g, int x, int y, int z)
+{
+  const int p[3] = { x, y, z };
+  double v = 1.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    v *= g.spacing[a] * ((p[a] == 0 || p[a] == g.dims[a] - 1) ? 0.5 : 1.0);
+  }
+  return v;
+}
+
+/** Straight pieces a ray step of `stepSize` voxels can be cut into by grid planes. */
+inline int MaxPieces(double stepSize)
+{
+  return 3 * (static_cast<int>(std::floor(2.0 * stepSize)) + 1) + 1;
+}
+
+}
+}
+
+#endif

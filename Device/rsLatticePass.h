@@ -1,0 +1,117 @@
+/**
+ * @file rsLatticePass.h
+ * @brief The lattice-Boltzmann diffusion of the scattered power (device layer, internal).
+ *
+ * Holds the lattice's buffers (rsLattice.cl), injects scattered power from a
+ * fixed-point source buffer (the marching's two alternating stage buffers, or
+ * any other source of the same layout), runs launches of stepsPerLaunch steps
+ * on the diffusion queue, monitors convergence and reads the fluence back.
+ * Every buffer's size comes from one Layout, which Bytes() sums.
+ */
+#ifndef rsLatticePass_h
+#define rsLatticePass_h
+
+#include "rsInitPass.h"
+#include "rsResults.h"
+
+#include <vector>
+
+namespace rs
+{
+namespace testing
+{
+struct LatticeControls;
+}
+
+namespace device
+{
+
+class LatticePass
+{
+public:
+  explicit LatticePass(CLContext& context)
+    : Context(context)
+  {
+  }
+
+  /** Device memory of the lattice on the grid g. */
+  static std::uint64_t Bytes(const Grid& g, int blockSize, bool global, bool active);
+
+  /**
+   * Allocates the stage buffers and, with multiple scattering, the lattice;
+   * `controls` (tests only) make the walls reflect or fix the step count.
+   */
+  void Setup(const PreparedVolume& vol, const MaterialVolume& m, const TransportSettings& settings,
+    const testing::LatticeControls* controls = nullptr);
+
+  bool Active() const { return this->active; }
+
+  /** The stage buffer the transfer of `chunk` writes, and what it must wait for. */
+  CLBuffer<cl_ulong>& StageFor(std::uint64_t chunk, std::vector<cl::Event>& waits);
+  /** After the transfer of `chunk`: diffuse its stage while the next chunk marches. */
+  void AfterTransfer(std::uint64_t chunk, const cl::Event& transferDone);
+  /** Injects what the stage buffer `p` (0 or 1) holds and clears it. */
+  void InjectStage(int p, std::vector<cl::Event> waits = {});
+  /**
+   * Injects `source` (3 fixed-point channels per point, 1/FixedScale units of
+   * normalised power), then clears it; returns the event of the clear.
+   */
+  cl::Event Inject(CLBuffer<cl_ulong>& source, std::vector<cl::Event> waits);
+
+  /**
+   * Runs launches until the estimated remaining fluence falls under the
+   * threshold (geometric tail from the ratio of successive increments), or
+   * maxIterations, or exactly the test's fixedSteps.
+   */
+  void Converge(const TransportSettings& settings, const glm::dvec3& expected, LatticeStats& stats,
+    const ProgressCallback& progress);
+  /** Reads back the fluence and the budget. */
+  void Finish(const Grid& g, double powerNorm, TransportResult& result);
+
+private:
+  /** Element counts of every buffer, for Bytes() and Setup(). */
+  struct Layout
+  {
+    std::size_t stage = 0;    // each of the two stages, ulong (3 per point)
+    std::size_t perPoint = 0; // each of P0-P2, phi, phiC, dphi, absorbed, escaped, injected, spill
+    std::size_t f = 0;        // f and, for the global lattice, its double buffer; float4
+    std::size_t fBuffers = 0;
+    std::size_t iface = 0; // each of the two interface halves, float4
+    std::uint64_t Bytes(bool active) const;
+  };
+  static Layout MakeLayout(const Grid& g, int blockSize, bool global);
+
+  void Build(const TransportSettings& settings, bool reflect);
+  void SetupMonitor(const MaterialVolume& m);
+  void Launch();
+  void Monitor(glm::dvec3& total, glm::dvec3& increment);
+
+  CLContext& Context;
+  bool active = false; // false: only the stage buffers (multiple scattering off)
+  bool blocked = true;
+  bool concurrent = true;
+  int fixedSteps = 0;
+  int dims[3] = { 0, 0, 0 };
+  std::size_t count = 0;
+  int blockEdge = 4; // b
+  int nb[3] = { 0, 0, 0 };
+  std::size_t nBlocks = 0;
+  int stepsPerLaunch = 8;
+  int parity = 0; // interface half that the next launch reads
+  std::uint64_t steps = 0;
+  CLBuffer<cl_ulong> stage[2];
+  CLBuffer<cl_float4> P0, P1, P2, f, fAlt, iface[2], phi, phiC, dphi, absorbed, escaped, injected,
+    spill, sigmaS, sums;
+  CLBuffer<cl_int> sites;
+  cl::Kernel kParams, kSpill, kInject, kClear, kBlock, kGlobal, kMonitor;
+  cl::Event injectDone[2];
+  std::vector<cl::Event> events; // for the device time
+  int nSites = 0;
+  static constexpr int MonitorGroups = 16;
+  static constexpr int MonitorLocal = 64;
+};
+
+}
+}
+
+#endif

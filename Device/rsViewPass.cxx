@@ -1,0 +1,237 @@
+#include "rsViewPass.h"
+
+#include "rsDeviceCommon.h"
+#include "rsMarchKernel.h"
+#include "rsMarchPass.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace rs
+{
+namespace device
+{
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+/** rs_view's encoding of the light type (the view block's light records). */
+double LightTypeCode(Light::Type t)
+{
+  return t == Light::Type::Directional ? 0.0 : (t == Light::Type::Point ? 1.0 : 2.0);
+}
+}
+
+//------------------------------------------------------------------------------
+std::vector<cl_float4> ViewPass::ViewBlock(const PreparedVolume& vol,
+  const std::vector<Light>& lights, const PlaneIrradiance& plane, const ViewSettings& view) const
+{
+  const double h = vol.h;
+  auto K = [&](const glm::dvec3& p) { return vol.ToKernel(p); };
+  const Camera& cam = view.camera;
+  glm::dvec3 f, r, u;
+  CameraFrame(cam, f, r, u);
+  std::vector<cl_float4> P(13 + 4 * lights.size(), Float4(0, 0, 0, 0));
+  const glm::dvec3 cp = K(cam.position);
+  P[0] = Float4(cp.x, cp.y, cp.z, cam.parallelProjection ? 1.0 : 0.0);
+  P[1] = Float4(f.x, f.y, f.z, std::tan(0.5 * cam.viewAngle * Pi / 180.0));
+  P[2] = Float4(r.x, r.y, r.z, cam.parallelScale / h);
+  P[3] = Float4(u.x, u.y, u.z, static_cast<double>(cam.width) / cam.height);
+  const GroundPlane& gp = view.plane;
+  if (gp.enabled)
+  {
+    const glm::dvec3 o = K(gp.origin), N = gp.unitNormal(), U = gp.axisU(), V = gp.axisV();
+    P[4] = Float4(o.x, o.y, o.z, 1.0);
+    P[5] = Float4(N.x, N.y, N.z, gp.checkerboard ? 1.0 : 0.0);
+    P[6] = Float4(U.x, U.y, U.z, gp.checkerSize / h);
+    P[7] = Float4(V.x, V.y, V.z, gp.checkerDarkFactor);
+    P[8] = Float4(gp.albedo.x, gp.albedo.y, gp.albedo.z);
+    const glm::dvec3 rel = plane.origin - gp.origin;
+    P[9] = Float4(glm::dot(rel, U) / h, glm::dot(rel, V) / h, plane.texel / h, h);
+  }
+  else
+  {
+    P[9] = Float4(0, 0, 1, h);
+  }
+  const EnvironmentMap* env =
+    view.environment && !view.environment->empty() ? view.environment : nullptr;
+  if (env)
+  {
+    const glm::dvec3 eu = glm::normalize(env->up);
+    const glm::dvec3 er = glm::normalize(env->right - glm::dot(env->right, eu) * eu);
+    const glm::dvec3 ef = glm::cross(eu, er);
+    P[10] = Float4(eu.x, eu.y, eu.z, 1.0);
+    P[11] = Float4(er.x, er.y, er.z);
+    P[12] = Float4(ef.x, ef.y, ef.z);
+  }
+  for (std::size_t l = 0; l < lights.size(); ++l)
+  {
+    const Light& L = lights[l];
+    const glm::dvec3 pos = K(L.position);
+    const glm::dvec3 dir = glm::length(L.focalPoint - L.position) > 0.0
+      ? glm::normalize(L.focalPoint - L.position)
+      : glm::dvec3(0.0, 0.0, -1.0);
+    const glm::dvec3 E = L.strength();
+    P[13 + 4 * l] = Float4(LightTypeCode(L.type), std::cos(L.coneAngle * Pi / 180.0), 0, 0);
+    P[14 + 4 * l] = Float4(pos.x, pos.y, pos.z);
+    P[15 + 4 * l] = Float4(dir.x, dir.y, dir.z);
+    P[16 + 4 * l] = Float4(E.x, E.y, E.z);
+  }
+  return P;
+}
+
+//------------------------------------------------------------------------------
+void ViewPass::Run(const PreparedVolume& vol, const MaterialVolume& material,
+  const std::vector<float>& irradiance, const std::vector<Light>& lights,
+  const PlaneIrradiance& plane, const TransportSettings& settings, const ViewSettings& view,
+  ViewResult& result, const ProgressCallback& progress)
+{
+  CLContext& ctx = this->Context;
+  cl::CommandQueue& q = ctx.Queue();
+  const Grid& g = material.grid;
+  const std::size_t n = g.numberOfPoints();
+  const GroundPlane& gp = view.plane;
+  const std::size_t texels =
+    static_cast<std::size_t>(std::max(plane.nu, 0)) * std::max(plane.nv, 0);
+
+  // sigma_t and the in-scattering source S = sigma_s phi / (4 pi n^2), per h.
+  const double h = vol.h;
+  std::vector<cl_float4> st(n), src(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double ni = material.n ? material.n[i] : 1.0;
+    const double k = h / (4.0 * Pi * ni * ni);
+    st[i] = Float4(h * (material.sigma_s[3 * i] + material.sigma_a[3 * i]),
+      h * (material.sigma_s[3 * i + 1] + material.sigma_a[3 * i + 1]),
+      h * (material.sigma_s[3 * i + 2] + material.sigma_a[3 * i + 2]));
+    src[i] = Float4(k * material.sigma_s[3 * i] * irradiance[3 * i],
+      k * material.sigma_s[3 * i + 1] * irradiance[3 * i + 1],
+      k * material.sigma_s[3 * i + 2] * irradiance[3 * i + 2]);
+  }
+  const Camera& cam = view.camera;
+  const int W = cam.width, H = cam.height;
+  const std::size_t pixels = static_cast<std::size_t>(W) * H;
+  const std::uint64_t need = n * 32 + pixels * (view.exitDirections ? 52 : 36) + texels * 16;
+  const std::uint64_t limit = ctx.MemoryLimit();
+  const std::uint64_t used = InitPass::Bytes(g, vol.pad);
+  if (used + need > limit)
+  {
+    std::ostringstream os;
+    os << "out of device memory: the view pass needs " << (used + need) / 1048576.0 << " MiB on "
+       << ctx.DeviceName() << ", which offers " << limit / 1048576.0 << " MiB";
+    throw Failure(os.str());
+  }
+  CLBuffer<cl_float4> bSt(ctx, "sigma_t", n, CL_MEM_READ_ONLY);
+  CLBuffer<cl_float4> bSrc(ctx, "source", n, CL_MEM_READ_ONLY);
+  bSt.Write(q, st);
+  bSrc.Write(q, src);
+
+  const std::vector<cl_float4> P = this->ViewBlock(vol, lights, plane, view);
+  CLBuffer<cl_float4> bP(ctx, "view", P.size(), CL_MEM_READ_ONLY);
+  bP.Write(q, P);
+
+  std::vector<cl_float4> planeE(std::max<std::size_t>(texels, 1), Float4(0, 0, 0));
+  for (std::size_t t = 0; gp.enabled && t < texels; ++t)
+  {
+    planeE[t] =
+      Float4(plane.irradiance[3 * t], plane.irradiance[3 * t + 1], plane.irradiance[3 * t + 2]);
+  }
+  CLBuffer<cl_float4> bPlane(ctx, "plane_E", planeE.size(), CL_MEM_READ_ONLY);
+  bPlane.Write(q, planeE);
+  const EnvironmentMap* env =
+    view.environment && !view.environment->empty() ? view.environment : nullptr;
+  const std::size_t envPixels = env ? static_cast<std::size_t>(env->width) * env->height : 1;
+  std::vector<cl_float4> envData(envPixels, Float4(0, 0, 0));
+  for (std::size_t t = 0; env && t < envPixels; ++t)
+  {
+    envData[t] = Float4(env->radiance[3 * t], env->radiance[3 * t + 1], env->radiance[3 * t + 2]);
+  }
+  CLBuffer<cl_float4> bEnv(ctx, "environment", envPixels, CL_MEM_READ_ONLY);
+  bEnv.Write(q, envData);
+
+  this->radiance = CLBuffer<cl_float4>(ctx, "radiance", pixels);
+  this->transmittance = CLBuffer<cl_float4>(ctx, "transmittance", pixels);
+  this->exitDirection = CLBuffer<cl_float4>(ctx, "exit_dir", view.exitDirections ? pixels : 1);
+  this->steps = CLBuffer<cl_uint>(ctx, "steps", pixels);
+
+  cl::Program& program =
+    ctx.Program("rsMarch.cl", rsMarchKernel, MarchPass::KernelDefines(settings));
+  if (gp.enabled && texels > 0)
+  {
+    // The unobstructed light, blurred like the deposits, into the map.
+    cl::Kernel kd(program, "rs_plane_direct_map");
+    SetArgs(kd, bPlane, bP, Int4(plane.nu, plane.nv, static_cast<int>(lights.size())), vol.Dims(),
+      vol.pad, vol.Spacing());
+    cl::Event e;
+    q.enqueueNDRangeKernel(kd, cl::NullRange,
+      cl::NDRange(RoundUp(static_cast<std::size_t>(plane.nu), 8),
+        RoundUp(static_cast<std::size_t>(plane.nv), 8)),
+      cl::NDRange(8, 8), nullptr, &e);
+    e.wait();
+    result.seconds += EventSeconds(e);
+  }
+  const cl_int4 image = Int4(W, H, cam.samplesPerPixel, static_cast<cl_int>(Hash32(settings.seed)));
+  const cl_int4 counts = Int4(gp.enabled ? plane.nu : 0, gp.enabled ? plane.nv : 0,
+    static_cast<int>(lights.size()), vol.MaxSteps(settings.stepSize));
+  cl_int2 envDims;
+  envDims.s[0] = env ? env->width : 1;
+  envDims.s[1] = env ? env->height : 1;
+  cl::Kernel kv(program, "rs_view");
+  SetArgs(kv, vol.gradN, bSt, bSrc, vol.cellOcc, vol.brickOcc, bPlane, bEnv, bP, this->radiance,
+    this->transmittance, this->exitDirection, this->steps, vol.Dims(), vol.pad, vol.Spacing(),
+    image, counts, envDims);
+  const cl_uint rowArg = 18;
+  // Bands of rows, so that progress is reported and an abort stops promptly.
+  const int rows = std::max(1, std::min(H, static_cast<int>(65536 / std::max(W, 1))));
+  for (int row0 = 0; row0 < H; row0 += rows)
+  {
+    SetArgsFrom(kv, rowArg, row0, rows, static_cast<cl_int>(view.exitDirections ? 1 : 0));
+    cl::Event e;
+    q.enqueueNDRangeKernel(kv, cl::NullRange,
+      cl::NDRange(RoundUp(static_cast<std::size_t>(W), 8),
+        RoundUp(static_cast<std::size_t>(std::min(rows, H - row0)), 8)),
+      cl::NDRange(8, 8), nullptr, &e);
+    e.wait();
+    result.seconds += EventSeconds(e);
+    if (progress && !progress(std::min(1.0, static_cast<double>(row0 + rows) / H)))
+    {
+      throw Failure("aborted");
+    }
+  }
+  this->ReadImage(view, pixels, result);
+}
+
+//------------------------------------------------------------------------------
+void ViewPass::ReadImage(const ViewSettings& view, std::size_t pixels, ViewResult& result)
+{
+  cl::CommandQueue& q = this->Context.Queue();
+  std::vector<cl_float4> rad(pixels), tr(pixels), ex(view.exitDirections ? pixels : 0);
+  std::vector<cl_uint> steps(pixels);
+  this->radiance.Read(q, rad.data(), pixels, false);
+  this->transmittance.Read(q, tr.data(), pixels, false);
+  if (view.exitDirections)
+  {
+    this->exitDirection.Read(q, ex.data(), pixels, false);
+  }
+  this->steps.Read(q, steps.data(), pixels, true);
+  result.radiance.resize(3 * pixels);
+  result.transmittance.resize(3 * pixels);
+  result.exitDirection.resize(view.exitDirections ? 3 * pixels : 0);
+  for (std::size_t p = 0; p < pixels; ++p)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      result.radiance[3 * p + c] = rad[p].s[c];
+      result.transmittance[3 * p + c] = tr[p].s[c];
+      if (view.exitDirections)
+      {
+        result.exitDirection[3 * p + c] = ex[p].s[c];
+      }
+    }
+    result.steps += steps[p];
+  }
+}
+
+}
+}

@@ -1,0 +1,53 @@
+/**
+ * @file rsViewPass.h
+ * @brief The view pass: camera rays through the prepared volume (device layer, internal).
+ *
+ * One work item per pixel marches the camera ray with the light's ray
+ * equation and integrates the basic radiance L/n^2 against the in-scattering
+ * source sigma_s phi / (4 pi n^2) (rsView.h states the conventions); rays
+ * leaving the volume see the ground plane, lit by the deposits of the light
+ * pass plus the unobstructed light, or the environment.
+ */
+#ifndef rsViewPass_h
+#define rsViewPass_h
+
+#include "rsInitPass.h"
+#include "rsResults.h"
+#include "rsView.h"
+
+#include <vector>
+
+namespace rs
+{
+namespace device
+{
+
+class ViewPass
+{
+public:
+  explicit ViewPass(CLContext& context)
+    : Context(context)
+  {
+  }
+
+  /** Renders `view` of the prepared volume `vol` (see LightTransport::Render). */
+  void Run(const PreparedVolume& vol, const MaterialVolume& material,
+    const std::vector<float>& irradiance, const std::vector<Light>& lights,
+    const PlaneIrradiance& plane, const TransportSettings& settings, const ViewSettings& view,
+    ViewResult& result, const ProgressCallback& progress);
+
+private:
+  /** The view block: camera, plane, environment and lights in kernel units. */
+  std::vector<cl_float4> ViewBlock(const PreparedVolume& vol, const std::vector<Light>& lights,
+    const PlaneIrradiance& plane, const ViewSettings& view) const;
+  void ReadImage(const ViewSettings& view, std::size_t pixels, ViewResult& result);
+
+  CLContext& Context;
+  CLBuffer<cl_float4> radiance, transmittance, exitDirection;
+  CLBuffer<cl_uint> steps;
+};
+
+}
+}
+
+#endif
