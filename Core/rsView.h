@@ -3,7 +3,7 @@
  * @brief The view pass's scene description: camera, ground plane, environment map.
  *
  * Part of the pure C++ core (no VTK, no OpenCL types). Conventions shared by
- * the OpenCL view pass (rsView.cl), the filter and any reference renderer:
+ * the OpenCL view pass (Device/Kernels/rsView.cl), the filter and any reference renderer:
  *
  * Camera (vtkCamera's meaning): the view direction is FocalPoint - Position;
  * ViewUp is orthogonalised against it; ViewAngle is the vertical field of view

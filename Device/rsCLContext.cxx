@@ -1,5 +1,7 @@
 #include "rsCLContext.h"
 
+#include "rsCommonKernel.h"
+#include "rsDeviceTypesKernel.h"
 #include "rsLightTransport.h"
 
 #include <algorithm>
@@ -261,7 +263,9 @@ cl::Program& CLContext::Program(const char* name, const char* source, const Defi
   {
     return it->second;
   }
-  cl::Program program(this->Ctx, std::string(source));
+  // The shared types and the prelude, then the pass.
+  cl::Program program(
+    this->Ctx, std::string(rsDeviceTypesKernel) + "\n" + rsCommonKernel + "\n" + source);
   try
   {
     program.build({ this->Dev }, options.c_str());

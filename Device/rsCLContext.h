@@ -49,7 +49,10 @@ public:
    */
   void EnsureDevice(const std::string& spec);
 
-  /** The program built from the prelude and `source` with `defines` (cached). */
+  /**
+   * The program built from rsDeviceTypes.h, the prelude rsCommon.cl and the
+   * pass file `source` with `defines` (cached by pass name and defines).
+   */
   cl::Program& Program(const char* name, const char* source, const Defines& defines);
 
   /** Device memory this context may use (the device's, or the test cap). */

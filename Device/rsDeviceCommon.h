@@ -22,7 +22,7 @@ namespace device
 constexpr double RouletteThreshold = 1e-4;
 // Cells per brick edge for empty-space skipping.
 constexpr int BrickSize = 4;
-// Fixed-point units per unit of normalised power times h (see rsMarch.cl).
+// Fixed-point units per unit of normalised power times h (see rsMarch.cl, rs_add_fixed).
 constexpr double FixedScale = 72057594037927936.0; // 2^56
 
 inline cl::NDRange Range3(int x, int y, int z)

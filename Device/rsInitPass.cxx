@@ -76,6 +76,16 @@ int PreparedVolume::MaxSteps(double stepSize) const
     std::min(1e9, 16.0 * (this->pd[0] + this->pd[1] + this->pd[2]) / stepSize));
 }
 
+rs_volume PreparedVolume::Geometry(double stepSize) const
+{
+  rs_volume v{};
+  v.spacing = this->Spacing();
+  v.dims = this->Dims();
+  v.pad = this->pad;
+  v.max_steps = this->MaxSteps(stepSize);
+  return v;
+}
+
 //------------------------------------------------------------------------------
 std::uint64_t InitPass::Bytes(const Grid& g, int pad)
 {

@@ -13,6 +13,7 @@
 #define rsInitPass_h
 
 #include "rsCLBuffer.h"
+#include "rsDeviceTypes.h"
 #include "rsScene.h"
 #include "rsSettings.h"
 
@@ -44,6 +45,8 @@ struct PreparedVolume
   cl_float4 Spacing() const;
   /** Ray-equation steps at most: 16 crossings of the padded grid. */
   int MaxSteps(double stepSize) const;
+  /** The geometry as the kernels take it, with the step limit for `stepSize`. */
+  rs_volume Geometry(double stepSize) const;
   /** World position to kernel units. */
   glm::dvec3 ToKernel(const glm::dvec3& p) const { return (p - this->originPad) / this->h; }
 };

@@ -11,15 +11,6 @@ namespace rs
 namespace device
 {
 
-// Ray states and flags of rs_march (rsMarch.cl).
-namespace
-{
-constexpr cl_uint RayAlive = 0u;          // RS_ALIVE
-constexpr cl_uint RayCapped = 3u;         // RS_CAPPED
-constexpr cl_uint FlagEntered = 1u;       // RS_FLAG_ENTERED
-constexpr cl_uint FlagInitDirection = 2u; // RS_FLAG_INIT_V
-}
-
 //------------------------------------------------------------------------------
 PlaneDeposits::PlaneDeposits(CLContext& context, const PreparedVolume& vol, const GroundPlane& gp,
   const PlaneIrradiance& geometry)
@@ -30,14 +21,16 @@ PlaneDeposits::PlaneDeposits(CLContext& context, const PreparedVolume& vol, cons
   const glm::dvec3 o = vol.ToKernel(gp.origin);
   const glm::dvec3 N = gp.unitNormal(), U = gp.axisU(), V = gp.axisV();
   const glm::dvec3 rel = geometry.origin - gp.origin;
-  this->o = Float4(o.x, o.y, o.z, 1.0);
-  this->n = Float4(N.x, N.y, N.z);
-  this->u = Float4(U.x, U.y, U.z);
-  this->v = Float4(V.x, V.y, V.z);
-  this->map =
+  this->map = rs_plane_map{};
+  this->map.origin = Float4(o.x, o.y, o.z, 1.0);
+  this->map.normal = Float4(N.x, N.y, N.z);
+  this->map.u = Float4(U.x, U.y, U.z);
+  this->map.v = Float4(V.x, V.y, V.z);
+  this->map.map =
     Float4(glm::dot(rel, U) / vol.h, glm::dot(rel, V) / vol.h, geometry.texel / vol.h, 0.0);
-  this->dims.s[0] = geometry.nu;
-  this->dims.s[1] = geometry.nv;
+  this->map.dims.s[0] = geometry.nu;
+  this->map.dims.s[1] = geometry.nv;
+  this->map.scale = static_cast<cl_float>(FixedScale);
 }
 
 void PlaneDeposits::Read(cl::CommandQueue& q, double powerNorm, PlaneIrradiance& out) const
@@ -155,30 +148,28 @@ void MarchPass::Run(const PreparedVolume& vol, const RaySet& rays, double powerN
   b.march = cl::Kernel(program, "rs_march");
   b.transfer = cl::Kernel(program, "rs_transfer");
   const PlaneDeposits* plane = targets.plane;
-  const cl_float4 off = Float4(0, 0, 0, 0);
-  cl_int2 noDims;
-  noDims.s[0] = noDims.s[1] = 0;
-  // Arguments after the ray count: the volume, the plane and the fixed-point scale.
-  SetArgsFrom(b.march, 9, b.hist, b.count, vol.sigmaS, vol.sigmaA, vol.gradN, vol.flag, vol.cellOcc,
-    vol.brickOcc, b.alive, b.path, pathMax, vol.MaxSteps(settings.stepSize));
-  SetArgsFrom(b.march, 22, vol.Dims(), vol.pad, vol.Spacing());
+  rs_march_params params{};
+  params.volume = vol.Geometry(settings.stepSize);
+  params.path_max = pathMax;
   if (plane)
   {
-    SetArgsFrom(
-      b.march, 25, plane->acc, plane->o, plane->n, plane->u, plane->v, plane->map, plane->dims);
+    params.plane = plane->map;
   }
   else
   {
-    SetArgsFrom(b.march, 25, b.dummyAcc, off, off, off, off, Float4(0, 0, 1, 0), noDims);
+    params.plane.map = Float4(0, 0, 1, 0);
+    params.plane.scale = static_cast<cl_float>(FixedScale);
   }
-  SetArgsFrom(b.march, 32, static_cast<cl_float>(FixedScale));
+  // The buffers after the rays' state and tallies.
+  SetArgsFrom(b.march, 9, b.hist, b.count, vol.sigmaS, vol.sigmaA, vol.gradN, vol.flag, vol.cellOcc,
+    vol.brickOcc, b.alive, b.path, plane ? plane->acc : b.dummyAcc);
 
   const std::size_t total = rays.size();
   const std::size_t nBatches = (total + b.capacity - 1) / b.capacity;
   for (std::size_t b0 = 0, bi = 0; b0 < total; b0 += b.capacity, ++bi)
   {
     const std::size_t nb = std::min(b.capacity, total - b0);
-    this->Upload(b, vol, rays, b0, nb, powerNorm, settings.seed);
+    this->Upload(b, vol, rays, b0, nb, powerNorm, settings.seed, params);
     this->Chunks(b, targets, bi, nBatches, result, progress, chunk);
     this->Tally(b, vol, b0, powerNorm, targets, result);
   }
@@ -186,7 +177,7 @@ void MarchPass::Run(const PreparedVolume& vol, const RaySet& rays, double powerN
 
 //------------------------------------------------------------------------------
 void MarchPass::Upload(Batch& b, const PreparedVolume& vol, const RaySet& rays, std::size_t b0,
-  std::size_t nb, double powerNorm, std::uint64_t seed)
+  std::size_t nb, double powerNorm, std::uint64_t seed, rs_march_params& params)
 {
   cl::CommandQueue& q = this->Context.Queue();
   b.size = nb;
@@ -200,9 +191,9 @@ void MarchPass::Upload(Batch& b, const PreparedVolume& vol, const RaySet& rays, 
     b.hP[i] = Float4(P.x, P.y, P.z, std::max(P.x, std::max(P.y, P.z)));
     cl_uint4 meta;
     meta.s[0] = Hash32((seed << 32) ^ (b0 + i));
-    meta.s[1] = RayAlive;
+    meta.s[1] = cl_uint(RS_ALIVE);
     meta.s[2] = 0; // steps
-    meta.s[3] = FlagInitDirection;
+    meta.s[3] = cl_uint(RS_FLAG_INIT_V);
     b.hmeta[i] = meta;
   }
   b.x.Write(q, b.hx.data(), nb);
@@ -214,7 +205,8 @@ void MarchPass::Upload(Batch& b, const PreparedVolume& vol, const RaySet& rays, 
     t->Write(q, b.zero.data(), nb);
   }
   SetArgs(b.march, b.x, b.v, b.P, b.meta, b.tAbs, b.tSc, b.tEsc, b.tEnt, b.tRou);
-  SetArgsFrom(b.march, 21, static_cast<cl_int>(nb));
+  params.num_rays = static_cast<cl_int>(nb);
+  SetArgsFrom(b.march, 20, params);
 }
 
 //------------------------------------------------------------------------------
@@ -301,7 +293,8 @@ void MarchPass::Tally(Batch& b, const PreparedVolume& vol, std::size_t b0, doubl
     add(result.budget.rouletteNet, b.rR[i]);
     // Capped (or still alive) rays that entered the medium: still in flight.
     const cl_uint state = b.hmeta[i].s[1];
-    if ((state == RayCapped || state == RayAlive) && (b.hmeta[i].s[3] & FlagEntered))
+    if ((state == cl_uint(RS_CAPPED) || state == cl_uint(RS_ALIVE)) &&
+      (b.hmeta[i].s[3] & cl_uint(RS_FLAG_ENTERED)))
     {
       add(result.budget.inFlight, b.hP[i]);
     }

@@ -29,8 +29,7 @@ class LatticePass;
 struct PlaneDeposits
 {
   CLBuffer<cl_ulong> acc; // 3 fixed-point channels per texel
-  cl_float4 o, n, u, v, map;
-  cl_int2 dims;
+  rs_plane_map map;       // the map's geometry, as rs_march takes it
 
   /** The map `geometry` of `plane` in the kernel units of `vol`, zeroed. */
   PlaneDeposits(CLContext& context, const PreparedVolume& vol, const GroundPlane& plane,
@@ -75,7 +74,7 @@ public:
 private:
   struct Batch;
   void Upload(Batch& b, const PreparedVolume& vol, const RaySet& rays, std::size_t first,
-    std::size_t count, double powerNorm, std::uint64_t seed);
+    std::size_t count, double powerNorm, std::uint64_t seed, rs_march_params& params);
   void Chunks(Batch& b, const MarchTargets& targets, std::size_t batchIndex, std::size_t batches,
     TransportResult& result, const ProgressCallback& progress, const ChunkCallback& chunk);
   void Tally(Batch& b, const PreparedVolume& vol, std::size_t first, double powerNorm,

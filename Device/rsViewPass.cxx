@@ -1,8 +1,8 @@
 #include "rsViewPass.h"
 
 #include "rsDeviceCommon.h"
-#include "rsMarchKernel.h"
 #include "rsMarchPass.h"
+#include "rsViewKernel.h"
 
 #include <algorithm>
 #include <sstream>
@@ -16,43 +16,43 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
-/** rs_view's encoding of the light type (the view block's light records). */
-double LightTypeCode(Light::Type t)
+rs_int LightType(Light::Type t)
 {
-  return t == Light::Type::Directional ? 0.0 : (t == Light::Type::Point ? 1.0 : 2.0);
+  return t == Light::Type::Directional ? RS_LIGHT_DIRECTIONAL
+                                       : (t == Light::Type::Point ? RS_LIGHT_POINT : RS_LIGHT_SPOT);
 }
 }
 
 //------------------------------------------------------------------------------
-std::vector<cl_float4> ViewPass::ViewBlock(const PreparedVolume& vol,
-  const std::vector<Light>& lights, const PlaneIrradiance& plane, const ViewSettings& view) const
+rs_view_params ViewPass::ViewParams(
+  const PreparedVolume& vol, const PlaneIrradiance& plane, const ViewSettings& view)
 {
   const double h = vol.h;
-  auto K = [&](const glm::dvec3& p) { return vol.ToKernel(p); };
   const Camera& cam = view.camera;
   glm::dvec3 f, r, u;
   CameraFrame(cam, f, r, u);
-  std::vector<cl_float4> P(13 + 4 * lights.size(), Float4(0, 0, 0, 0));
-  const glm::dvec3 cp = K(cam.position);
-  P[0] = Float4(cp.x, cp.y, cp.z, cam.parallelProjection ? 1.0 : 0.0);
-  P[1] = Float4(f.x, f.y, f.z, std::tan(0.5 * cam.viewAngle * Pi / 180.0));
-  P[2] = Float4(r.x, r.y, r.z, cam.parallelScale / h);
-  P[3] = Float4(u.x, u.y, u.z, static_cast<double>(cam.width) / cam.height);
+  rs_view_params P{};
+  const glm::dvec3 cp = vol.ToKernel(cam.position);
+  P.cam_pos = Float4(cp.x, cp.y, cp.z, cam.parallelProjection ? 1.0 : 0.0);
+  P.cam_fwd = Float4(f.x, f.y, f.z, std::tan(0.5 * cam.viewAngle * Pi / 180.0));
+  P.cam_right = Float4(r.x, r.y, r.z, cam.parallelScale / h);
+  P.cam_up = Float4(u.x, u.y, u.z, static_cast<double>(cam.width) / cam.height);
   const GroundPlane& gp = view.plane;
   if (gp.enabled)
   {
-    const glm::dvec3 o = K(gp.origin), N = gp.unitNormal(), U = gp.axisU(), V = gp.axisV();
-    P[4] = Float4(o.x, o.y, o.z, 1.0);
-    P[5] = Float4(N.x, N.y, N.z, gp.checkerboard ? 1.0 : 0.0);
-    P[6] = Float4(U.x, U.y, U.z, gp.checkerSize / h);
-    P[7] = Float4(V.x, V.y, V.z, gp.checkerDarkFactor);
-    P[8] = Float4(gp.albedo.x, gp.albedo.y, gp.albedo.z);
+    const glm::dvec3 o = vol.ToKernel(gp.origin), N = gp.unitNormal(), U = gp.axisU(),
+                     V = gp.axisV();
+    P.plane_o = Float4(o.x, o.y, o.z, 1.0);
+    P.plane_n = Float4(N.x, N.y, N.z, gp.checkerboard ? 1.0 : 0.0);
+    P.plane_u = Float4(U.x, U.y, U.z, gp.checkerSize / h);
+    P.plane_v = Float4(V.x, V.y, V.z, gp.checkerDarkFactor);
+    P.albedo = Float4(gp.albedo.x, gp.albedo.y, gp.albedo.z);
     const glm::dvec3 rel = plane.origin - gp.origin;
-    P[9] = Float4(glm::dot(rel, U) / h, glm::dot(rel, V) / h, plane.texel / h, h);
+    P.plane_map = Float4(glm::dot(rel, U) / h, glm::dot(rel, V) / h, plane.texel / h, h);
   }
   else
   {
-    P[9] = Float4(0, 0, 1, h);
+    P.plane_map = Float4(0, 0, 1, h);
   }
   const EnvironmentMap* env =
     view.environment && !view.environment->empty() ? view.environment : nullptr;
@@ -61,24 +61,32 @@ std::vector<cl_float4> ViewPass::ViewBlock(const PreparedVolume& vol,
     const glm::dvec3 eu = glm::normalize(env->up);
     const glm::dvec3 er = glm::normalize(env->right - glm::dot(env->right, eu) * eu);
     const glm::dvec3 ef = glm::cross(eu, er);
-    P[10] = Float4(eu.x, eu.y, eu.z, 1.0);
-    P[11] = Float4(er.x, er.y, er.z);
-    P[12] = Float4(ef.x, ef.y, ef.z);
+    P.env_up = Float4(eu.x, eu.y, eu.z, 1.0);
+    P.env_right = Float4(er.x, er.y, er.z);
+    P.env_fwd = Float4(ef.x, ef.y, ef.z);
   }
+  return P;
+}
+
+//------------------------------------------------------------------------------
+std::vector<rs_light> ViewPass::Lights(const PreparedVolume& vol, const std::vector<Light>& lights)
+{
+  std::vector<rs_light> out(std::max<std::size_t>(lights.size(), 1), rs_light{});
   for (std::size_t l = 0; l < lights.size(); ++l)
   {
     const Light& L = lights[l];
-    const glm::dvec3 pos = K(L.position);
+    const glm::dvec3 pos = vol.ToKernel(L.position);
     const glm::dvec3 dir = glm::length(L.focalPoint - L.position) > 0.0
       ? glm::normalize(L.focalPoint - L.position)
       : glm::dvec3(0.0, 0.0, -1.0);
     const glm::dvec3 E = L.strength();
-    P[13 + 4 * l] = Float4(LightTypeCode(L.type), std::cos(L.coneAngle * Pi / 180.0), 0, 0);
-    P[14 + 4 * l] = Float4(pos.x, pos.y, pos.z);
-    P[15 + 4 * l] = Float4(dir.x, dir.y, dir.z);
-    P[16 + 4 * l] = Float4(E.x, E.y, E.z);
+    out[l].position = Float4(pos.x, pos.y, pos.z);
+    out[l].direction = Float4(dir.x, dir.y, dir.z);
+    out[l].strength = Float4(E.x, E.y, E.z);
+    out[l].type = LightType(L.type);
+    out[l].cos_cone = static_cast<cl_float>(std::cos(L.coneAngle * Pi / 180.0));
   }
-  return P;
+  return out;
 }
 
 //------------------------------------------------------------------------------
@@ -127,9 +135,12 @@ void ViewPass::Run(const PreparedVolume& vol, const MaterialVolume& material,
   bSt.Write(q, st);
   bSrc.Write(q, src);
 
-  const std::vector<cl_float4> P = this->ViewBlock(vol, lights, plane, view);
-  CLBuffer<cl_float4> bP(ctx, "view", P.size(), CL_MEM_READ_ONLY);
-  bP.Write(q, P);
+  const rs_view_params params = ViewPass::ViewParams(vol, plane, view);
+  CLBuffer<rs_view_params> bP(ctx, "view", 1, CL_MEM_READ_ONLY);
+  bP.Write(q, &params, 1);
+  const std::vector<rs_light> lightData = ViewPass::Lights(vol, lights);
+  CLBuffer<rs_light> bLights(ctx, "lights", lightData.size(), CL_MEM_READ_ONLY);
+  bLights.Write(q, lightData);
 
   std::vector<cl_float4> planeE(std::max<std::size_t>(texels, 1), Float4(0, 0, 0));
   for (std::size_t t = 0; gp.enabled && t < texels; ++t)
@@ -155,14 +166,13 @@ void ViewPass::Run(const PreparedVolume& vol, const MaterialVolume& material,
   this->exitDirection = CLBuffer<cl_float4>(ctx, "exit_dir", view.exitDirections ? pixels : 1);
   this->steps = CLBuffer<cl_uint>(ctx, "steps", pixels);
 
-  cl::Program& program =
-    ctx.Program("rsMarch.cl", rsMarchKernel, MarchPass::KernelDefines(settings));
+  cl::Program& program = ctx.Program("rsView.cl", rsViewKernel, MarchPass::KernelDefines(settings));
   if (gp.enabled && texels > 0)
   {
     // The unobstructed light, blurred like the deposits, into the map.
     cl::Kernel kd(program, "rs_plane_direct_map");
-    SetArgs(kd, bPlane, bP, Int4(plane.nu, plane.nv, static_cast<int>(lights.size())), vol.Dims(),
-      vol.pad, vol.Spacing());
+    SetArgs(kd, bPlane, bP, bLights, Int4(plane.nu, plane.nv, static_cast<int>(lights.size())),
+      vol.Geometry(settings.stepSize));
     cl::Event e;
     q.enqueueNDRangeKernel(kd, cl::NullRange,
       cl::NDRange(RoundUp(static_cast<std::size_t>(plane.nu), 8),
@@ -172,16 +182,16 @@ void ViewPass::Run(const PreparedVolume& vol, const MaterialVolume& material,
     result.seconds += EventSeconds(e);
   }
   const cl_int4 image = Int4(W, H, cam.samplesPerPixel, static_cast<cl_int>(Hash32(settings.seed)));
-  const cl_int4 counts = Int4(gp.enabled ? plane.nu : 0, gp.enabled ? plane.nv : 0,
-    static_cast<int>(lights.size()), vol.MaxSteps(settings.stepSize));
+  const cl_int4 counts =
+    Int4(gp.enabled ? plane.nu : 0, gp.enabled ? plane.nv : 0, static_cast<int>(lights.size()));
   cl_int2 envDims;
   envDims.s[0] = env ? env->width : 1;
   envDims.s[1] = env ? env->height : 1;
   cl::Kernel kv(program, "rs_view");
-  SetArgs(kv, vol.gradN, bSt, bSrc, vol.cellOcc, vol.brickOcc, bPlane, bEnv, bP, this->radiance,
-    this->transmittance, this->exitDirection, this->steps, vol.Dims(), vol.pad, vol.Spacing(),
-    image, counts, envDims);
-  const cl_uint rowArg = 18;
+  SetArgs(kv, vol.gradN, bSt, bSrc, vol.cellOcc, vol.brickOcc, bPlane, bEnv, bP, bLights,
+    this->radiance, this->transmittance, this->exitDirection, this->steps,
+    vol.Geometry(settings.stepSize), image, counts, envDims);
+  const cl_uint rowArg = 17;
   // Bands of rows, so that progress is reported and an abort stops promptly.
   const int rows = std::max(1, std::min(H, static_cast<int>(65536 / std::max(W, 1))));
   for (int row0 = 0; row0 < H; row0 += rows)

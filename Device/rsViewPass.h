@@ -37,9 +37,11 @@ public:
     ViewResult& result, const ProgressCallback& progress);
 
 private:
-  /** The view block: camera, plane, environment and lights in kernel units. */
-  std::vector<cl_float4> ViewBlock(const PreparedVolume& vol, const std::vector<Light>& lights,
-    const PlaneIrradiance& plane, const ViewSettings& view) const;
+  /** Camera, plane and environment in kernel units. */
+  static rs_view_params ViewParams(
+    const PreparedVolume& vol, const PlaneIrradiance& plane, const ViewSettings& view);
+  /** The lights in kernel units. */
+  static std::vector<rs_light> Lights(const PreparedVolume& vol, const std::vector<Light>& lights);
   void ReadImage(const ViewSettings& view, std::size_t pixels, ViewResult& result);
 
   CLContext& Context;

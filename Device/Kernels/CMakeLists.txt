@@ -1,10 +1,13 @@
-# The OpenCL kernels, embedded as strings into a small static library.
+# The OpenCL kernels, embedded as strings into a small static library: the
+# types shared with the host (rsDeviceTypes.h), the prelude of every program
+# (rsCommon.cl) and one file per pass. The host also includes rsDeviceTypes.h.
 include("${PROJECT_SOURCE_DIR}/cmake/rsEncodeKernel.cmake")
 
 set(rs_kernel_sources)
-foreach (kernel IN ITEMS rsInit rsMarch rsLattice)
+foreach (file IN ITEMS rsDeviceTypes.h rsCommon.cl rsInit.cl rsMarch.cl rsView.cl rsLattice.cl)
+  get_filename_component(kernel "${file}" NAME_WE)
   rs_encode_kernel(
-    INPUT         "${kernel}.cl"
+    INPUT         "${file}"
     NAME          "${kernel}Kernel"
     SOURCE_OUTPUT source
     HEADER_OUTPUT header)
@@ -12,4 +15,5 @@ foreach (kernel IN ITEMS rsInit rsMarch rsLattice)
 endforeach ()
 
 add_library(RefractiveScatteringKernels STATIC ${rs_kernel_sources})
-target_include_directories(RefractiveScatteringKernels PUBLIC "${CMAKE_CURRENT_BINARY_DIR}")
+target_include_directories(RefractiveScatteringKernels
+  PUBLIC "${CMAKE_CURRENT_BINARY_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}")

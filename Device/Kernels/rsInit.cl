@@ -15,27 +15,15 @@
  *   rs_cell_occupancy  a cell is occupied when one of its 8 corners is flagged
  *   rs_brick_occupancy a brick of RS_BRICK^3 cells is occupied when one cell is
  *
- * Compile-time constants (-D): RS_BRICK (cells per brick edge).
+ * Compile-time constants (-D): RS_BRICK (cells per brick edge). Needs
+ * rsDeviceTypes.h and rsCommon.cl before it (rs_lin).
  */
-
-#ifndef RS_BRICK
-#define RS_BRICK 4
-#endif
-
-#ifdef RS_INJECT_BUILD_ERROR
-#error "build failure injected by RS_INJECT_BUILD_ERROR (test only)"
-#endif
-
-inline int rs_lin(int i, int j, int k, int4 d)
-{
-  return i + d.x * (j + d.y * k);
-}
 
 /* Copies n of the material grid into the padded grid; vacuum (n = 1) outside. */
 __kernel void rs_pad_index(__global const float* n_in, __global float* n_pad, int4 dims, int pad)
 {
   const int i = get_global_id(0), j = get_global_id(1), k = get_global_id(2);
-  const int4 pd = (int4)(dims.x + 2 * pad, dims.y + 2 * pad, dims.z + 2 * pad, 0);
+  const int4 pd = rs_padded_dims(dims, pad);
   if (i >= pd.x || j >= pd.y || k >= pd.z)
   {
     return;
@@ -119,7 +107,7 @@ __kernel void rs_medium_points(__global const float4* sigma_s, __global const fl
   __global const float4* grad_n, __global uchar* medium, int4 dims, int pad, float eps)
 {
   const int i = get_global_id(0), j = get_global_id(1), k = get_global_id(2);
-  const int4 pd = (int4)(dims.x + 2 * pad, dims.y + 2 * pad, dims.z + 2 * pad, 0);
+  const int4 pd = rs_padded_dims(dims, pad);
   if (i >= pd.x || j >= pd.y || k >= pd.z)
   {
     return;

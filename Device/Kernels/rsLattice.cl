@@ -45,16 +45,7 @@
 #define RS_REFLECT 0
 #endif
 
-#ifdef RS_INJECT_BUILD_ERROR
-#error "build failure injected by RS_INJECT_BUILD_ERROR (test only)"
-#endif
-
 #define RS_B3 (RS_B * RS_B * RS_B)
-
-inline int rs_site(int x, int y, int z, int4 d)
-{
-  return x + d.x * (y + d.y * z);
-}
 
 inline int4 rs_dir(int i)
 {
@@ -139,7 +130,7 @@ __kernel void rs_lbl_spill_weights(__global const float4* P0, __global const flo
   {
     return;
   }
-  const int id = rs_site(r.x, r.y, r.z, dims);
+  const int id = rs_lin(r.x, r.y, r.z, dims);
   float4 sum = (float4)(0.0f);
   if (P0[id].w == 0.0f)
   {
@@ -150,7 +141,7 @@ __kernel void rs_lbl_spill_weights(__global const float4* P0, __global const flo
           const int4 q = r + (int4)(dx, dy, dz, 0);
           if (rs_inside(q, dims))
           {
-            const int qid = rs_site(q.x, q.y, q.z, dims);
+            const int qid = rs_lin(q.x, q.y, q.z, dims);
             if (P0[qid].w > 0.0f)
             {
               sum += (float4)(sigma_s[qid].xyz, 0.0f);
@@ -176,7 +167,7 @@ __kernel void rs_lbl_inject(__global const ulong* stage, __global float4* f,
     return;
   }
   const int count = dims.x * dims.y * dims.z;
-  const int id = rs_site(r.x, r.y, r.z, dims);
+  const int id = rs_lin(r.x, r.y, r.z, dims);
   if (P0[id].w == 0.0f)
   {
     return;
@@ -190,7 +181,7 @@ __kernel void rs_lbl_inject(__global const ulong* stage, __global float4* f,
         const int4 q = r + (int4)(dx, dy, dz, 0);
         if ((dx || dy || dz) && rs_inside(q, dims))
         {
-          const int qid = rs_site(q.x, q.y, q.z, dims);
+          const int qid = rs_lin(q.x, q.y, q.z, dims);
           if (P0[qid].w == 0.0f)
           {
             const float3 w = spill[qid].xyz;
@@ -259,7 +250,7 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
     return;
   }
   const int count = dims.x * dims.y * dims.z;
-  const int id = rs_site(r.x, r.y, r.z, dims);
+  const int id = rs_lin(r.x, r.y, r.z, dims);
   const float4 p0 = P0[id];
   if (p0.w == 0.0f)
   {
@@ -275,7 +266,7 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
   {
     const int4 src = r - rs_dir(i);
     const float4 own = f_in[(size_t)(i ^ 1) * count + id]; /* heading to src */
-    const int sid = rs_inside(src, dims) ? rs_site(src.x, src.y, src.z, dims) : 0;
+    const int sid = rs_inside(src, dims) ? rs_lin(src.x, src.y, src.z, dims) : 0;
     const float nsrc = rs_inside(src, dims) ? P0[sid].w : 0.0f;
     if (nsrc > 0.0f)
     {
@@ -326,7 +317,7 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   const int4 l = (int4)(lid % RS_B, (lid / RS_B) % RS_B, lid / (RS_B * RS_B), 0);
   const int4 r = bi * RS_B + l;
   const int count = dims.x * dims.y * dims.z;
-  const int id = rs_inside(r, dims) ? rs_site(r.x, r.y, r.z, dims) : 0;
+  const int id = rs_inside(r, dims) ? rs_lin(r.x, r.y, r.z, dims) : 0;
   const int active = rs_inside(r, dims) && P0[id].w > 0.0f; /* a medium site */
 
   float4 p0 = (float4)(0.0f, 0.0f, 0.0f, 1.0f), p1 = (float4)(1.0f), p2 = (float4)(0.0f);
@@ -349,7 +340,7 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
     const int4 src = r - c;
     const int4 ls = l - c;
     srcLocal[i] = 0;
-    nsrc[i] = rs_inside(src, dims) ? P0[rs_site(src.x, src.y, src.z, dims)].w : 0.0f;
+    nsrc[i] = rs_inside(src, dims) ? P0[rs_lin(src.x, src.y, src.z, dims)].w : 0.0f;
     if (nsrc[i] == 0.0f)
     {
       srcKind[i] = 2; /* vacuum: outside the grid or an empty voxel */

@@ -9,10 +9,14 @@ set(device_tests
   TestLatticeConvergence.cxx
   TestLatticeTwoLayer.cxx
   TestViewPass.cxx
-  TestRegressionBaseline.cxx)
+  TestRegressionBaseline.cxx
+  TestDeviceTypesLayout.cxx)
 create_test_sourcelist(device_test_sources RefractiveScatteringDeviceTests.cxx ${device_tests})
 add_executable(RefractiveScatteringDeviceTests ${device_test_sources} rsLatticeTestUtilities.h)
-target_link_libraries(RefractiveScatteringDeviceTests PRIVATE RefractiveScatteringDevice)
+# The layout test builds its own kernel against rsDeviceTypes.h with CLContext.
+target_link_libraries(RefractiveScatteringDeviceTests PRIVATE RefractiveScatteringDevice
+  RefractiveScatteringKernels OpenCL::OpenCL)
+target_compile_options(RefractiveScatteringDeviceTests PRIVATE -Wno-ignored-attributes)
 target_compile_options(RefractiveScatteringDeviceTests PRIVATE ${rs_warning_flags})
 # The outputs of the passes saved from an earlier commit (TestRegressionBaseline).
 target_compile_definitions(RefractiveScatteringDeviceTests PRIVATE

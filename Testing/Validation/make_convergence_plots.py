@@ -318,7 +318,7 @@ def STEP_TEXT(s):
          % get("sphere_a0950", 0.5, "rmse"),
          "",
          "In the refracting scenes the rays curve and the integration of the ray equation errs:",
-         "the leapfrog step (Kernels/rsMarch.cl, rs_ray_step) is second order, O(delta^2); the",
+         "the leapfrog step (Device/Kernels/rsCommon.cl, rs_ray_step) is second order, O(delta^2); the",
          "explicit Euler step it replaced was first order. Against our own",
          "smallest step the Luneburg lens's error falls from %.4f (StepSize 1) to %.4f (0.5):"
          % (get("luneburg_lens", 1.0, "rmse_vs_finest"), get("luneburg_lens", 0.5, "rmse_vs_finest")),
