@@ -60,7 +60,7 @@ public:
   static std::uint64_t RayBytes(int hcap, int pathMax);
   /** History slots per ray: k visits plus the pieces of one step, and one. */
   static int HistoryCapacity(const TransportSettings& settings);
-  /** The marching kernels' defines (shared with the view pass, which is in the same file). */
+  /** The defines of the marching program; the view program (rsView.cl) is built with the same. */
   static Defines KernelDefines(const TransportSettings& settings);
 
   /**

@@ -171,6 +171,80 @@ inline void rs_flush(rs_entry* e, __global float4* hist, int* nent)
   e->sc = (float3)(0.0f);
 }
 
+/* Deposits along the straight segment x -> x1 of a ray with power P, within
+ * [t0, t1] of it (the part inside the material box), piece by piece between
+ * the dual-cell faces: Beer-Lambert per piece, the absorbed and scattered
+ * tallies, and the history entry of each flagged voxel visited. */
+inline void rs_deposit_pieces(float3 x, float3 x1, float t0, float t1, float3 inv_s, int pad,
+  int4 dims, int4 pd, __global const float4* sigma_s, __global const float4* sigma_a,
+  __global const uchar* flag, float3* P, float3* absorbed, float3* scattered, rs_entry* e,
+  __global float4* hist, int* nent)
+{
+  const float3 idx_hi = convert_float3(dims.xyz) - 1.0f;
+  const float L = length(x1 - x);
+  const float3 ua = x * inv_s - (float)pad;
+  const float3 du = x1 * inv_s - (float)pad - ua;
+  const float3 sgn = sign(du);
+  float t = t0;
+  for (int piece = 0; piece < RS_MAX_PIECES && t < t1; ++piece)
+  {
+    /* Voxel (dual cell) holding the start of this piece (nudged past the
+     * face just crossed, as in rs_piece_end). */
+    const float3 base = ua + du * t;
+    const float3 p = base + sgn * (1e-5f + 5e-7f * fabs(base));
+    const int3 j = convert_int3(clamp(floor(p + 0.5f), (float3)(0.0f), idx_hi));
+    /* never reached for |dx| <= 2 delta; the last piece keeps all path */
+    const float tn = piece == RS_MAX_PIECES - 1 ? t1 : rs_piece_end(ua, du, t, t1, 0.5f);
+    const float l = (tn - t) * L;
+    if (l > 0.0f)
+    {
+      const float3 um = ua + du * (0.5f * (t + tn));
+      const float3 ss = rs_trilinear(sigma_s, um, dims).xyz;
+      const float3 sa = rs_trilinear(sigma_a, um, dims).xyz;
+      const float3 st = ss + sa;
+      const float3 T = exp(-st * l);
+      const float3 wP = rs_piece_path(st, l, T) * *P;
+      *absorbed += sa * wP;
+      *scattered += ss * wP;
+      const int vox = rs_lin3(j, dims);
+      if (flag[rs_lin3(j + pad, pd)])
+      {
+        if (vox != e->voxel)
+        {
+          rs_flush(e, hist, nent);
+          e->voxel = vox;
+        }
+        e->phi += wP;
+        e->sc += ss * wP;
+      }
+      *P *= T;
+    }
+    t = tn;
+  }
+}
+
+/* Russian roulette on a weak ray: below RS_ROULETTE of its initial power P0
+ * it survives with probability q, its power divided by q, or ends (killed). */
+inline void rs_roulette(float3* P, float P0, uint* rng, float3* roulette, uint4* meta)
+{
+  const float pm = fmax(P->x, fmax(P->y, P->z));
+  if (pm < RS_ROULETTE * P0)
+  {
+    const float q = pm / (RS_ROULETTE * P0);
+    if (q > 0.0f && rs_uniform(rng) < q)
+    {
+      *roulette += *P * (1.0f / q - 1.0f);
+      *P *= 1.0f / q;
+    }
+    else
+    {
+      *roulette -= *P;
+      *P = (float3)(0.0f);
+      meta->y = RS_KILLED;
+    }
+  }
+}
+
 __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global float4* ray_P,
   __global uint4* ray_meta, __global float4* tally_absorbed, __global float4* tally_scattered,
   __global float4* tally_escaped, __global float4* tally_entered, __global float4* tally_roulette,
@@ -200,7 +274,6 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
   const float3 pad_hi = convert_float3(cd.xyz) * s;
   const float3 mat_lo = (float3)((float)pad) * s;
   const float3 mat_hi = (convert_float3(dims.xyz) + (float)(pad - 1)) * s;
-  const float3 idx_hi = convert_float3(dims.xyz) - 1.0f;
 
   uint4 meta = ray_meta[r]; /* x: rng state, y: status, z: steps, w: flags */
   uint rng = meta.x;
@@ -280,46 +353,8 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
         meta.w |= RS_FLAG_ENTERED;
         entered += P;
       }
-      const float L = length(x1 - x);
-      const float3 ua = x * inv_s - (float)pad;
-      const float3 du = x1 * inv_s - (float)pad - ua;
-      const float3 sgn = sign(du);
-      float t = t0;
-      for (int piece = 0; piece < RS_MAX_PIECES && t < t1; ++piece)
-      {
-        /* Voxel (dual cell) holding the start of this piece (nudged past the
-         * face just crossed, as in rs_piece_end). */
-        const float3 base = ua + du * t;
-        const float3 p = base + sgn * (1e-5f + 5e-7f * fabs(base));
-        const int3 j = convert_int3(clamp(floor(p + 0.5f), (float3)(0.0f), idx_hi));
-        /* never reached for |dx| <= 2 delta; the last piece keeps all path */
-        const float tn = piece == RS_MAX_PIECES - 1 ? t1 : rs_piece_end(ua, du, t, t1, 0.5f);
-        const float l = (tn - t) * L;
-        if (l > 0.0f)
-        {
-          const float3 um = ua + du * (0.5f * (t + tn));
-          const float3 ss = rs_trilinear(sigma_s, um, dims).xyz;
-          const float3 sa = rs_trilinear(sigma_a, um, dims).xyz;
-          const float3 st = ss + sa;
-          const float3 T = exp(-st * l);
-          const float3 wP = rs_piece_path(st, l, T) * P;
-          absorbed += sa * wP;
-          scattered += ss * wP;
-          const int vox = rs_lin3(j, dims);
-          if (flag[rs_lin3(j + pad, pd)])
-          {
-            if (vox != e.voxel)
-            {
-              rs_flush(&e, hist, &nent);
-              e.voxel = vox;
-            }
-            e.phi += wP;
-            e.sc += ss * wP;
-          }
-          P *= T;
-        }
-        t = tn;
-      }
+      rs_deposit_pieces(x, x1, t0, t1, inv_s, pad, dims, pd, sigma_s, sigma_a, flag, &P, &absorbed,
+        &scattered, &e, hist, &nent);
     }
 
     if (bend)
@@ -328,23 +363,7 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
       {
         path_out[(size_t)r * path_max + meta.z - 1u] = (float4)(x1, 1.0f);
       }
-      /* Russian roulette on weak rays. */
-      const float pm = fmax(P.x, fmax(P.y, P.z));
-      if (pm < RS_ROULETTE * P0)
-      {
-        const float q = pm / (RS_ROULETTE * P0);
-        if (q > 0.0f && rs_uniform(&rng) < q)
-        {
-          roulette += P * (1.0f / q - 1.0f);
-          P *= 1.0f / q;
-        }
-        else
-        {
-          roulette -= P;
-          P = (float3)(0.0f);
-          meta.y = RS_KILLED;
-        }
-      }
+      rs_roulette(&P, P0, &rng, &roulette, &meta);
     }
     x = x1;
   }

@@ -226,6 +226,44 @@ inline uint rs_hash(uint x)
   return x;
 }
 
+/* What a camera ray leaving the volume at o along d with transmittance T
+ * sees, added to Lb: the ground plane's front at distance tp (> 0; front: its
+ * lit side), Lambertian and checkered, or else the environment. */
+inline void rs_shade_exit(float3 o, float3 d, float tp, int front, float3 T, float3* Lb,
+  __global const rs_view_params* view, __global const rs_light* lights,
+  __global const float4* plane_E, int4 counts, float3 pad_hi, __global const float4* env,
+  int2 env_dims)
+{
+  if (fmax(T.x, fmax(T.y, T.z)) > 0.0f)
+  {
+    if (tp > 0.0f)
+    {
+      if (front)
+      {
+        const float3 p = o + tp * d;
+        float3 albedo = view->albedo.xyz;
+        if (view->plane_n.w > 0.0f)
+        {
+          const float3 rel = p - view->plane_o.xyz;
+          const float size = view->plane_u.w;
+          const int ia = (int)floor(dot(rel, view->plane_u.xyz) / size);
+          const int ib = (int)floor(dot(rel, view->plane_v.xyz) / size);
+          if ((ia + ib) & 1)
+          {
+            albedo *= view->plane_v.w;
+          }
+        }
+        *Lb += T * (albedo / RS_PI) * rs_plane_irradiance(p, view, lights, plane_E, counts, pad_hi);
+      }
+      /* the plane's back is black */
+    }
+    else
+    {
+      *Lb += T * rs_environment(d, view, env, env_dims);
+    }
+  }
+}
+
 __kernel void rs_view(__global const float4* grad_n, __global const float4* sigma_t,
   __global const float4* source, __global const uchar* cell_occ, __global const uchar* brick_occ,
   __global const float4* plane_E, __global const float4* env, __global const rs_view_params* view,
@@ -357,34 +395,7 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
       d = normalize(v);
       tp = rs_plane_hit(o, d, view, &front);
     }
-    if (fmax(T.x, fmax(T.y, T.z)) > 0.0f)
-    {
-      if (tp > 0.0f)
-      {
-        if (front)
-        {
-          const float3 p = o + tp * d;
-          float3 albedo = view->albedo.xyz;
-          if (view->plane_n.w > 0.0f)
-          {
-            const float3 rel = p - view->plane_o.xyz;
-            const float size = view->plane_u.w;
-            const int ia = (int)floor(dot(rel, view->plane_u.xyz) / size);
-            const int ib = (int)floor(dot(rel, view->plane_v.xyz) / size);
-            if ((ia + ib) & 1)
-            {
-              albedo *= view->plane_v.w;
-            }
-          }
-          Lb += T * (albedo / RS_PI) * rs_plane_irradiance(p, view, lights, plane_E, counts, pad_hi);
-        }
-        /* the plane's back is black */
-      }
-      else
-      {
-        Lb += T * rs_environment(d, view, env, env_dims);
-      }
-    }
+    rs_shade_exit(o, d, tp, front, T, &Lb, view, lights, plane_E, counts, pad_hi, env, env_dims);
     L_sum += n_cam2 * Lb;
     T_sum += T;
     d_sum += d;
