@@ -8,7 +8,6 @@ add_library(RefractiveScatteringDevice STATIC
   rsCLContext.cxx
   rsCLContext.h
   rsDeviceCommon.h
-  rsDeviceTesting.cxx
   rsDeviceTesting.h
   rsInitPass.cxx
   rsInitPass.h
@@ -28,6 +27,15 @@ target_link_libraries(RefractiveScatteringDevice
 target_compile_options(RefractiveScatteringDevice PRIVATE ${rs_warning_flags})
 # CL/opencl.hpp: silence the ignored-attributes warnings of its templates.
 target_compile_options(RefractiveScatteringDevice PRIVATE -Wno-ignored-attributes)
+
+# The test interface (rsDeviceTesting.h: TracePaths, RunLattice, lattice
+# controls, fault injection), linked by the tests only, not by the plugin.
+add_library(RefractiveScatteringDeviceTesting STATIC rsDeviceTesting.cxx rsDeviceTesting.h)
+target_link_libraries(RefractiveScatteringDeviceTesting
+  PUBLIC RefractiveScatteringDevice
+  PRIVATE OpenCL::OpenCL RefractiveScatteringKernels)
+target_compile_options(RefractiveScatteringDeviceTesting PRIVATE ${rs_warning_flags}
+  -Wno-ignored-attributes)
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)

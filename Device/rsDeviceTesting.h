@@ -2,7 +2,9 @@
  * @file rsDeviceTesting.h
  * @brief Test support for the device layer: direct pass access and fault injection.
  *
- * Not part of the production API (the VTK layer does not include it). Tests
+ * Not part of the production API: the VTK layer does not include it, and its
+ * functions are in the library RefractiveScatteringDeviceTesting, which only
+ * the tests link. Tests
  * march given rays and record their paths, run only the lattice from a given
  * source with test controls, and inject faults (a smaller device memory, extra
  * build options that can make the kernel build fail).

@@ -16,7 +16,7 @@ set(core_tests
 create_test_sourcelist(core_test_sources RefractiveScatteringCoreTests.cxx ${core_tests})
 add_executable(RefractiveScatteringCoreTests ${core_test_sources} rsReferenceTestUtilities.h
   rsValidationScenes.h)
-target_link_libraries(RefractiveScatteringCoreTests PRIVATE RefractiveScatteringDevice)
+target_link_libraries(RefractiveScatteringCoreTests PRIVATE RefractiveScatteringDeviceTesting)
 target_compile_options(RefractiveScatteringCoreTests PRIVATE ${rs_warning_flags})
 # The Mitsuba truth (Testing/Validation) the reference renderer is compared with.
 target_compile_definitions(RefractiveScatteringCoreTests PRIVATE

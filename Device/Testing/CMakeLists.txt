@@ -14,7 +14,7 @@ set(device_tests
 create_test_sourcelist(device_test_sources RefractiveScatteringDeviceTests.cxx ${device_tests})
 add_executable(RefractiveScatteringDeviceTests ${device_test_sources} rsLatticeTestUtilities.h)
 # The layout test builds its own kernel against rsDeviceTypes.h with CLContext.
-target_link_libraries(RefractiveScatteringDeviceTests PRIVATE RefractiveScatteringDevice
+target_link_libraries(RefractiveScatteringDeviceTests PRIVATE RefractiveScatteringDeviceTesting
   RefractiveScatteringKernels OpenCL::OpenCL)
 target_compile_options(RefractiveScatteringDeviceTests PRIVATE -Wno-ignored-attributes)
 target_compile_options(RefractiveScatteringDeviceTests PRIVATE ${rs_warning_flags})

@@ -1,6 +1,6 @@
 // Outputs of the OpenCL passes against outputs saved from an earlier commit
 // of the code (Testing/Data/RegressionBaseline/, written by
-//   RefractiveScatteringCoreTests TestRegressionBaseline record DIR).
+//   RefractiveScatteringDeviceTests TestRegressionBaseline record DIR).
 // A refactoring that keeps the physics must keep:
 //  - the 64-bit fixed-point tallies bit for bit: the direct irradiance (the
 //    track-length deposits divided by a voxel volume), the ground plane's

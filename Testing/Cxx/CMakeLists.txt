@@ -18,7 +18,7 @@ create_test_sourcelist(filter_test_sources RefractiveScatteringFilterTests.cxx $
 add_executable(RefractiveScatteringFilterTests ${filter_test_sources} rsTestUtilities.h
   rsSceneTestUtilities.h)
 target_link_libraries(RefractiveScatteringFilterTests PRIVATE
-  RefractiveScattering::Filters RefractiveScatteringDevice VTK::CommonMath
+  RefractiveScattering::Filters RefractiveScatteringDeviceTesting VTK::CommonMath
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingCore
   VTK::CommonTransforms VTK::CommonComputationalGeometry VTK::FiltersGeneral VTK::FiltersSources
   VTK::FiltersCore VTK::IOImage)
