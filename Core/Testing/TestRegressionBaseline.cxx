@@ -45,6 +45,13 @@ void Add(Records& r, const std::string& name, const std::vector<float>& v, bool 
   rec.values.assign(v.begin(), v.end());
 }
 
+void Add(Records& r, const std::string& name, const std::vector<double>& v, bool exact)
+{
+  Record& rec = r[name];
+  rec.exact = exact;
+  rec.values = v;
+}
+
 void Add(Records& r, const std::string& name, const glm::dvec3& v, bool exact)
 {
   Record& rec = r[name];
@@ -153,8 +160,8 @@ bool RunCase(rs::LightTransport& t, const std::string& name, const rslt::Medium&
   Add(out, name + ".budget.latticeEscaped", r.budget.latticeEscaped, false);
   Add(out, name + ".budget.latticeRemaining", r.budget.latticeRemaining, false);
   Add(out, name + ".counts",
-    std::vector<float>{ static_cast<float>(r.raysTraced), static_cast<float>(r.steps),
-      static_cast<float>(r.chunks), static_cast<float>(r.lattice.iterations) },
+    std::vector<double>{ static_cast<double>(r.raysTraced), static_cast<double>(r.steps),
+      static_cast<double>(r.chunks), static_cast<double>(r.lattice.iterations) },
     true);
   if (!render)
   {
@@ -247,8 +254,8 @@ bool Collect(Records& out)
   {
     for (const auto& q : p)
     {
-      flat.insert(flat.end(),
-        { static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z) });
+      flat.insert(
+        flat.end(), { static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z) });
     }
   }
   Add(out, "paths", flat, false);
@@ -316,8 +323,8 @@ bool Compare(const std::string& name, const Record& want, const Record& got)
 {
   if (want.values.size() != got.values.size())
   {
-    std::printf("ERROR: %s: %zu values, expected %zu\n", name.c_str(), got.values.size(),
-      want.values.size());
+    std::printf(
+      "ERROR: %s: %zu values, expected %zu\n", name.c_str(), got.values.size(), want.values.size());
     return false;
   }
   double peak = 0.0;
@@ -358,8 +365,8 @@ bool Compare(const std::string& name, const Record& want, const Record& got)
   std::printf("\n");
   if (bad)
   {
-    std::printf("ERROR: %s[%zu] = %.17g, expected %.17g\n", name.c_str(), first,
-      got.values[first], want.values[first]);
+    std::printf("ERROR: %s[%zu] = %.17g, expected %.17g\n", name.c_str(), first, got.values[first],
+      want.values[first]);
   }
   return bad == 0;
 }
