@@ -46,6 +46,13 @@ void Add(Records& r, const std::string& name, const std::vector<float>& v, bool 
   rec.values.assign(v.begin(), v.end());
 }
 
+void Add(Records& r, const std::string& name, const std::vector<double>& v, bool exact)
+{
+  Record& rec = r[name];
+  rec.exact = exact;
+  rec.values = v;
+}
+
 void Add(Records& r, const std::string& name, const glm::dvec3& v, bool exact)
 {
   Record& rec = r[name];
@@ -154,8 +161,8 @@ bool RunCase(rs::LightTransport& t, const std::string& name, const rslt::Medium&
   Add(out, name + ".budget.latticeEscaped", r.budget.latticeEscaped, false);
   Add(out, name + ".budget.latticeRemaining", r.budget.latticeRemaining, false);
   Add(out, name + ".counts",
-    std::vector<float>{ static_cast<float>(r.raysTraced), static_cast<float>(r.steps),
-      static_cast<float>(r.chunks), static_cast<float>(r.lattice.iterations) },
+    std::vector<double>{ static_cast<double>(r.raysTraced), static_cast<double>(r.steps),
+      static_cast<double>(r.chunks), static_cast<double>(r.lattice.iterations) },
     true);
   if (!render)
   {
