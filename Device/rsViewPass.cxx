@@ -90,6 +90,18 @@ std::vector<rs_light> ViewPass::Lights(const PreparedVolume& vol, const std::vec
 }
 
 //------------------------------------------------------------------------------
+std::uint64_t ViewPass::Bytes(
+  std::size_t points, std::size_t pixels, std::size_t texels, bool exitDirections)
+{
+  // sigma_t and the source per point; radiance, transmittance, steps (and the
+  // exit direction) per pixel; the plane's irradiance per texel.
+  const std::uint64_t perPixel =
+    (exitDirections ? 3 : 2) * sizeof(cl_float4) + static_cast<std::uint64_t>(sizeof(cl_uint));
+  return static_cast<std::uint64_t>(points) * 2 * sizeof(cl_float4) + pixels * perPixel +
+    static_cast<std::uint64_t>(texels) * sizeof(cl_float4);
+}
+
+//------------------------------------------------------------------------------
 void ViewPass::Run(const PreparedVolume& vol, const MaterialVolume& material,
   const std::vector<float>& irradiance, const std::vector<Light>& lights,
   const PlaneIrradiance& plane, const TransportSettings& settings, const ViewSettings& view,
@@ -120,7 +132,7 @@ void ViewPass::Run(const PreparedVolume& vol, const MaterialVolume& material,
   const Camera& cam = view.camera;
   const int W = cam.width, H = cam.height;
   const std::size_t pixels = static_cast<std::size_t>(W) * H;
-  const std::uint64_t need = n * 32 + pixels * (view.exitDirections ? 52 : 36) + texels * 16;
+  const std::uint64_t need = ViewPass::Bytes(n, pixels, texels, view.exitDirections);
   const std::uint64_t limit = ctx.MemoryLimit();
   const std::uint64_t used = InitPass::Bytes(g, vol.pad);
   if (used + need > limit)

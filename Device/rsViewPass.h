@@ -36,6 +36,10 @@ public:
     const PlaneIrradiance& plane, const TransportSettings& settings, const ViewSettings& view,
     ViewResult& result, const ProgressCallback& progress);
 
+  /** Device memory of the view pass's own buffers (besides the prepared volume). */
+  static std::uint64_t Bytes(
+    std::size_t points, std::size_t pixels, std::size_t texels, bool exitDirections);
+
 private:
   /** Camera, plane and environment in kernel units. */
   static rs_view_params ViewParams(
