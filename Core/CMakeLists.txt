@@ -10,6 +10,8 @@ add_library(RefractiveScatteringCore STATIC
   rsReferenceRenderer.cxx
   rsReferenceRenderer.h
   rsScene.h
+  rsSceneDefaults.cxx
+  rsSceneDefaults.h
   rsView.cxx
   rsView.h
   rsNoise.h

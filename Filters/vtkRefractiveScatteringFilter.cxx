@@ -8,8 +8,6 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
-#include "vtkImageReader2.h"
-#include "vtkImageReader2Factory.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkLight.h"
@@ -17,12 +15,16 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkRSMaterialArrays.h"
+#include "vtkRSSceneRecord.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtksys/SystemInformation.hxx"
 
 #include "rsLightTransport.h"
+#include "rsSceneDefaults.h"
 
 #include <algorithm>
 #include <array>
@@ -46,8 +48,7 @@ struct vtkRefractiveScatteringFilter::vtkInternals
   // volume it prepared on the device) and what it was read from.
   std::string MaterialKey;
   std::uint64_t MaterialVersion = 0;
-  std::vector<float> SigmaS, SigmaA, Index;
-  bool HaveIndex = false;
+  vtkNew<vtkRSMaterialArrays> Material;
 
   // The light pass of the last execution and everything it depends on.
   std::string LightKey;
@@ -57,93 +58,6 @@ struct vtkRefractiveScatteringFilter::vtkInternals
 
 namespace
 {
-/** Names of the arrays a data set holds, for error messages. */
-std::string ArrayNames(vtkImageData* image)
-{
-  std::ostringstream os;
-  int count = 0;
-  for (vtkDataSetAttributes* dsa : { static_cast<vtkDataSetAttributes*>(image->GetPointData()),
-         static_cast<vtkDataSetAttributes*>(image->GetCellData()) })
-  {
-    for (int i = 0; i < dsa->GetNumberOfArrays(); ++i)
-    {
-      const char* n = dsa->GetArrayName(i);
-      os << (count++ ? ", " : "") << "'" << (n ? n : "(unnamed)") << "'";
-    }
-  }
-  return count ? os.str() : std::string("none");
-}
-
-/**
- * Reads the array `name` (point data, else cell data averaged to the points)
- * as `comps` floats per point: a 1-component array fills all channels when
- * comps is 3. Returns false with `error` set when missing or unsuitable; sets
- * `missing` when it does not exist at all.
- */
-bool FetchArray(vtkImageData* image, const char* name, const char* role, int comps,
-  std::vector<float>& out, std::string& error, bool& missing)
-{
-  missing = false;
-  vtkAbstractArray* abstract = image->GetPointData()->GetAbstractArray(name);
-  bool cells = false;
-  if (!abstract)
-  {
-    abstract = image->GetCellData()->GetAbstractArray(name);
-    cells = abstract != nullptr;
-  }
-  if (!abstract)
-  {
-    missing = true;
-    error = std::string("the ") + role + " array '" + name +
-      "' is not in the input's point or cell data (arrays present: " + ArrayNames(image) + ")";
-    return false;
-  }
-  vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
-  if (!array)
-  {
-    error = std::string("the ") + role + " array '" + name + "' is not numeric (it is a " +
-      abstract->GetClassName() + ")";
-    return false;
-  }
-  const int nc = array->GetNumberOfComponents();
-  if (!(nc == comps || nc == 1))
-  {
-    error = std::string("the ") + role + " array '" + name + "' has " + std::to_string(nc) +
-      " components; it needs " + (comps == 3 ? "3 (RGB) or 1 (grey)" : "1");
-    return false;
-  }
-  int dims[3];
-  image->GetDimensions(dims);
-  const vtkIdType np = image->GetNumberOfPoints();
-  const vtkIdType nCells = static_cast<vtkIdType>(dims[0] - 1) * (dims[1] - 1) * (dims[2] - 1);
-  if (array->GetNumberOfTuples() != (cells ? nCells : np))
-  {
-    error = std::string("the ") + role + " array '" + name + "' has " +
-      std::to_string(array->GetNumberOfTuples()) + " tuples for " +
-      std::to_string(cells ? nCells : np) + (cells ? " cells" : " points");
-    return false;
-  }
-  out.assign(static_cast<std::size_t>(np) * comps, 0.0f);
-  if (!cells)
-  {
-    for (vtkIdType i = 0; i < np; ++i)
-    {
-      for (int c = 0; c < comps; ++c)
-      {
-        out[i * comps + c] = static_cast<float>(array->GetComponent(i, nc == 1 ? 0 : c));
-      }
-    }
-    return true;
-  }
-  // Cell data: each point takes the average of the cells that share it.
-  rs::CellsToPoints(
-    { { dims[0], dims[1], dims[2] } }, comps,
-    [&](std::size_t id, int c)
-    { return array->GetComponent(static_cast<vtkIdType>(id), nc == 1 ? 0 : c); },
-    out);
-  return true;
-}
-
 rs::Light FromParameters(int type, const double pos[3], const double focal[3],
   const double color[3], double intensity, double cone)
 {
@@ -373,11 +287,43 @@ int vtkRefractiveScatteringFilter::RequestInformation(
 }
 
 //------------------------------------------------------------------------------
+double vtkRefractiveScatteringFilter::GetBytesPerPoint() const
+{
+  return 128.0 + 110.0 + (this->MultipleScattering ? 416.0 : 0.0);
+}
+
+//------------------------------------------------------------------------------
 int vtkRefractiveScatteringFilter::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   // Light transport needs the whole volume (and environment), whatever
-  // piece or image is asked for.
+  // piece or image is asked for. A volume beyond the memory budget is
+  // refused here, before the input allocates it.
+  vtkInformation* volumeInfo = inputVector[0]->GetInformationObject(0);
+  if (volumeInfo && volumeInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    const int* e = volumeInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+    double points = 1.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      points *= std::max(e[2 * a + 1] - e[2 * a] + 1, 0);
+    }
+    const double budget = this->MemoryBudget > 0.0
+      ? this->MemoryBudget
+      : 1024.0 * static_cast<double>(vtksys::SystemInformation().GetHostMemoryTotal());
+    const double bytes = points * this->GetBytesPerPoint();
+    if (budget > 0.0 && bytes > budget)
+    {
+      vtkErrorMacro("The volume asked of the input, extent ["
+        << e[0] << ", " << e[1] << ", " << e[2] << ", " << e[3] << ", " << e[4] << ", " << e[5]
+        << "] (" << points << " points), needs about " << bytes / 1e9
+        << " GB, beyond the memory budget of " << budget / 1e9
+        << " GB: subsample or crop the volume first.");
+      const int empty[6] = { 0, -1, 0, -1, 0, -1 };
+      volumeInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), empty, 6);
+      return 0;
+    }
+  }
   for (int port = 0; port < 2; ++port)
   {
     for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
@@ -395,64 +341,6 @@ int vtkRefractiveScatteringFilter::RequestUpdateExtent(
 
 namespace
 {
-/** Inverse sRGB transfer curve. */
-double LinearFromSRGB(double c)
-{
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
-
-/**
- * Converts an equirectangular image (point scalars, 1, 3 or 4 components) to
- * radiance. Float pixels are taken as radiance, integer pixels are sRGB
- * decoded to [0, 1]; both are scaled by `scale`.
- */
-bool EnvironmentFromImage(
-  vtkImageData* image, double scale, rs::EnvironmentMap& env, std::string& error)
-{
-  int dims[3];
-  image->GetDimensions(dims);
-  vtkDataArray* scalars = image->GetPointData()->GetScalars();
-  if (!scalars && image->GetPointData()->GetNumberOfArrays() > 0)
-  {
-    scalars = image->GetPointData()->GetArray(0);
-  }
-  if (!scalars || dims[0] < 1 || dims[1] < 1 || dims[2] != 1)
-  {
-    error = "the environment map must be a 2D image with point scalars";
-    return false;
-  }
-  const int nc = scalars->GetNumberOfComponents();
-  if (nc != 1 && nc != 3 && nc != 4)
-  {
-    error = "the environment map's scalars must have 1, 3 or 4 components";
-    return false;
-  }
-  const bool integer = scalars->GetDataType() != VTK_FLOAT && scalars->GetDataType() != VTK_DOUBLE;
-  const double range = integer ? scalars->GetDataTypeMax() : 1.0;
-  env.width = dims[0];
-  env.height = dims[1];
-  env.radiance.resize(3 * static_cast<std::size_t>(dims[0]) * dims[1]);
-  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      double v = scalars->GetComponent(i, nc == 1 ? 0 : c);
-      if (integer)
-      {
-        v = LinearFromSRGB(std::min(std::max(v / range, 0.0), 1.0));
-      }
-      v *= scale;
-      if (!(v >= 0.0 && v <= 1e30))
-      {
-        error = "the environment map holds a negative or non-finite radiance";
-        return false;
-      }
-      env.radiance[3 * i + c] = static_cast<float>(v);
-    }
-  }
-  return true;
-}
-
 /** Appends a light's values to a cache key. */
 void AppendLightKey(std::ostringstream& os, const rs::Light& l)
 {
@@ -527,45 +415,15 @@ int vtkRefractiveScatteringFilter::RequestData(
   {
     I.MaterialKey.clear();
     I.LightKey.clear();
-    std::string error;
-    bool missing = false;
-    if (!FetchArray(
-          input, this->ScatteringArrayName, "Scattering (sigma_s)", 3, I.SigmaS, error, missing) ||
-      !FetchArray(
-        input, this->AbsorptionArrayName, "Absorption (sigma_a)", 3, I.SigmaA, error, missing))
+    if (!I.Material->Read(input, this->ScatteringArrayName, this->AbsorptionArrayName,
+          this->RefractiveIndexArrayName))
     {
-      vtkErrorMacro("Bad input: " << error << ".");
+      vtkErrorMacro("Bad input: " << I.Material->GetLastError() << ".");
       return 1;
-    }
-    I.HaveIndex = false;
-    if (this->RefractiveIndexArrayName && *this->RefractiveIndexArrayName)
-    {
-      I.HaveIndex = FetchArray(
-        input, this->RefractiveIndexArrayName, "RefractiveIndex (n)", 1, I.Index, error, missing);
-      if (!I.HaveIndex && !missing)
-      {
-        vtkErrorMacro("Bad input: " << error << ".");
-        return 1;
-      }
     }
   }
 
-  rs::MaterialVolume material;
-  double origin[3], spacing[3];
-  input->GetOrigin(origin);
-  input->GetSpacing(spacing);
-  int extent[6];
-  input->GetExtent(extent);
-  for (int a = 0; a < 3; ++a)
-  {
-    material.grid.dims[a] = dims[a];
-    // The first point of the extent, in world coordinates.
-    material.grid.origin[a] = origin[a] + extent[2 * a] * spacing[a];
-    material.grid.spacing[a] = spacing[a];
-  }
-  material.sigma_s = I.SigmaS.data();
-  material.sigma_a = I.SigmaA.data();
-  material.n = I.HaveIndex ? I.Index.data() : nullptr;
+  const rs::MaterialVolume material = I.Material->GetMaterial();
   if (materialKey != I.MaterialKey)
   {
     const std::string materialError = rs::ValidateMaterial(material);
@@ -577,9 +435,8 @@ int vtkRefractiveScatteringFilter::RequestData(
     I.MaterialKey = materialKey;
     ++I.MaterialVersion;
   }
-  const glm::dvec3 lo = material.grid.lower(), hi = material.grid.upper();
-  const glm::dvec3 center = 0.5 * (lo + hi);
-  const double diagonal = glm::length(hi - lo);
+  const rs::Bounds bounds = rs::Bounds::Of(material.grid);
+  const glm::dvec3 center = bounds.center();
 
   // Lights: the key light, the vtkLights, the additional lights.
   std::vector<rs::Light> lights;
@@ -589,18 +446,7 @@ int vtkRefractiveScatteringFilter::RequestData(
       this->LightColor, this->LightIntensity, this->LightConeAngle);
     if (this->AutoLight)
     {
-      const glm::dvec3 u = glm::normalize(glm::dvec3(0.3, 0.4, 1.0));
-      key.focalPoint = center;
-      if (key.type == rs::Light::Type::Directional)
-      {
-        key.position = center + 2.0 * diagonal * u;
-      }
-      else
-      {
-        key.position = center + 1.5 * diagonal * u;
-        // Cover the bounding sphere (radius D/2) seen from distance 1.5 D.
-        key.coneAngle = glm::degrees(std::asin(0.5 / 1.5)) + 1.0;
-      }
+      rs::AutoKeyLight(key, bounds);
     }
     lights.push_back(key);
   }
@@ -659,7 +505,7 @@ int vtkRefractiveScatteringFilter::RequestData(
   plane.albedo =
     glm::dvec3(this->GroundPlaneAlbedo[0], this->GroundPlaneAlbedo[1], this->GroundPlaneAlbedo[2]);
   plane.checkerboard = this->Checkerboard;
-  plane.checkerSize = this->CheckerSize;
+  plane.checkerSize = rs::ResolveCheckerSize(this->CheckerSize, bounds);
   if (plane.enabled)
   {
     if (!(glm::length(plane.normal) > 0.0) || !std::isfinite(glm::length(plane.normal)))
@@ -667,21 +513,12 @@ int vtkRefractiveScatteringFilter::RequestData(
       vtkErrorMacro("The ground plane's normal must be a finite, non-zero vector.");
       return 1;
     }
-    const glm::dvec3 N = plane.unitNormal();
     const glm::dvec3 margin = static_cast<double>(pad + 1) * material.grid.spacing;
-    double lowest = std::numeric_limits<double>::infinity(), below = lowest;
-    for (int c = 0; c < 8; ++c)
-    {
-      const glm::dvec3 corner((c & 1) ? hi.x + margin.x : lo.x - margin.x,
-        (c & 2) ? hi.y + margin.y : lo.y - margin.y, (c & 4) ? hi.z + margin.z : lo.z - margin.z);
-      lowest = std::min(lowest, glm::dot(corner, N));
-      below = std::min(below, glm::dot(corner - plane.origin, N));
-    }
     if (this->AutoGroundPlane)
     {
-      plane.origin = center + (lowest - glm::dot(center, N)) * N;
+      rs::AutoGroundPlane(plane, bounds, margin);
     }
-    else if (below < 0.0)
+    else if (rs::GroundPlaneClearance(plane, bounds, margin) < 0.0)
     {
       vtkWarningMacro("The ground plane cuts the volume's bounds (grown by the index-smoothing "
                       "margin): inside them it is neither seen nor lit.");
@@ -690,34 +527,34 @@ int vtkRefractiveScatteringFilter::RequestData(
 
   // The environment map, and the directional lights it becomes.
   rs::EnvironmentMap env;
+  vtkNew<vtkRSSceneRecord> record;
+  vtkRSSceneRecord::Scene& scene = record->GetScene();
   if (envInput || (this->EnvironmentFileName && *this->EnvironmentFileName))
   {
     vtkSmartPointer<vtkImageData> envImage = envInput;
+    std::string error;
     if (!envImage)
     {
-      vtkSmartPointer<vtkImageReader2> reader;
-      reader.TakeReference(vtkImageReader2Factory::CreateImageReader2(this->EnvironmentFileName));
-      if (!reader)
+      envImage = vtkRSSceneRecord::ReadImageFile(this->EnvironmentFileName, error);
+      if (!envImage)
       {
-        vtkErrorMacro("Cannot read the environment map '" << this->EnvironmentFileName
-                                                          << "': no image reader for it.");
-        return 1;
-      }
-      reader->SetFileName(this->EnvironmentFileName);
-      reader->Update();
-      envImage = reader->GetOutput();
-      if (reader->GetErrorCode() != 0 || !envImage || envImage->GetNumberOfPoints() == 0)
-      {
-        vtkErrorMacro("Cannot read the environment map '" << this->EnvironmentFileName << "'.");
+        vtkErrorMacro("Environment: " << error << ".");
         return 1;
       }
     }
-    std::string error;
-    if (!EnvironmentFromImage(envImage, this->EnvironmentScale, env, error))
+    if (!vtkRSSceneRecord::EnvironmentFromImage(envImage, this->EnvironmentScale, env, error))
     {
       vtkErrorMacro("Bad environment map: " << error << ".");
       return 1;
     }
+    scene.Environment = vtkRSSceneRecord::ENVIRONMENT_PIPELINE;
+    if (!envInput)
+    {
+      scene.Environment = vtkRSSceneRecord::ENVIRONMENT_FILE;
+      scene.EnvironmentFileName = this->EnvironmentFileName;
+      vtkRSSceneRecord::HashFile(scene.EnvironmentFileName, scene.EnvironmentHash);
+    }
+    scene.EnvironmentScale = this->EnvironmentScale;
     env.up = glm::dvec3(this->EnvironmentUp[0], this->EnvironmentUp[1], this->EnvironmentUp[2]);
     env.right =
       glm::dvec3(this->EnvironmentRight[0], this->EnvironmentRight[1], this->EnvironmentRight[2]);
@@ -726,8 +563,8 @@ int vtkRefractiveScatteringFilter::RequestData(
       vtkErrorMacro("EnvironmentUp and EnvironmentRight must be non-zero and not parallel.");
       return 1;
     }
-    const std::vector<rs::Light> envLights = rs::EnvironmentLights(
-      env, this->EnvironmentLightSamples, center, 0.5 * diagonal, plane.enabled ? &plane : nullptr);
+    const std::vector<rs::Light> envLights = rs::EnvironmentLights(env,
+      this->EnvironmentLightSamples, center, bounds.radius(), plane.enabled ? &plane : nullptr);
     lights.insert(lights.end(), envLights.begin(), envLights.end());
   }
   if (lights.empty())
@@ -846,14 +683,7 @@ int vtkRefractiveScatteringFilter::RequestData(
       cam.parallelScale = this->CameraParallelScale;
       if (this->AutoCamera)
       {
-        glm::dvec3 dir = cam.position - cam.focalPoint;
-        dir = glm::length(dir) > 0.0 && std::isfinite(glm::length(dir)) ? glm::normalize(dir)
-                                                                        : glm::dvec3(0, 0, 1);
-        const double radius = std::max(0.5 * diagonal, 1e-30);
-        const double distance = radius / std::sin(0.5 * glm::radians(cam.viewAngle));
-        cam.focalPoint = center;
-        cam.position = center + distance * dir;
-        cam.parallelScale = radius;
+        rs::AutoCamera(cam, bounds);
       }
     }
     cam.width = this->ImageSize[0];
@@ -956,7 +786,7 @@ int vtkRefractiveScatteringFilter::RequestData(
   materialArrays->SetName("MaterialArrays");
   materialArrays->InsertNextValue(this->ScatteringArrayName);
   materialArrays->InsertNextValue(this->AbsorptionArrayName);
-  materialArrays->InsertNextValue(I.HaveIndex ? this->RefractiveIndexArrayName : "");
+  materialArrays->InsertNextValue(I.Material->GetHasIndex() ? this->RefractiveIndexArrayName : "");
   fd->AddArray(materialArrays);
   fd->AddArray(FieldScalar("StepSize", this->StepSize));
   fd->AddArray(FieldScalar("GradientSmoothing", this->GradientSmoothing));
@@ -964,6 +794,19 @@ int vtkRefractiveScatteringFilter::RequestData(
   device->SetName("Device");
   device->InsertNextValue(result.deviceName);
   fd->AddArray(device);
+  // The same scene as one typed record: what the representation reads.
+  scene.Lights = lights;
+  scene.HavePlane = plane.enabled;
+  scene.Plane = plane;
+  scene.PlaneMap = result.plane;
+  scene.ScatteringArrayName = this->ScatteringArrayName;
+  scene.AbsorptionArrayName = this->AbsorptionArrayName;
+  scene.IndexArrayName = I.Material->GetHasIndex() ? this->RefractiveIndexArrayName : "";
+  scene.StepSize = this->StepSize;
+  scene.GradientSmoothing = this->GradientSmoothing;
+  scene.EnvironmentUp = env.up;
+  scene.EnvironmentRight = env.right;
+  record->Write(fd);
   output->SetFieldData(fd);
   // Time-dependent inputs: the output carries the input's time.
   if (input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
@@ -1070,6 +913,7 @@ void vtkRefractiveScatteringFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Checkerboard: " << (this->Checkerboard ? "On" : "Off") << "\n";
   os << indent << "CheckerSize: " << this->CheckerSize << "\n";
   os << indent << "EnvironmentFileName: " << str(this->EnvironmentFileName) << "\n";
+  os << indent << "MemoryBudget: " << this->MemoryBudget << "\n";
   os << indent << "EnvironmentScale: " << this->EnvironmentScale << "\n";
   os << indent << "EnvironmentLightSamples: " << this->EnvironmentLightSamples << "\n";
   os << indent << "EnvironmentUp: ";

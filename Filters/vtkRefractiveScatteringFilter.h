@@ -447,7 +447,9 @@ public:
   /**
    * Ground plane point, normal, albedo (RGB, each in [0, 1]), checkerboard
    * and its square size (world units; dark squares have a quarter of the
-   * albedo). Defaults: (0, 0, 0), (0, 0, 1), (0.8, 0.8, 0.8), off, 1. The
+   * albedo; 0 selects 1/8 of the largest extent of the volume's bounds,
+   * rs::AutoCheckerSize, so that the squares follow the data's size).
+   * Defaults: (0, 0, 0), (0, 0, 1), (0.8, 0.8, 0.8), off, 0 (automatic). The
    * plane should not cut the volume's bounds (a warning says so): inside
    * them it is neither seen nor lit.
    */
@@ -460,7 +462,7 @@ public:
   vtkSetMacro(Checkerboard, bool);
   vtkGetMacro(Checkerboard, bool);
   vtkBooleanMacro(Checkerboard, bool);
-  vtkSetClampMacro(CheckerSize, double, 1e-30, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(CheckerSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(CheckerSize, double);
   ///@}
 
@@ -501,6 +503,26 @@ public:
 
   /** Includes the modification times of the lights. */
   vtkMTimeType GetMTime() override;
+
+  ///@{
+  /**
+   * Memory budget in bytes (default 0: the host's physical memory).
+   * RequestUpdateExtent refuses, with an error and before anything upstream
+   * executes, an update extent whose points times GetBytesPerPoint() exceed
+   * it: the check follows the extent actually asked of the input (the whole
+   * extent today, a piece of it when the extent is split across processes).
+   */
+  vtkSetClampMacro(MemoryBudget, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MemoryBudget, double);
+  ///@}
+
+  /**
+   * Bytes per point that the passes need with the current settings: the
+   * input's and output's arrays and the host copies (128), the device's
+   * material volume (110) and, with MultipleScattering, the lattice on the
+   * device and its host read-back (416). An estimate, not a bound.
+   */
+  double GetBytesPerPoint() const;
 
 protected:
   vtkRefractiveScatteringFilter();
@@ -553,7 +575,8 @@ protected:
   double GroundPlaneNormal[3] = { 0.0, 0.0, 1.0 };
   double GroundPlaneAlbedo[3] = { 0.8, 0.8, 0.8 };
   bool Checkerboard = false;
-  double CheckerSize = 1.0;
+  double CheckerSize = 0.0;
+  double MemoryBudget = 0.0; // bytes; 0: the host's physical memory
   char* EnvironmentFileName = nullptr;
   double EnvironmentScale = 1.0;
   int EnvironmentLightSamples = 32;

@@ -757,10 +757,12 @@
                             label="Checker Size"
                             command="SetCheckerSize"
                             number_of_elements="1"
-                            default_values="1">
-        <DoubleRangeDomain name="range" min="1e-30"/>
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
-          Edge of the checkerboard's squares in world units. Default: 1.
+          Edge of the checkerboard's squares in world units; 0 means automatic:
+          1/8 of the largest extent of the volume's bounds, so that the squares
+          follow the data's size. Default: 0 (automatic).
         </Documentation>
       </DoubleVectorProperty>
 

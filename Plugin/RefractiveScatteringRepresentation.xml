@@ -125,10 +125,11 @@
       <DoubleVectorProperty name="RefractiveCheckerSize"
                             label="Checker Size"
                             command="SetCheckerSize"
-                            default_values="1"
+                            default_values="0"
                             number_of_elements="1">
-        <DoubleRangeDomain name="range" min="1e-30"/>
-        <Documentation>Square size of the checkerboard, world units. Default: 1.</Documentation>
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Square size of the checkerboard, world units; 0 means automatic:
+          1/8 of the largest extent of the volume's bounds. Default: 0 (automatic).</Documentation>
       </DoubleVectorProperty>
 
       <StringVectorProperty name="RefractiveDevice"

@@ -17,6 +17,8 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper2D.h"
+#include "vtkRSMaterialArrays.h"
+#include "vtkRSSceneRecord.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkStringArray.h"
@@ -27,6 +29,7 @@
 #include "vtk_glew.h"
 
 #include "rsLightTransport.h"
+#include "rsSceneDefaults.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,24 +40,34 @@
 
 vtkStandardNewMacro(vtkRefractiveScatteringViewMapper);
 
+namespace
+{
+/** The input a frame was read from: the same data object, unmodified. */
+struct InputKey
+{
+  const void* Data = nullptr;
+  vtkMTimeType MTime = 0;
+  bool operator==(const InputKey& o) const
+  {
+    return this->Data == o.Data && this->MTime == o.MTime;
+  }
+};
+}
+
 //------------------------------------------------------------------------------
 struct vtkRefractiveScatteringViewMapper::vtkInternals
 {
   rs::LightTransport Transport; // keeps the device and the prepared volume
 
   // What was read from the input, and the input it was read from.
-  std::string InputKey;
+  InputKey Input;
   std::string InputError;
   std::uint64_t MaterialVersion = 0;
-  std::vector<float> SigmaS, SigmaA, Index, Irradiance;
-  bool HaveIndex = false;
+  vtkNew<vtkRSMaterialArrays> Arrays;
+  std::vector<float> Irradiance;
   rs::MaterialVolume Material;
-  std::vector<rs::Light> Lights;
-  bool HavePlane = false;
-  rs::GroundPlane Plane;
-  rs::PlaneIrradiance PlaneMap;
-  double StepSize = 0.5;
-  double GradientSmoothing = 1.0;
+  vtkNew<vtkRSSceneRecord> Record; // lights, plane and its deposits, settings
+  rs::EnvironmentMap Environment;  // empty: black background
 
   // The last frame.
   std::vector<double> FrameKey;
@@ -66,70 +79,6 @@ struct vtkRefractiveScatteringViewMapper::vtkInternals
   vtkNew<vtkPolyDataMapper2D> QuadMapper;
   vtkNew<vtkTexturedActor2D> QuadActor;
 };
-
-namespace
-{
-/**
- * Reads the array `name` as `comps` floats per point (a 1-component array
- * fills every channel): a point array, else a cell array averaged to the
- * points (each point the mean of the cells sharing it), as the filter reads
- * its input. Returns an empty string, else the reason.
- */
-std::string ReadPointArray(vtkImageData* image, const std::string& name, int comps,
-  std::vector<float>& out, bool* missing = nullptr)
-{
-  vtkDataArray* array = image->GetPointData()->GetArray(name.c_str());
-  const bool cells = !array && image->GetCellData()->GetArray(name.c_str()) != nullptr;
-  if (cells)
-  {
-    array = image->GetCellData()->GetArray(name.c_str());
-  }
-  if (missing)
-  {
-    *missing = array == nullptr;
-  }
-  if (!array)
-  {
-    return "the input has no point or cell array '" + name + "'";
-  }
-  int dims[3];
-  image->GetDimensions(dims);
-  const vtkIdType np = image->GetNumberOfPoints();
-  const vtkIdType nCells = static_cast<vtkIdType>(dims[0] - 1) * (dims[1] - 1) * (dims[2] - 1);
-  const int nc = array->GetNumberOfComponents();
-  if (!(nc == comps || nc == 1) || array->GetNumberOfTuples() != (cells ? nCells : np))
-  {
-    return "the array '" + name + "' has " + std::to_string(nc) + " components and " +
-      std::to_string(array->GetNumberOfTuples()) + " tuples; it needs " + std::to_string(comps) +
-      " (or 1) and one per " + (cells ? "cell" : "point");
-  }
-  out.assign(static_cast<std::size_t>(np) * comps, 0.0f);
-  if (!cells)
-  {
-    for (vtkIdType i = 0; i < np; ++i)
-    {
-      for (int c = 0; c < comps; ++c)
-      {
-        out[i * comps + c] = static_cast<float>(array->GetComponent(i, nc == 1 ? 0 : c));
-      }
-    }
-    return std::string();
-  }
-  rs::CellsToPoints(
-    { { dims[0], dims[1], dims[2] } }, comps,
-    [&](std::size_t id, int c)
-    { return array->GetComponent(static_cast<vtkIdType>(id), nc == 1 ? 0 : c); },
-    out);
-  return std::string();
-}
-
-/** A one-tuple field-data value, or `fallback`. */
-double FieldValue(vtkFieldData* fd, const char* name, double fallback)
-{
-  vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
-  return a && a->GetNumberOfTuples() > 0 ? a->GetComponent(0, 0) : fallback;
-}
-}
 
 //------------------------------------------------------------------------------
 vtkRefractiveScatteringViewMapper::vtkRefractiveScatteringViewMapper()
@@ -201,128 +150,17 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
   }
 
   // The input: read again only when it changed.
-  std::ostringstream key;
-  key << static_cast<const void*>(input) << '|' << input->GetMTime();
-  if (key.str() != I.InputKey)
+  const InputKey key{ input, input->GetMTime() };
+  if (!(key == I.Input))
   {
-    I.InputKey = key.str();
+    I.Input = key;
     I.Valid = false;
     I.FrameKey.clear();
     ++I.MaterialVersion;
-    std::string error;
-    vtkFieldData* fd = input->GetFieldData();
-    std::string names[3] = { "sigma_s", "sigma_a", "n" };
-    vtkStringArray* named =
-      fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray("MaterialArrays")) : nullptr;
-    if (named && named->GetNumberOfValues() == 3)
+    I.InputError = this->ReadInput(input);
+    if (!I.InputError.empty())
     {
-      for (int k = 0; k < 3; ++k)
-      {
-        names[k] = named->GetValue(k);
-      }
-    }
-    int dims[3];
-    input->GetDimensions(dims);
-    if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
-    {
-      error = "the input is not a 3D image";
-    }
-    if (error.empty())
-    {
-      error = ReadPointArray(input, names[0], 3, I.SigmaS);
-    }
-    if (error.empty())
-    {
-      error = ReadPointArray(input, names[1], 3, I.SigmaA);
-    }
-    if (error.empty())
-    {
-      bool missing = false;
-      I.HaveIndex =
-        !names[2].empty() && ReadPointArray(input, names[2], 1, I.Index, &missing).empty();
-      if (!I.HaveIndex && !missing && !names[2].empty())
-      {
-        error = ReadPointArray(input, names[2], 1, I.Index);
-      }
-    }
-    if (error.empty())
-    {
-      error = ReadPointArray(input, "Irradiance", 3, I.Irradiance);
-    }
-    I.Lights.clear();
-    vtkDataArray* lights = fd ? fd->GetArray("Lights") : nullptr;
-    if (error.empty() && (!lights || lights->GetNumberOfComponents() != 12))
-    {
-      error = "the input has no field data 'Lights' (12 components per light)";
-    }
-    for (vtkIdType l = 0; error.empty() && l < lights->GetNumberOfTuples(); ++l)
-    {
-      double v[12];
-      lights->GetTuple(l, v);
-      rs::Light light;
-      light.type = v[0] == 1.0 ? rs::Light::Type::Point
-        : v[0] == 2.0          ? rs::Light::Type::Spot
-                               : rs::Light::Type::Directional;
-      light.position = glm::dvec3(v[1], v[2], v[3]);
-      light.focalPoint = glm::dvec3(v[4], v[5], v[6]);
-      light.color = glm::dvec3(v[7], v[8], v[9]);
-      light.intensity = v[10];
-      light.coneAngle = v[11];
-      I.Lights.push_back(light);
-    }
-    I.HavePlane = false;
-    vtkDataArray* map = fd ? fd->GetArray("GroundPlaneMap") : nullptr;
-    vtkDataArray* deposits = fd ? fd->GetArray("GroundPlaneIrradiance") : nullptr;
-    if (error.empty() && map && map->GetNumberOfComponents() == 12 && map->GetNumberOfTuples() > 0)
-    {
-      double v[12];
-      map->GetTuple(0, v);
-      I.Plane = rs::GroundPlane();
-      I.Plane.enabled = true;
-      I.Plane.origin = glm::dvec3(v[0], v[1], v[2]);
-      I.Plane.normal = glm::dvec3(v[3], v[4], v[5]);
-      I.PlaneMap = rs::PlaneIrradiance();
-      I.PlaneMap.origin = glm::dvec3(v[6], v[7], v[8]);
-      I.PlaneMap.texel = v[9];
-      I.PlaneMap.nu = static_cast<int>(v[10]);
-      I.PlaneMap.nv = static_cast<int>(v[11]);
-      const vtkIdType texels = static_cast<vtkIdType>(I.PlaneMap.nu) * I.PlaneMap.nv;
-      if (!deposits || deposits->GetNumberOfComponents() != 3 ||
-        deposits->GetNumberOfTuples() != texels)
-      {
-        error = "the field data 'GroundPlaneIrradiance' does not match 'GroundPlaneMap'";
-      }
-      else
-      {
-        I.PlaneMap.irradiance.resize(3 * static_cast<std::size_t>(texels));
-        for (vtkIdType t = 0; t < 3 * texels; ++t)
-        {
-          I.PlaneMap.irradiance[t] = static_cast<float>(deposits->GetComponent(t / 3, t % 3));
-        }
-        I.HavePlane = true;
-      }
-    }
-    I.StepSize = FieldValue(fd, "StepSize", 0.5);
-    I.GradientSmoothing = FieldValue(fd, "GradientSmoothing", 1.0);
-
-    double origin[3], spacing[3];
-    int extent[6];
-    input->GetOrigin(origin);
-    input->GetSpacing(spacing);
-    input->GetExtent(extent);
-    for (int a = 0; a < 3; ++a)
-    {
-      I.Material.grid.dims[a] = dims[a];
-      I.Material.grid.origin[a] = origin[a] + extent[2 * a] * spacing[a];
-      I.Material.grid.spacing[a] = spacing[a];
-    }
-    I.Material.sigma_s = I.SigmaS.data();
-    I.Material.sigma_a = I.SigmaA.data();
-    I.Material.n = I.HaveIndex ? I.Index.data() : nullptr;
-    I.InputError = error;
-    if (!error.empty())
-    {
-      vtkErrorMacro("Cannot render the Refractive Scattering view: " << error << ".");
+      vtkErrorMacro("Cannot render the Refractive Scattering view: " << I.InputError << ".");
     }
   }
   if (!I.InputError.empty())
@@ -379,12 +217,15 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
       2.0 * glm::degrees(std::atan(std::tan(0.5 * glm::radians(cam.viewAngle)) / mag));
     cam.parallelScale /= mag;
   }
-  view.plane = I.Plane;
-  view.plane.enabled = I.HavePlane;
+  const vtkRSSceneRecord::Scene& scene = I.Record->GetScene();
+  view.plane = scene.Plane;
+  view.plane.enabled = scene.HavePlane;
   view.plane.albedo =
     glm::dvec3(this->GroundPlaneAlbedo[0], this->GroundPlaneAlbedo[1], this->GroundPlaneAlbedo[2]);
   view.plane.checkerboard = this->Checkerboard;
-  view.plane.checkerSize = this->CheckerSize;
+  view.plane.checkerSize =
+    rs::ResolveCheckerSize(this->CheckerSize, rs::Bounds::Of(I.Material.grid));
+  view.environment = I.Environment.empty() ? nullptr : &I.Environment;
 
   const std::vector<double> frame = { cam.position.x, cam.position.y, cam.position.z,
     cam.focalPoint.x, cam.focalPoint.y, cam.focalPoint.z, cam.viewUp.x, cam.viewUp.y, cam.viewUp.z,
@@ -400,13 +241,14 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
   }
 
   rs::TransportSettings settings;
-  settings.stepSize = I.StepSize;
-  settings.gradientSmoothing = I.GradientSmoothing;
+  settings.stepSize = scene.StepSize;
+  settings.gradientSmoothing = scene.GradientSmoothing;
   settings.device = this->Device ? this->Device : "auto";
   settings.plane = view.plane;
   settings.materialVersion = I.MaterialVersion;
   rs::ViewResult result;
-  if (!I.Transport.Render(I.Material, I.Irradiance, I.Lights, I.PlaneMap, settings, view, result))
+  if (!I.Transport.Render(
+        I.Material, I.Irradiance, scene.Lights, scene.PlaneMap, settings, view, result))
   {
     I.Valid = false;
     I.FrameKey.clear();
@@ -461,6 +303,39 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
   I.FrameKey = frame;
   I.Valid = true;
   return true;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkRefractiveScatteringViewMapper::ReadInput(vtkImageData* input)
+{
+  vtkInternals& I = *this->Internals;
+  I.Environment = rs::EnvironmentMap();
+  I.Irradiance.clear();
+  if (!I.Record->Read(input->GetFieldData()))
+  {
+    return I.Record->GetLastError();
+  }
+  const vtkRSSceneRecord::Scene& scene = I.Record->GetScene();
+  if (!I.Arrays->Read(input, scene.ScatteringArrayName.c_str(), scene.AbsorptionArrayName.c_str(),
+        scene.IndexArrayName.c_str()))
+  {
+    return I.Arrays->GetLastError();
+  }
+  I.Material = I.Arrays->GetMaterial();
+  std::string error;
+  if (!vtkRSMaterialArrays::ReadPointArray(
+        input, "Irradiance", "Irradiance", 3, I.Irradiance, error))
+  {
+    return error;
+  }
+  // The environment that lit the scene, re-read from its file (the record
+  // holds its name and hash, not its pixels).
+  if (scene.Environment == vtkRSSceneRecord::ENVIRONMENT_FILE &&
+    !I.Record->ReadEnvironment(I.Environment, error))
+  {
+    return error;
+  }
+  return std::string();
 }
 
 //------------------------------------------------------------------------------

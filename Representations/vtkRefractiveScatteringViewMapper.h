@@ -49,6 +49,7 @@
 #include "vtkRefractiveScatteringRepresentationsModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
 
 class vtkImageData;
 
@@ -114,14 +115,15 @@ public:
   /**
    * Shading of the ground plane (when the input has one): albedo (RGB in
    * [0, 1], default 0.8 grey), checkerboard (default off) and its square size
-   * in world units (default 1; dark squares have a quarter of the albedo).
+   * in world units (default 0: automatic, 1/8 of the largest extent of the
+   * volume's bounds; dark squares have a quarter of the albedo).
    */
   vtkSetVector3Macro(GroundPlaneAlbedo, double);
   vtkGetVector3Macro(GroundPlaneAlbedo, double);
   vtkSetMacro(Checkerboard, bool);
   vtkGetMacro(Checkerboard, bool);
   vtkBooleanMacro(Checkerboard, bool);
-  vtkSetClampMacro(CheckerSize, double, 1e-30, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(CheckerSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(CheckerSize, double);
   ///@}
 
@@ -169,7 +171,7 @@ protected:
   double Exposure = 1.0;               // used when AutoExposure is off
   double GroundPlaneAlbedo[3] = { 0.8, 0.8, 0.8 };
   bool Checkerboard = false;  // checkerboard on the ground plane
-  double CheckerSize = 1.0;   // its square size
+  double CheckerSize = 0.0;   // its square size (0: automatic)
   char* Device = nullptr;     // OpenCL device choice
   int NumberOfViewPasses = 0; // diagnostics
   int LastImageSize[2] = { 0, 0 };
@@ -183,6 +185,9 @@ private:
 
   /** Runs the view pass when needed; false when nothing can be drawn. */
   bool UpdateImage(vtkViewport* viewport);
+
+  /** Reads the scene record, the material and the irradiance; the error, else empty. */
+  std::string ReadInput(vtkImageData* input);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

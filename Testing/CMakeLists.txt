@@ -31,6 +31,7 @@ endif ()
 find_program(RS_CLANG_FORMAT NAMES clang-format clang-format-14)
 if (RS_CLANG_FORMAT)
   file(GLOB_RECURSE rs_format_files
+    "${PROJECT_SOURCE_DIR}/Adapters/*.h" "${PROJECT_SOURCE_DIR}/Adapters/*.cxx"
     "${PROJECT_SOURCE_DIR}/Core/*.h" "${PROJECT_SOURCE_DIR}/Core/*.cxx"
     "${PROJECT_SOURCE_DIR}/Filters/*.h" "${PROJECT_SOURCE_DIR}/Filters/*.cxx"
     "${PROJECT_SOURCE_DIR}/IO/*.h" "${PROJECT_SOURCE_DIR}/IO/*.cxx"

@@ -8,6 +8,7 @@ set(filter_tests
   TestRefractiveScatteringNoDevice.cxx
   TestRefractiveScatteringLattice.cxx
   TestRefractiveScatteringView.cxx
+  TestRefractiveScatteringMemoryBudget.cxx
   TestVoxelizeMaterialsOccupancy.cxx
   TestVoxelizeMaterialsNesting.cxx
   TestVoxelizeMaterialsBadInput.cxx
@@ -21,7 +22,7 @@ target_link_libraries(RefractiveScatteringFilterTests PRIVATE
   RefractiveScattering::Filters RefractiveScatteringCore VTK::CommonMath
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingCore
   VTK::CommonTransforms VTK::CommonComputationalGeometry VTK::FiltersGeneral VTK::FiltersSources
-  VTK::FiltersCore VTK::IOImage)
+  VTK::FiltersCore VTK::IOImage VTK::ImagingCore)
 target_compile_options(RefractiveScatteringFilterTests PRIVATE ${rs_warning_flags})
 foreach (test IN LISTS filter_tests)
   get_filename_component(name "${test}" NAME_WE)
