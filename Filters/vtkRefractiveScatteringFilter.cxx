@@ -2,11 +2,6 @@
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkCamera.h"
-#include "vtkCellData.h"
-#include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
-#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -14,13 +9,12 @@
 #include "vtkMatrix3x3.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
+#include "vtkRSFilterOutputs.h"
+#include "vtkRSFilterScene.h"
 #include "vtkRSMaterialArrays.h"
 #include "vtkRSSceneRecord.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkStringArray.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtksys/SystemInformation.hxx"
 
 #include "rsLightTransport.h"
@@ -28,13 +22,81 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstdint>
-#include <limits>
-#include <sstream>
+#include <optional>
+#include <tuple>
 #include <vector>
 
 vtkStandardNewMacro(vtkRefractiveScatteringFilter);
+
+namespace
+{
+/**
+ * What the material volume was read from: the input data set (its address
+ * and its MTime, which covers its arrays) and the three array names. A
+ * different key reads the arrays again and, once they validate, gives the
+ * material a new version.
+ */
+struct MaterialKey
+{
+  const vtkImageData* Input = nullptr;
+  vtkMTimeType InputMTime = 0;
+  std::string Scattering, Absorption, Index;
+
+  bool operator==(const MaterialKey& o) const
+  {
+    return std::tie(this->Input, this->InputMTime, this->Scattering, this->Absorption,
+             this->Index) == std::tie(o.Input, o.InputMTime, o.Scattering, o.Absorption, o.Index);
+  }
+};
+
+/**
+ * Everything the light pass's result depends on: the material's version,
+ * the transport settings, the lights (an environment map enters through
+ * the directional lights it becomes) and, with a ground plane, its origin
+ * and normal. A different key runs the light pass again; the same key reuses
+ * its irradiance (IrradianceReused = 1), whatever the camera, the image
+ * settings, the exposure, the plane's shading or the background: those only
+ * feed the view pass, which runs on every execution that renders.
+ */
+struct LightKey
+{
+  std::uint64_t MaterialVersion = 0;
+  rs::TransportSettings Settings;
+  std::vector<std::array<double, 12>> Lights;
+  bool HavePlane = false;
+  glm::dvec3 PlaneOrigin{ 0.0 }, PlaneNormal{ 0.0 };
+
+  LightKey(const rs::TransportSettings& settings, const std::vector<rs::Light>& lights)
+    : MaterialVersion(settings.materialVersion)
+    , Settings(settings)
+    , HavePlane(settings.plane.enabled)
+  {
+    for (const rs::Light& l : lights)
+    {
+      this->Lights.push_back(vtkRSFilterScene::LightRow(l));
+    }
+    if (this->HavePlane)
+    {
+      this->PlaneOrigin = settings.plane.origin;
+      this->PlaneNormal = settings.plane.normal;
+    }
+  }
+
+  bool operator==(const LightKey& o) const
+  {
+    auto values = [](const LightKey& k)
+    {
+      const rs::TransportSettings& s = k.Settings;
+      return std::tie(k.MaterialVersion, s.rayHistoryLength, s.stepSize, s.gradientSmoothing,
+        s.raysPerVoxel, s.device, s.seed, s.multipleScattering, s.lattice, s.schedule, s.blockSize,
+        s.stepsPerLaunch, s.convergenceThreshold, s.maxIterations, k.Lights, k.HavePlane,
+        k.PlaneOrigin, k.PlaneNormal);
+    };
+    return values(*this) == values(o);
+  }
+};
+}
 
 //------------------------------------------------------------------------------
 struct vtkRefractiveScatteringFilter::vtkInternals
@@ -45,61 +107,21 @@ struct vtkRefractiveScatteringFilter::vtkInternals
   rs::LightTransport Transport; // keeps the OpenCL context and programs
 
   // The material of the last execution (kept so that the core can reuse the
-  // volume it prepared on the device) and what it was read from.
-  std::string MaterialKey;
+  // volume it prepared on the device), what it was read from and its
+  // version (TransportSettings::materialVersion). Empty key: none valid.
+  std::optional<MaterialKey> MaterialRead;
   std::uint64_t MaterialVersion = 0;
   vtkNew<vtkRSMaterialArrays> Material;
 
-  // The light pass of the last execution and everything it depends on.
-  std::string LightKey;
+  // The light pass of the last execution and its key. Empty key: none valid.
+  std::optional<LightKey> LightRun;
   rs::TransportResult Light;
   std::vector<float> Irradiance; // direct + scattered
+
+  // The view pass of this execution.
+  rs::ViewResult View;
+  double Exposure = 1.0;
 };
-
-namespace
-{
-rs::Light FromParameters(int type, const double pos[3], const double focal[3],
-  const double color[3], double intensity, double cone)
-{
-  rs::Light l;
-  l.type = type == vtkRefractiveScatteringFilter::POINT ? rs::Light::Type::Point
-    : type == vtkRefractiveScatteringFilter::SPOT       ? rs::Light::Type::Spot
-                                                        : rs::Light::Type::Directional;
-  l.position = glm::dvec3(pos[0], pos[1], pos[2]);
-  l.focalPoint = glm::dvec3(focal[0], focal[1], focal[2]);
-  l.color = glm::dvec3(color[0], color[1], color[2]);
-  l.intensity = intensity;
-  l.coneAngle = cone;
-  return l;
-}
-
-vtkSmartPointer<vtkDoubleArray> FieldArray(const char* name, const glm::dvec3& v)
-{
-  auto a = vtkSmartPointer<vtkDoubleArray>::New();
-  a->SetName(name);
-  a->SetNumberOfComponents(3);
-  a->InsertNextTuple3(v.x, v.y, v.z);
-  return a;
-}
-
-vtkSmartPointer<vtkDoubleArray> FieldScalar(const char* name, double v)
-{
-  auto a = vtkSmartPointer<vtkDoubleArray>::New();
-  a->SetName(name);
-  a->InsertNextValue(v);
-  return a;
-}
-
-vtkSmartPointer<vtkFloatArray> PointArray(const char* name, const std::vector<float>& v)
-{
-  auto a = vtkSmartPointer<vtkFloatArray>::New();
-  a->SetName(name);
-  a->SetNumberOfComponents(3);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(v.size() / 3));
-  std::copy(v.begin(), v.end(), a->GetPointer(0));
-  return a;
-}
-}
 
 //------------------------------------------------------------------------------
 vtkRefractiveScatteringFilter::vtkRefractiveScatteringFilter()
@@ -339,18 +361,6 @@ int vtkRefractiveScatteringFilter::RequestUpdateExtent(
   return 1;
 }
 
-namespace
-{
-/** Appends a light's values to a cache key. */
-void AppendLightKey(std::ostringstream& os, const rs::Light& l)
-{
-  os << static_cast<int>(l.type) << ',' << l.position.x << ',' << l.position.y << ','
-     << l.position.z << ',' << l.focalPoint.x << ',' << l.focalPoint.y << ',' << l.focalPoint.z
-     << ',' << l.color.x << ',' << l.color.y << ',' << l.color.z << ',' << l.intensity << ','
-     << l.coneAngle << ';';
-}
-}
-
 //------------------------------------------------------------------------------
 int vtkRefractiveScatteringFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -372,480 +382,184 @@ int vtkRefractiveScatteringFilter::RequestData(
   image->Initialize();
   // VTK 9.2's pipeline leaves AbortExecute set after an abort; without this
   // every later execution would abort too. (An abort arrives during
-  // execution, through the progress callback below.)
+  // execution, through the progress callback of the passes.)
   this->SetAbortExecute(0);
   vtkInternals& I = *this->Internals;
-  if (!input)
+
+  // Validate, and adapt the material arrays.
+  if (!this->ValidateInput(input) || !this->UpdateMaterial(input))
   {
-    vtkErrorMacro("The input must be a vtkImageData.");
+    return 1;
+  }
+  const rs::MaterialVolume material = I.Material->GetMaterial();
+
+  // The scene of the properties, placed around the material.
+  vtkRSFilterScene scene;
+  const bool built = scene.Build(this, I.AdditionalLights, material,
+    I.Material->GetHasIndex() ? this->RefractiveIndexArrayName : "", envInput);
+  for (const std::string& warning : scene.Warnings)
+  {
+    vtkWarningMacro(<< warning);
+  }
+  if (!built)
+  {
+    vtkErrorMacro(<< scene.Error);
+    return 1;
+  }
+  scene.Settings.materialVersion = I.MaterialVersion;
+
+  // The light pass, unless its cached result still holds; then the view pass.
+  const LightKey lightKey(scene.Settings, scene.Scene.Lights);
+  const bool reuse = I.LightRun && *I.LightRun == lightKey;
+  const double share = reuse ? 0.0 : (this->RenderImage ? 0.8 : 1.0);
+  if (!reuse && !this->RunLightPass(scene, share))
+  {
+    return 1;
+  }
+  if (!reuse)
+  {
+    I.LightRun = lightKey;
+  }
+  I.View = rs::ViewResult();
+  if (this->RenderImage && !this->RunViewPass(scene, share))
+  {
     return 1;
   }
 
+  // Port 0: the irradiance volume and the scene record; port 1: the image.
+  vtkNew<vtkRSSceneRecord> record;
+  record->GetScene() = scene.Scene;
+  record->GetScene().PlaneMap = I.Light.plane;
+  vtkRSFilterOutputs::WriteVolume(input, I.Light, I.Irradiance, reuse, I.View, record, output);
+  if (this->RenderImage)
+  {
+    vtkRSFilterOutputs::WriteImage(I.View, scene.View.camera, I.Exposure, reuse, image);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRefractiveScatteringFilter::ValidateInput(vtkImageData* input)
+{
+  if (!input)
+  {
+    vtkErrorMacro("The input must be a vtkImageData.");
+    return false;
+  }
   int dims[3];
   input->GetDimensions(dims);
   if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
   {
     vtkErrorMacro("The input must be a 3D image with at least 2 points along each axis; it has "
       << dims[0] << " x " << dims[1] << " x " << dims[2] << " points.");
-    return 1;
+    return false;
   }
   if (!input->GetDirectionMatrix()->IsIdentity())
   {
     vtkErrorMacro("Images with a non-identity direction matrix are not supported; resample the "
                   "volume onto an axis-aligned grid first.");
-    return 1;
+    return false;
   }
   if (!this->ScatteringArrayName || !*this->ScatteringArrayName || !this->AbsorptionArrayName ||
     !*this->AbsorptionArrayName)
   {
     vtkErrorMacro("Both the Scattering and the Absorption arrays must be named.");
-    return 1;
+    return false;
   }
+  return true;
+}
 
-  // Material arrays: read again only when the input or the array names changed.
-  std::string materialKey;
+//------------------------------------------------------------------------------
+bool vtkRefractiveScatteringFilter::UpdateMaterial(vtkImageData* input)
+{
+  // The material arrays are read again only when the input or the array
+  // names changed (MaterialKey); a new material invalidates the light pass.
+  vtkInternals& I = *this->Internals;
+  const MaterialKey key{ input, input->GetMTime(), this->ScatteringArrayName,
+    this->AbsorptionArrayName,
+    this->RefractiveIndexArrayName ? this->RefractiveIndexArrayName : "" };
+  if (I.MaterialRead && *I.MaterialRead == key)
   {
-    std::ostringstream os;
-    os << static_cast<const void*>(input) << '|' << input->GetMTime() << '|'
-       << this->ScatteringArrayName << '|' << this->AbsorptionArrayName << '|'
-       << (this->RefractiveIndexArrayName ? this->RefractiveIndexArrayName : "");
-    materialKey = os.str();
+    return true;
   }
-  if (materialKey != I.MaterialKey)
+  I.MaterialRead.reset();
+  I.LightRun.reset();
+  if (!I.Material->Read(input, this->ScatteringArrayName, this->AbsorptionArrayName,
+        this->RefractiveIndexArrayName))
   {
-    I.MaterialKey.clear();
-    I.LightKey.clear();
-    if (!I.Material->Read(input, this->ScatteringArrayName, this->AbsorptionArrayName,
-          this->RefractiveIndexArrayName))
-    {
-      vtkErrorMacro("Bad input: " << I.Material->GetLastError() << ".");
-      return 1;
-    }
+    vtkErrorMacro("Bad input: " << I.Material->GetLastError() << ".");
+    return false;
   }
+  const std::string materialError = rs::ValidateMaterial(I.Material->GetMaterial());
+  if (!materialError.empty())
+  {
+    vtkErrorMacro("Bad input: " << materialError << ".");
+    return false;
+  }
+  I.MaterialRead = key;
+  ++I.MaterialVersion;
+  return true;
+}
 
+//------------------------------------------------------------------------------
+bool vtkRefractiveScatteringFilter::RunLightPass(const vtkRSFilterScene& scene, double share)
+{
+  vtkInternals& I = *this->Internals;
   const rs::MaterialVolume material = I.Material->GetMaterial();
-  if (materialKey != I.MaterialKey)
+  I.LightRun.reset();
+  auto progress = [this, share](double p)
   {
-    const std::string materialError = rs::ValidateMaterial(material);
-    if (!materialError.empty())
+    this->UpdateProgress(share * p);
+    return !this->CheckAbort();
+  };
+  if (!I.Transport.Run(material, scene.Scene.Lights, scene.Settings, I.Light, progress))
+  {
+    if (this->GetAbortExecute())
     {
-      vtkErrorMacro("Bad input: " << materialError << ".");
-      return 1;
+      vtkWarningMacro("Light transport aborted; the output is empty.");
+      return false;
     }
-    I.MaterialKey = materialKey;
-    ++I.MaterialVersion;
+    vtkErrorMacro("Light transport failed: " << I.Transport.LastError());
+    return false;
   }
-  const rs::Bounds bounds = rs::Bounds::Of(material.grid);
-  const glm::dvec3 center = bounds.center();
+  I.Irradiance = I.Light.directIrradiance;
+  for (std::size_t i = 0; i < I.Irradiance.size(); ++i)
+  {
+    I.Irradiance[i] += I.Light.scatteredIrradiance[i];
+  }
+  if (this->MultipleScattering && !I.Light.lattice.converged)
+  {
+    vtkWarningMacro("The diffusion stopped at MaxIterations ("
+      << this->MaxIterations << " steps) before converging: an estimated "
+      << I.Light.lattice.remainingFraction
+      << " of the scattered fluence is missing. Raise MaxIterations or ConvergenceThreshold.");
+  }
+  return true;
+}
 
-  // Lights: the key light, the vtkLights, the additional lights.
-  std::vector<rs::Light> lights;
-  if (this->KeyLight)
+//------------------------------------------------------------------------------
+bool vtkRefractiveScatteringFilter::RunViewPass(const vtkRSFilterScene& scene, double share)
+{
+  vtkInternals& I = *this->Internals;
+  const rs::MaterialVolume material = I.Material->GetMaterial();
+  auto progress = [this, share](double p)
   {
-    rs::Light key = FromParameters(this->LightType, this->LightPosition, this->LightFocalPoint,
-      this->LightColor, this->LightIntensity, this->LightConeAngle);
-    if (this->AutoLight)
-    {
-      rs::AutoKeyLight(key, bounds);
-    }
-    lights.push_back(key);
-  }
-  for (const auto& l : I.Lights)
+    this->UpdateProgress(share + (1.0 - share) * p);
+    return !this->CheckAbort();
+  };
+  if (!I.Transport.Render(material, I.Irradiance, scene.Scene.Lights, I.Light.plane, scene.Settings,
+        scene.View, I.View, progress))
   {
-    if (l->GetLightType() != VTK_LIGHT_TYPE_SCENE_LIGHT)
+    if (this->GetAbortExecute())
     {
-      vtkErrorMacro("Headlights and camera lights are not supported: they have no fixed place in "
-                    "the scene. Use scene lights (vtkLight::SetLightTypeToSceneLight).");
-      return 1;
+      vtkWarningMacro("The view pass was aborted; the output is empty.");
+      return false;
     }
-    rs::Light r;
-    r.type = !l->GetPositional()
-      ? rs::Light::Type::Directional
-      : (l->GetConeAngle() >= 90.0 ? rs::Light::Type::Point : rs::Light::Type::Spot);
-    double p[3], f[3], c[3];
-    l->GetPosition(p);
-    l->GetFocalPoint(f);
-    l->GetDiffuseColor(c);
-    r.position = glm::dvec3(p[0], p[1], p[2]);
-    r.focalPoint = glm::dvec3(f[0], f[1], f[2]);
-    r.color = glm::dvec3(c[0], c[1], c[2]);
-    r.intensity = l->GetIntensity();
-    r.coneAngle = l->GetConeAngle();
-    lights.push_back(r);
+    vtkErrorMacro("View pass failed: " << I.Transport.LastError());
+    return false;
   }
-  for (const auto& a : I.AdditionalLights)
-  {
-    const int type = static_cast<int>(std::lround(a[0]));
-    if (type < DIRECTIONAL || type > SPOT)
-    {
-      vtkErrorMacro("Additional light type " << a[0] << " is not 0 (directional), 1 (point) or "
-                                             << "2 (spot).");
-      return 1;
-    }
-    lights.push_back(FromParameters(type, &a[1], &a[4], &a[7], a[10], a[11]));
-  }
-  for (std::size_t i = 0; i < lights.size(); ++i)
-  {
-    const std::string e = rs::ValidateLight(lights[i]);
-    if (!e.empty())
-    {
-      vtkErrorMacro("Bad light " << i << ": " << e << ".");
-      return 1;
-    }
-  }
-
-  // The ground plane.
-  const int pad = rs::SmoothingPadding(this->GradientSmoothing);
-  rs::GroundPlane plane;
-  plane.enabled = this->GroundPlane;
-  plane.normal =
-    glm::dvec3(this->GroundPlaneNormal[0], this->GroundPlaneNormal[1], this->GroundPlaneNormal[2]);
-  plane.origin =
-    glm::dvec3(this->GroundPlaneOrigin[0], this->GroundPlaneOrigin[1], this->GroundPlaneOrigin[2]);
-  plane.albedo =
-    glm::dvec3(this->GroundPlaneAlbedo[0], this->GroundPlaneAlbedo[1], this->GroundPlaneAlbedo[2]);
-  plane.checkerboard = this->Checkerboard;
-  plane.checkerSize = rs::ResolveCheckerSize(this->CheckerSize, bounds);
-  if (plane.enabled)
-  {
-    if (!(glm::length(plane.normal) > 0.0) || !std::isfinite(glm::length(plane.normal)))
-    {
-      vtkErrorMacro("The ground plane's normal must be a finite, non-zero vector.");
-      return 1;
-    }
-    const glm::dvec3 margin = static_cast<double>(pad + 1) * material.grid.spacing;
-    if (this->AutoGroundPlane)
-    {
-      rs::AutoGroundPlane(plane, bounds, margin);
-    }
-    else if (rs::GroundPlaneClearance(plane, bounds, margin) < 0.0)
-    {
-      vtkWarningMacro("The ground plane cuts the volume's bounds (grown by the index-smoothing "
-                      "margin): inside them it is neither seen nor lit.");
-    }
-  }
-
-  // The environment map, and the directional lights it becomes.
-  rs::EnvironmentMap env;
-  vtkNew<vtkRSSceneRecord> record;
-  vtkRSSceneRecord::Scene& scene = record->GetScene();
-  if (envInput || (this->EnvironmentFileName && *this->EnvironmentFileName))
-  {
-    vtkSmartPointer<vtkImageData> envImage = envInput;
-    std::string error;
-    if (!envImage)
-    {
-      envImage = vtkRSSceneRecord::ReadImageFile(this->EnvironmentFileName, error);
-      if (!envImage)
-      {
-        vtkErrorMacro("Environment: " << error << ".");
-        return 1;
-      }
-    }
-    if (!vtkRSSceneRecord::EnvironmentFromImage(envImage, this->EnvironmentScale, env, error))
-    {
-      vtkErrorMacro("Bad environment map: " << error << ".");
-      return 1;
-    }
-    scene.Environment = vtkRSSceneRecord::ENVIRONMENT_PIPELINE;
-    if (!envInput)
-    {
-      scene.Environment = vtkRSSceneRecord::ENVIRONMENT_FILE;
-      scene.EnvironmentFileName = this->EnvironmentFileName;
-      vtkRSSceneRecord::HashFile(scene.EnvironmentFileName, scene.EnvironmentHash);
-    }
-    scene.EnvironmentScale = this->EnvironmentScale;
-    env.up = glm::dvec3(this->EnvironmentUp[0], this->EnvironmentUp[1], this->EnvironmentUp[2]);
-    env.right =
-      glm::dvec3(this->EnvironmentRight[0], this->EnvironmentRight[1], this->EnvironmentRight[2]);
-    if (!(glm::length(glm::cross(env.up, env.right)) > 0.0))
-    {
-      vtkErrorMacro("EnvironmentUp and EnvironmentRight must be non-zero and not parallel.");
-      return 1;
-    }
-    const std::vector<rs::Light> envLights = rs::EnvironmentLights(env,
-      this->EnvironmentLightSamples, center, bounds.radius(), plane.enabled ? &plane : nullptr);
-    lights.insert(lights.end(), envLights.begin(), envLights.end());
-  }
-  if (lights.empty())
-  {
-    vtkErrorMacro("There are no lights: turn KeyLight on, add lights or an environment map.");
-    return 1;
-  }
-
-  rs::TransportSettings settings;
-  settings.rayHistoryLength = this->RayHistoryLength;
-  settings.stepSize = this->StepSize;
-  settings.gradientSmoothing = this->GradientSmoothing;
-  settings.raysPerVoxel = this->RaysPerVoxel;
-  settings.device = this->Device ? this->Device : "auto";
-  settings.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
-  settings.multipleScattering = this->MultipleScattering;
-  settings.lattice = this->Lattice == GLOBAL ? rs::TransportSettings::LatticeMode::Global
-                                             : rs::TransportSettings::LatticeMode::Blocked;
-  settings.schedule = this->Schedule == SEQUENTIAL ? rs::TransportSettings::Schedule::Sequential
-                                                   : rs::TransportSettings::Schedule::Concurrent;
-  settings.blockSize = this->BlockSize;
-  settings.stepsPerLaunch = this->StepsPerLaunch;
-  settings.convergenceThreshold = this->ConvergenceThreshold;
-  settings.maxIterations = this->MaxIterations;
-  settings.plane = plane;
-  settings.materialVersion = I.MaterialVersion;
-
-  // Everything the irradiance volume depends on; the same key reuses it.
-  std::string lightKey;
-  {
-    std::ostringstream os;
-    os.precision(17);
-    os << materialKey << '|' << settings.rayHistoryLength << ',' << settings.stepSize << ','
-       << settings.gradientSmoothing << ',' << settings.raysPerVoxel << ',' << settings.device
-       << ',' << settings.seed << ',' << settings.multipleScattering << ','
-       << static_cast<int>(settings.lattice) << ',' << static_cast<int>(settings.schedule) << ','
-       << settings.blockSize << ',' << settings.stepsPerLaunch << ','
-       << settings.convergenceThreshold << ',' << settings.maxIterations << '|';
-    for (const auto& l : lights)
-    {
-      AppendLightKey(os, l);
-    }
-    if (plane.enabled)
-    {
-      os << "plane " << plane.origin.x << ',' << plane.origin.y << ',' << plane.origin.z << ','
-         << plane.normal.x << ',' << plane.normal.y << ',' << plane.normal.z;
-    }
-    lightKey = os.str();
-  }
-
-  const bool reuse = lightKey == I.LightKey;
-  const double share = reuse ? 0.0 : (this->RenderImage ? 0.8 : 1.0);
-  if (!reuse)
-  {
-    I.LightKey.clear();
-    auto progress = [this, share](double p)
-    {
-      this->UpdateProgress(share * p);
-      return !this->CheckAbort();
-    };
-    if (!I.Transport.Run(material, lights, settings, I.Light, progress))
-    {
-      output->Initialize();
-      if (this->GetAbortExecute())
-      {
-        vtkWarningMacro("Light transport aborted; the output is empty.");
-        return 1;
-      }
-      vtkErrorMacro("Light transport failed: " << I.Transport.LastError());
-      return 1;
-    }
-    I.Irradiance = I.Light.directIrradiance;
-    for (std::size_t i = 0; i < I.Irradiance.size(); ++i)
-    {
-      I.Irradiance[i] += I.Light.scatteredIrradiance[i];
-    }
-    I.LightKey = lightKey;
-    if (this->MultipleScattering && !I.Light.lattice.converged)
-    {
-      vtkWarningMacro("The diffusion stopped at MaxIterations ("
-        << this->MaxIterations << " steps) before converging: an estimated "
-        << I.Light.lattice.remainingFraction
-        << " of the scattered fluence is missing. Raise MaxIterations or ConvergenceThreshold.");
-    }
-  }
-  const rs::TransportResult& result = I.Light;
-
-  // The view pass.
-  rs::ViewResult view;
-  double exposure = this->Exposure;
-  rs::ViewSettings vs;
-  if (this->RenderImage)
-  {
-    rs::Camera& cam = vs.camera;
-    if (I.Camera)
-    {
-      const double* p = I.Camera->GetPosition();
-      const double* f = I.Camera->GetFocalPoint();
-      const double* u = I.Camera->GetViewUp();
-      cam.position = glm::dvec3(p[0], p[1], p[2]);
-      cam.focalPoint = glm::dvec3(f[0], f[1], f[2]);
-      cam.viewUp = glm::dvec3(u[0], u[1], u[2]);
-      cam.viewAngle = I.Camera->GetViewAngle();
-      cam.parallelProjection = I.Camera->GetParallelProjection() != 0;
-      cam.parallelScale = I.Camera->GetParallelScale();
-    }
-    else
-    {
-      cam.position =
-        glm::dvec3(this->CameraPosition[0], this->CameraPosition[1], this->CameraPosition[2]);
-      cam.focalPoint =
-        glm::dvec3(this->CameraFocalPoint[0], this->CameraFocalPoint[1], this->CameraFocalPoint[2]);
-      cam.viewUp = glm::dvec3(this->CameraViewUp[0], this->CameraViewUp[1], this->CameraViewUp[2]);
-      cam.viewAngle = this->CameraViewAngle;
-      cam.parallelProjection = this->CameraParallelProjection;
-      cam.parallelScale = this->CameraParallelScale;
-      if (this->AutoCamera)
-      {
-        rs::AutoCamera(cam, bounds);
-      }
-    }
-    cam.width = this->ImageSize[0];
-    cam.height = this->ImageSize[1];
-    cam.samplesPerPixel = this->SamplesPerPixel;
-    vs.plane = plane;
-    vs.environment = env.empty() ? nullptr : &env;
-    auto progress = [this, share](double p)
-    {
-      this->UpdateProgress(share + (1.0 - share) * p);
-      return !this->CheckAbort();
-    };
-    if (!I.Transport.Render(
-          material, I.Irradiance, lights, result.plane, settings, vs, view, progress))
-    {
-      output->Initialize();
-      if (this->GetAbortExecute())
-      {
-        vtkWarningMacro("The view pass was aborted; the output is empty.");
-        return 1;
-      }
-      vtkErrorMacro("View pass failed: " << I.Transport.LastError());
-      return 1;
-    }
-    if (this->AutoExposure)
-    {
-      exposure = rs::AutoExposure(view.radiance);
-    }
-  }
-
-  // Output 0: the input's geometry and arrays, plus the irradiance.
-  output->CopyStructure(input);
-  output->GetPointData()->PassData(input->GetPointData());
-  output->GetCellData()->PassData(input->GetCellData());
-  output->GetPointData()->AddArray(PointArray("Irradiance", I.Irradiance));
-  output->GetPointData()->AddArray(PointArray("DirectIrradiance", result.directIrradiance));
-  output->GetPointData()->AddArray(PointArray("ScatteredIrradiance", result.scatteredIrradiance));
-
-  vtkNew<vtkFieldData> fd;
-  if (input->GetFieldData())
-  {
-    fd->ShallowCopy(input->GetFieldData());
-  }
-  fd->AddArray(FieldScalar("IrradianceReused", reuse ? 1.0 : 0.0));
-  fd->AddArray(FieldScalar("RaysTraced", static_cast<double>(result.raysTraced)));
-  fd->AddArray(FieldScalar("MarchingSteps", static_cast<double>(result.steps)));
-  fd->AddArray(FieldScalar("MarchingChunks", static_cast<double>(result.chunks)));
-  fd->AddArray(FieldScalar("RaySetupSeconds", result.raySetupSeconds));
-  fd->AddArray(FieldScalar("InitSeconds", result.initSeconds));
-  fd->AddArray(FieldScalar("MarchingSeconds", result.marchSeconds));
-  fd->AddArray(FieldScalar("TransferSeconds", result.transferSeconds));
-  fd->AddArray(FieldScalar("TotalSeconds", result.totalSeconds));
-  fd->AddArray(FieldArray("PowerEntered", result.budget.entered));
-  fd->AddArray(FieldArray("PowerScattered", result.budget.scattered));
-  fd->AddArray(FieldArray("PowerAbsorbed", result.budget.absorbed));
-  fd->AddArray(FieldArray("PowerEscaped", result.budget.escaped));
-  fd->AddArray(FieldArray("PowerInFlight", result.budget.inFlight));
-  fd->AddArray(FieldArray("PowerRouletteNet", result.budget.rouletteNet));
-  fd->AddArray(FieldArray("PowerLatticeInjected", result.budget.latticeInjected));
-  fd->AddArray(FieldArray("PowerLatticeAbsorbed", result.budget.latticeAbsorbed));
-  fd->AddArray(FieldArray("PowerLatticeEscaped", result.budget.latticeEscaped));
-  fd->AddArray(FieldArray("PowerInLattice", result.budget.latticeRemaining));
-  fd->AddArray(FieldArray("PowerOnGroundPlane", result.plane.deposited));
-  fd->AddArray(FieldScalar("LatticeIterations", static_cast<double>(result.lattice.iterations)));
-  fd->AddArray(FieldScalar("LatticeRemainingFraction", result.lattice.remainingFraction));
-  fd->AddArray(FieldScalar("LatticeConverged", result.lattice.converged ? 1.0 : 0.0));
-  fd->AddArray(FieldScalar("LatticeSeconds", result.lattice.seconds));
-  fd->AddArray(FieldScalar("ViewSeconds", view.seconds));
-  // What a renderer needs to redo the view pass from this output alone (the
-  // render-view representation): the lights (12 numbers each, as
-  // AddAdditionalLight) and the ground plane's deposit map.
-  vtkNew<vtkDoubleArray> lightTable;
-  lightTable->SetName("Lights");
-  lightTable->SetNumberOfComponents(12);
-  for (const auto& l : lights)
-  {
-    const double type = l.type == rs::Light::Type::Directional ? 0.0
-      : l.type == rs::Light::Type::Point                       ? 1.0
-                                                               : 2.0;
-    const double row[12] = { type, l.position.x, l.position.y, l.position.z, l.focalPoint.x,
-      l.focalPoint.y, l.focalPoint.z, l.color.x, l.color.y, l.color.z, l.intensity, l.coneAngle };
-    lightTable->InsertNextTuple(row);
-  }
-  fd->AddArray(lightTable);
-  if (plane.enabled)
-  {
-    const rs::PlaneIrradiance& pm = result.plane;
-    vtkNew<vtkDoubleArray> geometry;
-    geometry->SetName("GroundPlaneMap");
-    geometry->SetNumberOfComponents(12);
-    const double row[12] = { plane.origin.x, plane.origin.y, plane.origin.z, plane.normal.x,
-      plane.normal.y, plane.normal.z, pm.origin.x, pm.origin.y, pm.origin.z, pm.texel,
-      static_cast<double>(pm.nu), static_cast<double>(pm.nv) };
-    geometry->InsertNextTuple(row);
-    fd->AddArray(geometry);
-    fd->AddArray(PointArray("GroundPlaneIrradiance", pm.irradiance));
-  }
-  // The material arrays and ray-equation settings the view pass needs.
-  vtkNew<vtkStringArray> materialArrays;
-  materialArrays->SetName("MaterialArrays");
-  materialArrays->InsertNextValue(this->ScatteringArrayName);
-  materialArrays->InsertNextValue(this->AbsorptionArrayName);
-  materialArrays->InsertNextValue(I.Material->GetHasIndex() ? this->RefractiveIndexArrayName : "");
-  fd->AddArray(materialArrays);
-  fd->AddArray(FieldScalar("StepSize", this->StepSize));
-  fd->AddArray(FieldScalar("GradientSmoothing", this->GradientSmoothing));
-  vtkNew<vtkStringArray> device;
-  device->SetName("Device");
-  device->InsertNextValue(result.deviceName);
-  fd->AddArray(device);
-  // The same scene as one typed record: what the representation reads.
-  scene.Lights = lights;
-  scene.HavePlane = plane.enabled;
-  scene.Plane = plane;
-  scene.PlaneMap = result.plane;
-  scene.ScatteringArrayName = this->ScatteringArrayName;
-  scene.AbsorptionArrayName = this->AbsorptionArrayName;
-  scene.IndexArrayName = I.Material->GetHasIndex() ? this->RefractiveIndexArrayName : "";
-  scene.StepSize = this->StepSize;
-  scene.GradientSmoothing = this->GradientSmoothing;
-  scene.EnvironmentUp = env.up;
-  scene.EnvironmentRight = env.right;
-  record->Write(fd);
-  output->SetFieldData(fd);
-  // Time-dependent inputs: the output carries the input's time.
-  if (input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
-  {
-    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
-      input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()));
-  }
-
-  // Output 1: the image.
-  if (this->RenderImage)
-  {
-    const int W = vs.camera.width, H = vs.camera.height;
-    image->SetExtent(0, W - 1, 0, H - 1, 0, 0);
-    image->SetOrigin(0.0, 0.0, 0.0);
-    image->SetSpacing(1.0, 1.0, 1.0);
-    vtkSmartPointer<vtkFloatArray> radiance = PointArray("Radiance", view.radiance);
-    vtkNew<vtkUnsignedCharArray> color;
-    color->SetName("Color");
-    color->SetNumberOfComponents(3);
-    color->SetNumberOfTuples(static_cast<vtkIdType>(W) * H);
-    rs::ToneMap(view.radiance, exposure, color->GetPointer(0));
-    image->GetPointData()->AddArray(radiance);
-    image->GetPointData()->AddArray(PointArray("Transmittance", view.transmittance));
-    image->GetPointData()->SetScalars(color);
-    vtkNew<vtkFieldData> ifd;
-    ifd->AddArray(FieldScalar("IrradianceReused", reuse ? 1.0 : 0.0));
-    ifd->AddArray(FieldScalar("Exposure", exposure));
-    ifd->AddArray(FieldScalar("ViewSeconds", view.seconds));
-    ifd->AddArray(FieldScalar("ViewTotalSeconds", view.totalSeconds));
-    ifd->AddArray(FieldScalar("ViewSteps", static_cast<double>(view.steps)));
-    ifd->AddArray(FieldScalar(
-      "PixelsPerSecond", view.seconds > 0.0 ? static_cast<double>(W) * H / view.seconds : 0.0));
-    const glm::dvec3& cp = vs.camera.position;
-    const glm::dvec3& cf = vs.camera.focalPoint;
-    ifd->AddArray(FieldArray("CameraPosition", cp));
-    ifd->AddArray(FieldArray("CameraFocalPoint", cf));
-    image->SetFieldData(ifd);
-  }
-  return 1;
+  I.Exposure = this->AutoExposure ? rs::AutoExposure(I.View.radiance) : this->Exposure;
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -85,7 +85,9 @@
 #include <string> // for std::string
 
 class vtkCamera;
+class vtkImageData;
 class vtkLight;
+class vtkRSFilterScene;
 
 class VTKREFRACTIVESCATTERINGFILTERS_EXPORT vtkRefractiveScatteringFilter : public vtkImageAlgorithm
 {
@@ -586,6 +588,12 @@ protected:
 private:
   vtkRefractiveScatteringFilter(const vtkRefractiveScatteringFilter&) = delete;
   void operator=(const vtkRefractiveScatteringFilter&) = delete;
+
+  // The steps of RequestData: each reports its failure and returns false.
+  bool ValidateInput(vtkImageData* input);
+  bool UpdateMaterial(vtkImageData* input);
+  bool RunLightPass(const vtkRSFilterScene& scene, double progressShare);
+  bool RunViewPass(const vtkRSFilterScene& scene, double progressStart);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
