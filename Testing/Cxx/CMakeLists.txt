@@ -9,6 +9,7 @@ set(filter_tests
   TestRefractiveScatteringLattice.cxx
   TestRefractiveScatteringView.cxx
   TestRefractiveScatteringMemoryBudget.cxx
+  TestRefractiveScatteringCheckerSize.cxx
   TestVoxelizeMaterialsOccupancy.cxx
   TestVoxelizeMaterialsNesting.cxx
   TestVoxelizeMaterialsBadInput.cxx
