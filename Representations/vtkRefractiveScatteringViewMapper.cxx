@@ -34,8 +34,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 vtkStandardNewMacro(vtkRefractiveScatteringViewMapper);
@@ -50,6 +52,36 @@ struct InputKey
   bool operator==(const InputKey& o) const
   {
     return this->Data == o.Data && this->MTime == o.MTime;
+  }
+};
+
+/**
+ * What a frame's image depends on besides the input (InputKey, which also
+ * sets MaterialVersion): the camera as the view pass sees it (at the image
+ * size), the viewport's size, the tone mapping and the plane's shading. A
+ * different key reruns the view pass; a new input invalidates the frame.
+ */
+struct FrameKey
+{
+  rs::Camera Camera;
+  int Viewport[2] = { 0, 0 };
+  bool AutoExposure = true;
+  double Exposure = 1.0;
+  glm::dvec3 Albedo{ 0.0 };
+  bool Checkerboard = false;
+  double CheckerSize = 0.0;
+  std::uint64_t MaterialVersion = 0;
+
+  bool operator==(const FrameKey& o) const
+  {
+    auto values = [](const FrameKey& k)
+    {
+      const rs::Camera& c = k.Camera;
+      return std::tie(c.position, c.focalPoint, c.viewUp, c.viewAngle, c.parallelProjection,
+        c.parallelScale, c.width, c.height, c.samplesPerPixel, k.Viewport[0], k.Viewport[1],
+        k.AutoExposure, k.Exposure, k.Albedo, k.Checkerboard, k.CheckerSize, k.MaterialVersion);
+    };
+    return values(*this) == values(o);
   }
 };
 }
@@ -70,7 +102,7 @@ struct vtkRefractiveScatteringViewMapper::vtkInternals
   rs::EnvironmentMap Environment;  // empty: black background
 
   // The last frame.
-  std::vector<double> FrameKey;
+  std::optional<FrameKey> Frame; // empty: no valid frame
   std::string RenderError;
   bool Valid = false;
   vtkNew<vtkImageData> Image;
@@ -155,7 +187,7 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
   {
     I.Input = key;
     I.Valid = false;
-    I.FrameKey.clear();
+    I.Frame.reset();
     ++I.MaterialVersion;
     I.InputError = this->ReadInput(input);
     if (!I.InputError.empty())
@@ -227,15 +259,9 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
     rs::ResolveCheckerSize(this->CheckerSize, rs::Bounds::Of(I.Material.grid));
   view.environment = I.Environment.empty() ? nullptr : &I.Environment;
 
-  const std::vector<double> frame = { cam.position.x, cam.position.y, cam.position.z,
-    cam.focalPoint.x, cam.focalPoint.y, cam.focalPoint.z, cam.viewUp.x, cam.viewUp.y, cam.viewUp.z,
-    cam.viewAngle, cam.parallelProjection ? 1.0 : 0.0, cam.parallelScale,
-    static_cast<double>(cam.width), static_cast<double>(cam.height),
-    static_cast<double>(cam.samplesPerPixel), this->AutoExposure ? 1.0 : 0.0, this->Exposure,
-    this->GroundPlaneAlbedo[0], this->GroundPlaneAlbedo[1], this->GroundPlaneAlbedo[2],
-    this->Checkerboard ? 1.0 : 0.0, this->CheckerSize, static_cast<double>(size[0]),
-    static_cast<double>(size[1]), static_cast<double>(I.MaterialVersion) };
-  if (I.Valid && frame == I.FrameKey)
+  const FrameKey frame{ cam, { size[0], size[1] }, this->AutoExposure, this->Exposure,
+    view.plane.albedo, this->Checkerboard, this->CheckerSize, I.MaterialVersion };
+  if (I.Valid && I.Frame && *I.Frame == frame)
   {
     return true;
   }
@@ -251,7 +277,7 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
         I.Material, I.Irradiance, scene.Lights, scene.PlaneMap, settings, view, result))
   {
     I.Valid = false;
-    I.FrameKey.clear();
+    I.Frame.reset();
     if (I.Transport.LastError() != I.RenderError)
     {
       I.RenderError = I.Transport.LastError();
@@ -300,7 +326,7 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
   points->SetPoint(3, 0.0, size[1], 0.0);
   points->Modified();
   I.Quad->Modified();
-  I.FrameKey = frame;
+  I.Frame = frame;
   I.Valid = true;
   return true;
 }
