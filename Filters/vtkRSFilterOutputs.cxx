@@ -74,13 +74,11 @@ void AddStatistics(vtkFieldData* fd, const rs::TransportResult& result)
 }
 
 /**
- * The scene in readable arrays, for scripts and the spreadsheet view: Lights
- * (12 numbers per light, as AddAdditionalLight(), the environment's lights
- * included), with a plane GroundPlaneMap and GroundPlaneIrradiance, the
- * material array names and ray-equation settings. The representation reads
- * the record instead.
+ * The lights used, for scripts and the spreadsheet view (informational; the
+ * representation reads the record): 12 numbers per light as
+ * AddAdditionalLight(), the environment's lights included.
  */
-void AddSceneArrays(vtkFieldData* fd, const vtkRSSceneRecord::Scene& scene)
+void AddLightTable(vtkFieldData* fd, const vtkRSSceneRecord::Scene& scene)
 {
   vtkNew<vtkDoubleArray> lightTable;
   lightTable->SetName("Lights");
@@ -90,28 +88,6 @@ void AddSceneArrays(vtkFieldData* fd, const vtkRSSceneRecord::Scene& scene)
     lightTable->InsertNextTuple(vtkRSFilterScene::LightRow(l).data());
   }
   fd->AddArray(lightTable);
-  if (scene.HavePlane)
-  {
-    const rs::GroundPlane& plane = scene.Plane;
-    const rs::PlaneIrradiance& pm = scene.PlaneMap;
-    vtkNew<vtkDoubleArray> geometry;
-    geometry->SetName("GroundPlaneMap");
-    geometry->SetNumberOfComponents(12);
-    const double row[12] = { plane.origin.x, plane.origin.y, plane.origin.z, plane.normal.x,
-      plane.normal.y, plane.normal.z, pm.origin.x, pm.origin.y, pm.origin.z, pm.texel,
-      static_cast<double>(pm.nu), static_cast<double>(pm.nv) };
-    geometry->InsertNextTuple(row);
-    fd->AddArray(geometry);
-    fd->AddArray(PointArray("GroundPlaneIrradiance", pm.irradiance));
-  }
-  vtkNew<vtkStringArray> materialArrays;
-  materialArrays->SetName("MaterialArrays");
-  materialArrays->InsertNextValue(scene.ScatteringArrayName);
-  materialArrays->InsertNextValue(scene.AbsorptionArrayName);
-  materialArrays->InsertNextValue(scene.IndexArrayName);
-  fd->AddArray(materialArrays);
-  fd->AddArray(FieldScalar("StepSize", scene.StepSize));
-  fd->AddArray(FieldScalar("GradientSmoothing", scene.GradientSmoothing));
 }
 }
 
@@ -135,7 +111,7 @@ void vtkRSFilterOutputs::WriteVolume(vtkImageData* input, const rs::TransportRes
   fd->AddArray(FieldScalar("IrradianceReused", reused ? 1.0 : 0.0));
   AddStatistics(fd, result);
   fd->AddArray(FieldScalar("ViewSeconds", view.seconds));
-  AddSceneArrays(fd, record->GetScene());
+  AddLightTable(fd, record->GetScene());
   vtkNew<vtkStringArray> device;
   device->SetName("Device");
   device->InsertNextValue(result.deviceName);

@@ -27,7 +27,8 @@ public:
    * direct + scattered), DirectIrradiance and ScatteredIrradiance of
    * `result`; the input's field data plus the light pass's statistics,
    * IrradianceReused (`reused`), ViewSeconds of `view`, the informational
-   * scene arrays, and `record`. The input's time step is passed on.
+   * Lights table and Device name, and `record`. The input's time step is
+   * passed on.
    */
   static void WriteVolume(vtkImageData* input, const rs::TransportResult& result,
     const std::vector<float>& irradiance, bool reused, const rs::ViewResult& view,

@@ -58,14 +58,18 @@
  * isotropic phase function, then continue straight to the optional ground
  * plane or the environment. Changing only the camera, the image settings,
  * the exposure or the plane's shading reuses the irradiance volume: only the
- * view pass runs (field data IrradianceReused = 1, ViewSeconds). Port 0's
- * field data also carries what a renderer needs to redo the view pass from
- * it: Lights (12 components per light, as AddAdditionalLight(), the
- * environment's lights included), and with a ground plane GroundPlaneMap
- * (plane origin, normal, map corner, texel size, texels along U and V) and
- * GroundPlaneIrradiance (RGB per texel, W / world unit^2), plus MaterialArrays
- * (the three array names used, the index's empty when absent), StepSize and
- * GradientSmoothing (vtkRefractiveScatteringViewMapper reads them).
+ * view pass runs (field data IrradianceReused = 1, ViewSeconds).
+ *
+ * Port 0's field data also carries what a renderer needs to redo the view
+ * pass from it: one typed, versioned record, the unsigned-char array
+ * RefractiveScatteringScene (vtkRSSceneRecord: the lights, the environment's
+ * included; the ground plane and the light it received; the material array
+ * names; StepSize and GradientSmoothing; the environment file's name and
+ * hash). vtkRefractiveScatteringViewMapper reads it, and refuses a data set
+ * saved with another version of the record or with none. For scripts, the
+ * field data Lights (12 numbers per light, as AddAdditionalLight(), the
+ * environment's lights included) and Device (the OpenCL device's name) are
+ * informational: nothing reads them back.
  *
  * @warning Runs on an OpenCL 1.2 device (Device: "auto" picks the first GPU,
  * else the first device; the environment variable RS_OPENCL_DEVICE overrides

@@ -547,6 +547,21 @@
         </Documentation>
       </IntVectorProperty>
 
+      <DoubleVectorProperty name="MemoryBudget"
+                            label="Memory Budget"
+                            command="SetMemoryBudget"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Memory budget in bytes. Default: 0 (the host's physical memory). A
+          volume whose points times the bytes per point of the current
+          settings (about 240, 650 with Multiple Scattering) exceed it is
+          refused with an error before anything upstream allocates it.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <!-- ================================================= Property groups -->
       <!-- ================================================ View pass -->
       <IntVectorProperty name="RenderImage"
@@ -908,6 +923,7 @@
       <PropertyGroup label="Advanced">
         <Property name="Device"/>
         <Property name="RandomSeed"/>
+        <Property name="MemoryBudget"/>
       </PropertyGroup>
 
       <Hints>

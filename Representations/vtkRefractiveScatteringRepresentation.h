@@ -4,7 +4,7 @@
  *
  * vtkRefractiveScatteringRepresentation shows output port 0 of the
  * Refractive Scattering filter (the irradiance volume with its material
- * arrays and the Lights / GroundPlaneMap field data) in ParaView's render
+ * arrays and its scene record, vtkRSSceneRecord) in ParaView's render
  * view as the picture the paper's view pass makes of it: in every render
  * the vtkRefractiveScatteringViewMapper marches camera rays with the view's
  * live camera at the viewport's size (scaled by ImageScale, or by

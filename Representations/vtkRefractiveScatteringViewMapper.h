@@ -5,12 +5,11 @@
  * vtkRefractiveScatteringViewMapper is a 2D mapper for a vtkActor2D. Its
  * input is output port 0 of vtkRefractiveScatteringFilter: a vtkImageData
  * with the material arrays (sigma_s, sigma_a and optionally n; point data,
- * or cell data averaged to the points as the filter does),
- * the Irradiance point array and the field data Lights (12 numbers per
- * light) and, with a ground plane, GroundPlaneMap and GroundPlaneIrradiance.
- * The field data MaterialArrays, StepSize and GradientSmoothing, when
- * present, name the material arrays and give the ray-equation settings the
- * irradiance was computed with (defaults: sigma_s, sigma_a, n, 0.5, 1).
+ * or cell data averaged to the points as the filter does), the Irradiance
+ * point array and the filter's scene record (vtkRSSceneRecord, the field
+ * array RefractiveScatteringScene): the lights, the ground plane and its
+ * deposit map, the names of the material arrays, the ray-equation settings
+ * the irradiance was computed with and the environment map's file.
  *
  * In each overlay render it takes the renderer's active camera and the
  * viewport's size in pixels, and when any of them (or the input, or a
@@ -36,9 +35,10 @@
  * supported.
  *
  * @warning Needs an OpenCL device (see vtkRefractiveScatteringFilter). Bad
- * input (no Irradiance or material arrays, no Lights) gives an error once per
- * input change and draws nothing. The environment map is not carried by the
- * input: escaping rays see black.
+ * input (no Irradiance or material arrays, no scene record or one of another
+ * version, an environment file that is gone or changed) gives an error once
+ * per input change and draws nothing. An environment given to the filter as
+ * a pipeline image is not carried by the input: escaping rays see black.
  *
  * @sa vtkRefractiveScatteringFilter vtkRefractiveScatteringRepresentation
  */

@@ -167,6 +167,7 @@ def test_defaults_and_no_fallback():
         "MultipleScattering": 1, "Lattice": "Blocked", "Schedule": "Concurrent",
         "StepsPerLaunch": 8,
         "GradientSmoothing": 1.0, "RaysPerVoxel": 4.0, "Device": "auto", "RandomSeed": 0,
+        "MemoryBudget": 0.0,
     }
     for name, value in expect.items():
         got = getattr(f, name)  # the Python (label) names
@@ -235,6 +236,20 @@ def test_all_properties():
     power = out.GetFieldData().GetArray("PowerEntered")
     if check("field data PowerEntered exists", power is not None):
         check("PowerEntered > 0", array_max(power) > 0.0, str(array_max(power)))
+    # The scene for the representation is one record; the Lights table is
+    # an informational copy of the lights used.
+    fd = out.GetFieldData()
+    record = fd.GetAbstractArray("RefractiveScatteringScene")
+    check("the scene record is in the field data",
+          record is not None and record.GetNumberOfTuples() > 0)
+    lights = fd.GetArray("Lights")
+    check("the Lights table has 12 numbers per light",
+          lights is not None and lights.GetNumberOfComponents() == 12 and
+          lights.GetNumberOfTuples() >= 1)
+    check("no loose copies of the record's other fields",
+          all(fd.GetAbstractArray(n) is None
+              for n in ("GroundPlaneMap", "GroundPlaneIrradiance", "MaterialArrays", "StepSize",
+                        "GradientSmoothing")))
 
     # Removing the additional lights clears them on the VTK side too.
     f.AdditionalLights = []
