@@ -12,6 +12,8 @@ add_library(RefractiveScatteringCore STATIC
   rsReferenceRenderer.h
   rsResults.h
   rsScene.h
+  rsSceneDefaults.cxx
+  rsSceneDefaults.h
   rsSettings.cxx
   rsSettings.h
   rsView.cxx

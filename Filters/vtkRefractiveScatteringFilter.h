@@ -58,14 +58,18 @@
  * isotropic phase function, then continue straight to the optional ground
  * plane or the environment. Changing only the camera, the image settings,
  * the exposure or the plane's shading reuses the irradiance volume: only the
- * view pass runs (field data IrradianceReused = 1, ViewSeconds). Port 0's
- * field data also carries what a renderer needs to redo the view pass from
- * it: Lights (12 components per light, as AddAdditionalLight(), the
- * environment's lights included), and with a ground plane GroundPlaneMap
- * (plane origin, normal, map corner, texel size, texels along U and V) and
- * GroundPlaneIrradiance (RGB per texel, W / world unit^2), plus MaterialArrays
- * (the three array names used, the index's empty when absent), StepSize and
- * GradientSmoothing (vtkRefractiveScatteringViewMapper reads them).
+ * view pass runs (field data IrradianceReused = 1, ViewSeconds).
+ *
+ * Port 0's field data also carries what a renderer needs to redo the view
+ * pass from it: one typed, versioned record, the unsigned-char array
+ * RefractiveScatteringScene (vtkRSSceneRecord: the lights, the environment's
+ * included; the ground plane and the light it received; the material array
+ * names; StepSize and GradientSmoothing; the environment file's name and
+ * hash). vtkRefractiveScatteringViewMapper reads it, and refuses a data set
+ * saved with another version of the record or with none. For scripts, the
+ * field data Lights (12 numbers per light, as AddAdditionalLight(), the
+ * environment's lights included) and Device (the OpenCL device's name) are
+ * informational: nothing reads them back.
  *
  * @warning Runs on an OpenCL 1.2 device (Device: "auto" picks the first GPU,
  * else the first device; the environment variable RS_OPENCL_DEVICE overrides
@@ -85,7 +89,9 @@
 #include <string> // for std::string
 
 class vtkCamera;
+class vtkImageData;
 class vtkLight;
+class vtkRSFilterScene;
 
 class VTKREFRACTIVESCATTERINGFILTERS_EXPORT vtkRefractiveScatteringFilter : public vtkImageAlgorithm
 {
@@ -447,7 +453,9 @@ public:
   /**
    * Ground plane point, normal, albedo (RGB, each in [0, 1]), checkerboard
    * and its square size (world units; dark squares have a quarter of the
-   * albedo). Defaults: (0, 0, 0), (0, 0, 1), (0.8, 0.8, 0.8), off, 1. The
+   * albedo; 0 selects 1/8 of the largest extent of the volume's bounds,
+   * rs::AutoCheckerSize, so that the squares follow the data's size).
+   * Defaults: (0, 0, 0), (0, 0, 1), (0.8, 0.8, 0.8), off, 0 (automatic). The
    * plane should not cut the volume's bounds (a warning says so): inside
    * them it is neither seen nor lit.
    */
@@ -460,7 +468,7 @@ public:
   vtkSetMacro(Checkerboard, bool);
   vtkGetMacro(Checkerboard, bool);
   vtkBooleanMacro(Checkerboard, bool);
-  vtkSetClampMacro(CheckerSize, double, 1e-30, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(CheckerSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(CheckerSize, double);
   ///@}
 
@@ -501,6 +509,26 @@ public:
 
   /** Includes the modification times of the lights. */
   vtkMTimeType GetMTime() override;
+
+  ///@{
+  /**
+   * Memory budget in bytes (default 0: the host's physical memory).
+   * RequestUpdateExtent refuses, with an error and before anything upstream
+   * executes, an update extent whose points times GetBytesPerPoint() exceed
+   * it: the check follows the extent actually asked of the input (the whole
+   * extent today, a piece of it when the extent is split across processes).
+   */
+  vtkSetClampMacro(MemoryBudget, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MemoryBudget, double);
+  ///@}
+
+  /**
+   * Bytes per point that the passes need with the current settings: the
+   * input's and output's arrays and the host copies (128), the device's
+   * material volume (110) and, with MultipleScattering, the lattice on the
+   * device and its host read-back (416). An estimate, not a bound.
+   */
+  double GetBytesPerPoint() const;
 
 protected:
   vtkRefractiveScatteringFilter();
@@ -553,7 +581,8 @@ protected:
   double GroundPlaneNormal[3] = { 0.0, 0.0, 1.0 };
   double GroundPlaneAlbedo[3] = { 0.8, 0.8, 0.8 };
   bool Checkerboard = false;
-  double CheckerSize = 1.0;
+  double CheckerSize = 0.0;
+  double MemoryBudget = 0.0; // bytes; 0: the host's physical memory
   char* EnvironmentFileName = nullptr;
   double EnvironmentScale = 1.0;
   int EnvironmentLightSamples = 32;
@@ -563,6 +592,12 @@ protected:
 private:
   vtkRefractiveScatteringFilter(const vtkRefractiveScatteringFilter&) = delete;
   void operator=(const vtkRefractiveScatteringFilter&) = delete;
+
+  // The steps of RequestData: each reports its failure and returns false.
+  bool ValidateInput(vtkImageData* input);
+  bool UpdateMaterial(vtkImageData* input);
+  bool RunLightPass(const vtkRSFilterScene& scene, double progressShare);
+  bool RunViewPass(const vtkRSFilterScene& scene, double progressStart);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

@@ -5,12 +5,11 @@
  * vtkRefractiveScatteringViewMapper is a 2D mapper for a vtkActor2D. Its
  * input is output port 0 of vtkRefractiveScatteringFilter: a vtkImageData
  * with the material arrays (sigma_s, sigma_a and optionally n; point data,
- * or cell data averaged to the points as the filter does),
- * the Irradiance point array and the field data Lights (12 numbers per
- * light) and, with a ground plane, GroundPlaneMap and GroundPlaneIrradiance.
- * The field data MaterialArrays, StepSize and GradientSmoothing, when
- * present, name the material arrays and give the ray-equation settings the
- * irradiance was computed with (defaults: sigma_s, sigma_a, n, 0.5, 1).
+ * or cell data averaged to the points as the filter does), the Irradiance
+ * point array and the filter's scene record (vtkRSSceneRecord, the field
+ * array RefractiveScatteringScene): the lights, the ground plane and its
+ * deposit map, the names of the material arrays, the ray-equation settings
+ * the irradiance was computed with and the environment map's file.
  *
  * In each overlay render it takes the renderer's active camera and the
  * viewport's size in pixels, and when any of them (or the input, or a
@@ -36,9 +35,10 @@
  * supported.
  *
  * @warning Needs an OpenCL device (see vtkRefractiveScatteringFilter). Bad
- * input (no Irradiance or material arrays, no Lights) gives an error once per
- * input change and draws nothing. The environment map is not carried by the
- * input: escaping rays see black.
+ * input (no Irradiance or material arrays, no scene record or one of another
+ * version, an environment file that is gone or changed) gives an error once
+ * per input change and draws nothing. An environment given to the filter as
+ * a pipeline image is not carried by the input: escaping rays see black.
  *
  * @sa vtkRefractiveScatteringFilter vtkRefractiveScatteringRepresentation
  */
@@ -49,6 +49,7 @@
 #include "vtkRefractiveScatteringRepresentationsModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
 
 class vtkImageData;
 
@@ -114,14 +115,15 @@ public:
   /**
    * Shading of the ground plane (when the input has one): albedo (RGB in
    * [0, 1], default 0.8 grey), checkerboard (default off) and its square size
-   * in world units (default 1; dark squares have a quarter of the albedo).
+   * in world units (default 0: automatic, 1/8 of the largest extent of the
+   * volume's bounds; dark squares have a quarter of the albedo).
    */
   vtkSetVector3Macro(GroundPlaneAlbedo, double);
   vtkGetVector3Macro(GroundPlaneAlbedo, double);
   vtkSetMacro(Checkerboard, bool);
   vtkGetMacro(Checkerboard, bool);
   vtkBooleanMacro(Checkerboard, bool);
-  vtkSetClampMacro(CheckerSize, double, 1e-30, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(CheckerSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(CheckerSize, double);
   ///@}
 
@@ -169,7 +171,7 @@ protected:
   double Exposure = 1.0;               // used when AutoExposure is off
   double GroundPlaneAlbedo[3] = { 0.8, 0.8, 0.8 };
   bool Checkerboard = false;  // checkerboard on the ground plane
-  double CheckerSize = 1.0;   // its square size
+  double CheckerSize = 0.0;   // its square size (0: automatic)
   char* Device = nullptr;     // OpenCL device choice
   int NumberOfViewPasses = 0; // diagnostics
   int LastImageSize[2] = { 0, 0 };
@@ -183,6 +185,9 @@ private:
 
   /** Runs the view pass when needed; false when nothing can be drawn. */
   bool UpdateImage(vtkViewport* viewport);
+
+  /** Reads the scene record, the material and the irradiance; the error, else empty. */
+  std::string ReadInput(vtkImageData* input);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
