@@ -76,12 +76,18 @@ int PreparedVolume::MaxSteps(double stepSize) const
     std::min(1e9, 16.0 * (this->pd[0] + this->pd[1] + this->pd[2]) / stepSize));
 }
 
-rs_volume PreparedVolume::Geometry(double stepSize) const
+rs_volume PreparedVolume::Geometry() const
 {
   rs_volume v{};
   v.spacing = this->Spacing();
   v.dims = this->Dims();
   v.pad = this->pad;
+  return v;
+}
+
+rs_volume PreparedVolume::Geometry(double stepSize) const
+{
+  rs_volume v = this->Geometry();
   v.max_steps = this->MaxSteps(stepSize);
   return v;
 }
@@ -189,8 +195,11 @@ void InitPass::Launch(PreparedVolume& vol, const std::vector<float>& weights, do
   CLBuffer<cl_uchar> medium(ctx, "medium", np);
   w.Write(q, weights);
 
-  const cl_int4 dims = vol.Dims();
-  const cl_int4 pd = Int4(vol.pd[0], vol.pd[1], vol.pd[2]);
+  rs_init_params p{};
+  p.volume = vol.Geometry();
+  p.inv_2h = Float4(0.5 / vol.spacingK.x, 0.5 / vol.spacingK.y, 0.5 / vol.spacingK.z);
+  p.radius = radius;
+  p.eps = 1e-6f;
   const cl::NDRange padRange = Range3(vol.pd[0], vol.pd[1], vol.pd[2]);
   std::vector<cl::Event> events;
   auto run = [&](cl::Kernel& k, const cl::NDRange& range)
@@ -201,7 +210,7 @@ void InitPass::Launch(PreparedVolume& vol, const std::vector<float>& weights, do
   };
 
   cl::Kernel padK(program, "rs_pad_index");
-  SetArgs(padK, vol.nRaw, a, dims, vol.pad);
+  SetArgs(padK, vol.nRaw, a, p);
   run(padK, padRange);
 
   cl::Kernel smooth(program, "rs_smooth_axis");
@@ -209,31 +218,30 @@ void InitPass::Launch(PreparedVolume& vol, const std::vector<float>& weights, do
   CLBuffer<cl_float>* dst = &b;
   for (int axis = 0; axis < 3; ++axis)
   {
-    SetArgs(smooth, *src, *dst, w, radius, axis, pd);
+    p.axis = axis;
+    SetArgs(smooth, *src, *dst, w, p);
     run(smooth, padRange);
     std::swap(src, dst);
   }
 
   cl::Kernel grad(program, "rs_gradient");
-  SetArgs(grad, *src, vol.gradN, pd,
-    Float4(0.5 / vol.spacingK.x, 0.5 / vol.spacingK.y, 0.5 / vol.spacingK.z));
+  SetArgs(grad, *src, vol.gradN, p);
   run(grad, padRange);
 
   cl::Kernel med(program, "rs_medium_points");
-  SetArgs(med, vol.sigmaS, vol.sigmaA, vol.gradN, medium, dims, vol.pad, 1e-6f);
+  SetArgs(med, vol.sigmaS, vol.sigmaA, vol.gradN, medium, p);
   run(med, padRange);
 
   cl::Kernel dil(program, "rs_dilate");
-  SetArgs(dil, medium, vol.flag, pd);
+  SetArgs(dil, medium, vol.flag, p);
   run(dil, padRange);
 
   cl::Kernel cells(program, "rs_cell_occupancy");
-  SetArgs(cells, vol.flag, vol.cellOcc, pd);
+  SetArgs(cells, vol.flag, vol.cellOcc, p);
   run(cells, Range3(vol.cd[0], vol.cd[1], vol.cd[2]));
 
   cl::Kernel bricks(program, "rs_brick_occupancy");
-  SetArgs(bricks, vol.cellOcc, vol.brickOcc, Int4(vol.cd[0], vol.cd[1], vol.cd[2]),
-    Int4(vol.bd[0], vol.bd[1], vol.bd[2]));
+  SetArgs(bricks, vol.cellOcc, vol.brickOcc, p);
   run(bricks, Range3(vol.bd[0], vol.bd[1], vol.bd[2]));
 
   q.finish();

@@ -45,7 +45,9 @@ struct PreparedVolume
   cl_float4 Spacing() const;
   /** Ray-equation steps at most: 16 crossings of the padded grid. */
   int MaxSteps(double stepSize) const;
-  /** The geometry as the kernels take it, with the step limit for `stepSize`. */
+  /** The geometry as the kernels take it; max_steps 0 (the Init kernels march no rays). */
+  rs_volume Geometry() const;
+  /** The geometry with the step limit for `stepSize`. */
   rs_volume Geometry(double stepSize) const;
   /** World position to kernel units. */
   glm::dvec3 ToKernel(const glm::dvec3& p) const { return (p - this->originPad) / this->h; }

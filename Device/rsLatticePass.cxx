@@ -130,15 +130,26 @@ void LatticePass::Setup(const PreparedVolume& vol, const MaterialVolume& m,
     b->Fill(q, zero);
   }
   const std::size_t n = this->count;
-  SetArgs(this->kParams, vol.sigmaS, vol.sigmaA, vol.nRaw, this->P0, this->P1, this->P2,
-    static_cast<cl_int>(n));
+  SetArgs(
+    this->kParams, vol.sigmaS, vol.sigmaA, vol.nRaw, this->P0, this->P1, this->P2, this->Params());
   q.enqueueNDRangeKernel(this->kParams, cl::NullRange, cl::NDRange(RoundUp(n, 64)));
-  SetArgs(this->kSpill, this->P0, this->sigmaS, this->spill,
-    Int4(this->dims[0], this->dims[1], this->dims[2]));
+  SetArgs(this->kSpill, this->P0, this->sigmaS, this->spill, this->Params());
   q.enqueueNDRangeKernel(
     this->kSpill, cl::NullRange, Range3(this->dims[0], this->dims[1], this->dims[2]));
   this->SetupMonitor(m);
   q.finish();
+}
+
+//------------------------------------------------------------------------------
+rs_lattice_params LatticePass::Params() const
+{
+  rs_lattice_params p{};
+  p.dims = Int4(this->dims[0], this->dims[1], this->dims[2]);
+  p.blocks = Int4(this->nb[0], this->nb[1], this->nb[2]);
+  p.count = static_cast<cl_int>(this->count);
+  p.inv_scale = static_cast<cl_float>(1.0 / FixedScale);
+  p.num_sites = this->nSites;
+  return p;
 }
 
 //------------------------------------------------------------------------------
@@ -147,11 +158,13 @@ void LatticePass::Build(const TransportSettings& settings, bool reflect)
   CLContext& ctx = this->Context;
   const std::size_t b3 =
     static_cast<std::size_t>(this->blockEdge) * this->blockEdge * this->blockEdge;
-  if (this->blocked && (b3 > ctx.MaxWorkGroup() || 6 * b3 * 16 > ctx.LocalMemory()))
+  // rs_lbl_block holds the block's 6 densities per site in local memory.
+  const std::size_t localBytes = 6 * b3 * sizeof(cl_float4);
+  if (this->blocked && (b3 > ctx.MaxWorkGroup() || localBytes > ctx.LocalMemory()))
   {
     std::ostringstream os;
     os << "BlockSize " << this->blockEdge << " needs work-groups of " << b3 << " items and "
-       << 6 * b3 * 16 << " bytes of local memory; " << ctx.DeviceName() << " offers "
+       << localBytes << " bytes of local memory; " << ctx.DeviceName() << " offers "
        << ctx.MaxWorkGroup() << " items and " << ctx.LocalMemory() << " bytes";
     throw Failure(os.str());
   }
@@ -249,13 +262,14 @@ void LatticePass::InjectStage(int p, std::vector<cl::Event> waits)
 cl::Event LatticePass::Inject(CLBuffer<cl_ulong>& source, std::vector<cl::Event> waits)
 {
   cl::CommandQueue& q = this->Context.DiffusionQueue();
-  SetArgs(this->kInject, source, this->f, this->injected, this->P0, this->sigmaS, this->spill,
-    Int4(this->dims[0], this->dims[1], this->dims[2]), static_cast<cl_float>(1.0 / FixedScale));
+  const rs_lattice_params params = this->Params();
+  SetArgs(
+    this->kInject, source, this->f, this->injected, this->P0, this->sigmaS, this->spill, params);
   cl::Event e, c;
   q.enqueueNDRangeKernel(this->kInject, cl::NullRange,
     Range3(this->dims[0], this->dims[1], this->dims[2]), cl::NullRange,
     waits.empty() ? nullptr : &waits, &e);
-  SetArgs(this->kClear, source, static_cast<cl_int>(this->count));
+  SetArgs(this->kClear, source, params);
   q.enqueueNDRangeKernel(this->kClear, cl::NullRange, cl::NDRange(RoundUp(3 * this->count, 64)),
     cl::NullRange, nullptr, &c);
   this->events.push_back(e);
@@ -267,13 +281,13 @@ cl::Event LatticePass::Inject(CLBuffer<cl_ulong>& source, std::vector<cl::Event>
 void LatticePass::Launch()
 {
   cl::CommandQueue& q = this->Context.DiffusionQueue();
-  const cl_int4 d = Int4(this->dims[0], this->dims[1], this->dims[2]);
+  const rs_lattice_params params = this->Params();
   cl::Event e;
   if (this->blocked)
   {
     SetArgs(this->kBlock, this->f, this->P0, this->P1, this->P2, this->iface[this->parity],
       this->iface[1 - this->parity], this->phi, this->phiC, this->dphi, this->absorbed,
-      this->escaped, d, Int4(this->nb[0], this->nb[1], this->nb[2]));
+      this->escaped, params);
     const std::size_t b3 =
       static_cast<std::size_t>(this->blockEdge) * this->blockEdge * this->blockEdge;
     q.enqueueNDRangeKernel(
@@ -287,7 +301,7 @@ void LatticePass::Launch()
     for (int s = 0; s < this->stepsPerLaunch; ++s)
     {
       SetArgs(this->kGlobal, this->f, this->fAlt, this->P0, this->P1, this->P2, this->phi,
-        this->phiC, this->dphi, this->absorbed, this->escaped, d);
+        this->phiC, this->dphi, this->absorbed, this->escaped, params);
       q.enqueueNDRangeKernel(this->kGlobal, cl::NullRange,
         Range3(this->dims[0], this->dims[1], this->dims[2]), cl::NullRange, nullptr, &e);
       this->events.push_back(e);
@@ -306,8 +320,8 @@ void LatticePass::Monitor(glm::dvec3& total, glm::dvec3& increment)
     return;
   }
   cl::CommandQueue& q = this->Context.DiffusionQueue();
-  SetArgs(this->kMonitor, this->phi, this->dphi, this->sites, static_cast<cl_int>(this->nSites),
-    this->sums, cl::Local(2 * MonitorLocal * 16));
+  SetArgs(this->kMonitor, this->phi, this->dphi, this->sites, this->sums,
+    cl::Local(2 * MonitorLocal * sizeof(cl_float4)), this->Params());
   q.enqueueNDRangeKernel(this->kMonitor, cl::NullRange, cl::NDRange(MonitorGroups * MonitorLocal),
     cl::NDRange(MonitorLocal));
   cl_float4 sums[2 * MonitorGroups];

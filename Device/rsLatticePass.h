@@ -81,6 +81,8 @@ private:
   };
   static Layout MakeLayout(const Grid& g, int blockSize, bool global);
 
+  /** The kernels' scalar arguments. */
+  rs_lattice_params Params() const;
   void Build(const TransportSettings& settings, bool reflect);
   void SetupMonitor(const MaterialVolume& m);
   void Launch();

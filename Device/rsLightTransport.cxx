@@ -160,9 +160,10 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
 
       const std::size_t n = g.numberOfPoints();
       const std::uint64_t limit = ctx.MemoryLimit();
-      // Reserve room for at least a small batch of rays when checking the volume.
+      // Reserve room for at least the smallest batch of rays when checking the volume.
       const std::uint64_t minRays =
-        device::MarchPass::RayBytes(device::MarchPass::HistoryCapacity(settings), 0) * 256;
+        device::MarchPass::RayBytes(device::MarchPass::HistoryCapacity(settings), 0) *
+        device::MarchPass::MinBatch;
       const bool global = settings.lattice == TransportSettings::LatticeMode::Global;
       const std::uint64_t latticeBytes =
         device::LatticePass::Bytes(g, settings.blockSize, global, settings.multipleScattering);
@@ -279,7 +280,9 @@ bool LightTransport::Render(const MaterialVolume& material, const std::vector<fl
       else
       {
         double initSeconds = 0.0;
-        vol = device::InitPass(ctx).Run(material, settings, 32 * n, initSeconds);
+        // Room for the view pass's per-point buffers.
+        vol = device::InitPass(ctx).Run(
+          material, settings, device::ViewPass::Bytes(n, 0, 0, false), initSeconds);
         if (settings.materialVersion != 0)
         {
           I.Cached.reset(new device::PreparedVolume(vol));

@@ -135,9 +135,11 @@ void MarchPass::Run(const PreparedVolume& vol, const RaySet& rays, double powerN
 
   // Rays per batch: what fits in a quarter of the memory left, at most 2^20.
   const std::uint64_t perRay = MarchPass::RayBytes(hcap, pathMax);
-  std::uint64_t batch = std::max<std::uint64_t>(256, memoryLeft / 4 / perRay);
+  std::uint64_t batch = std::max<std::uint64_t>(MinBatch, memoryLeft / 4 / perRay);
   batch = std::min<std::uint64_t>(batch, std::uint64_t(1) << 20);
-  batch = std::min<std::uint64_t>(batch, ctx.MaxAlloc() / (static_cast<std::uint64_t>(hcap) * 32));
+  // The history (2 float4 per slot) is the largest buffer of a batch.
+  batch = std::min<std::uint64_t>(
+    batch, ctx.MaxAlloc() / (static_cast<std::uint64_t>(hcap) * 2 * sizeof(cl_float4)));
   batch = std::min<std::uint64_t>(batch, std::max<std::size_t>(rays.size(), 1));
   if (batch * perRay > memoryLeft)
   {
@@ -161,8 +163,8 @@ void MarchPass::Run(const PreparedVolume& vol, const RaySet& rays, double powerN
     params.plane.scale = static_cast<cl_float>(FixedScale);
   }
   // The buffers after the rays' state and tallies.
-  SetArgsFrom(b.march, 9, b.hist, b.count, vol.sigmaS, vol.sigmaA, vol.gradN, vol.flag, vol.cellOcc,
-    vol.brickOcc, b.alive, b.path, plane ? plane->acc : b.dummyAcc);
+  SetArgsFrom(b.march, RS_MARCH_ARG_HISTORY, b.hist, b.count, vol.sigmaS, vol.sigmaA, vol.gradN,
+    vol.flag, vol.cellOcc, vol.brickOcc, b.alive, b.path, plane ? plane->acc : b.dummyAcc);
 
   const std::size_t total = rays.size();
   const std::size_t nBatches = (total + b.capacity - 1) / b.capacity;
@@ -206,7 +208,7 @@ void MarchPass::Upload(Batch& b, const PreparedVolume& vol, const RaySet& rays, 
   }
   SetArgs(b.march, b.x, b.v, b.P, b.meta, b.tAbs, b.tSc, b.tEsc, b.tEnt, b.tRou);
   params.num_rays = static_cast<cl_int>(nb);
-  SetArgsFrom(b.march, 20, params);
+  SetArgsFrom(b.march, RS_MARCH_ARG_PARAMS, params);
 }
 
 //------------------------------------------------------------------------------
@@ -217,9 +219,11 @@ void MarchPass::Chunks(Batch& b, const MarchTargets& targets, std::size_t bi, st
   const std::size_t nb = b.size;
   LatticePass* lattice = targets.lattice;
   const bool transfer = targets.fluence != nullptr;
-  SetArgs(b.transfer, b.hist, b.count, transfer ? *targets.fluence : b.dummyAcc, b.dummyAcc,
-    static_cast<cl_int>(nb), static_cast<cl_float>(FixedScale),
-    static_cast<cl_int>(lattice && lattice->Active() ? 1 : 0));
+  rs_transfer_params tp{};
+  tp.num_rays = static_cast<cl_int>(nb);
+  tp.scale = static_cast<cl_float>(FixedScale);
+  tp.with_scatter = lattice && lattice->Active() ? 1 : 0;
+  SetArgs(b.transfer, b.hist, b.count, transfer ? *targets.fluence : b.dummyAcc, b.dummyAcc, tp);
 
   const cl::NDRange rayRange(RoundUp(nb, 64));
   const cl::NDRange slotRange(RoundUp(nb * static_cast<std::size_t>(b.hcap), 256));
@@ -234,7 +238,7 @@ void MarchPass::Chunks(Batch& b, const MarchTargets& targets, std::size_t bi, st
       std::vector<cl::Event> waits;
       if (lattice)
       {
-        SetArg(b.transfer, 3, lattice->StageFor(result.chunks, waits));
+        SetArg(b.transfer, RS_TRANSFER_ARG_ACC_SC, lattice->StageFor(result.chunks, waits));
       }
       q.enqueueNDRangeKernel(
         b.transfer, cl::NullRange, slotRange, cl::NullRange, waits.empty() ? nullptr : &waits, &et);

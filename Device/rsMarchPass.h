@@ -58,6 +58,8 @@ public:
 
   /** Device memory per ray with history capacity hcap and pathMax recorded positions. */
   static std::uint64_t RayBytes(int hcap, int pathMax);
+  /** Rays per batch at least. */
+  static constexpr std::uint64_t MinBatch = 256;
   /** History slots per ray: k visits plus the pieces of one step, and one. */
   static int HistoryCapacity(const TransportSettings& settings);
   /** The defines of the marching program; the view program (rsView.cl) is built with the same. */

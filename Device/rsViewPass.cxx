@@ -183,8 +183,9 @@ void ViewPass::Run(const PreparedVolume& vol, const MaterialVolume& material,
   {
     // The unobstructed light, blurred like the deposits, into the map.
     cl::Kernel kd(program, "rs_plane_direct_map");
-    SetArgs(kd, bPlane, bP, bLights, Int4(plane.nu, plane.nv, static_cast<int>(lights.size())),
-      vol.Geometry(settings.stepSize));
+    rs_view_image direct{};
+    direct.counts = Int4(plane.nu, plane.nv, static_cast<int>(lights.size()));
+    SetArgs(kd, bPlane, bP, bLights, direct, vol.Geometry(settings.stepSize));
     cl::Event e;
     q.enqueueNDRangeKernel(kd, cl::NullRange,
       cl::NDRange(RoundUp(static_cast<std::size_t>(plane.nu), 8),
@@ -193,22 +194,24 @@ void ViewPass::Run(const PreparedVolume& vol, const MaterialVolume& material,
     e.wait();
     result.seconds += EventSeconds(e);
   }
-  const cl_int4 image = Int4(W, H, cam.samplesPerPixel, static_cast<cl_int>(Hash32(settings.seed)));
-  const cl_int4 counts =
+  rs_view_image img{};
+  img.image = Int4(W, H, cam.samplesPerPixel, static_cast<cl_int>(Hash32(settings.seed)));
+  img.counts =
     Int4(gp.enabled ? plane.nu : 0, gp.enabled ? plane.nv : 0, static_cast<int>(lights.size()));
-  cl_int2 envDims;
-  envDims.s[0] = env ? env->width : 1;
-  envDims.s[1] = env ? env->height : 1;
+  img.env_dims.s[0] = env ? env->width : 1;
+  img.env_dims.s[1] = env ? env->height : 1;
+  img.want_exit = view.exitDirections ? 1 : 0;
   cl::Kernel kv(program, "rs_view");
   SetArgs(kv, vol.gradN, bSt, bSrc, vol.cellOcc, vol.brickOcc, bPlane, bEnv, bP, bLights,
     this->radiance, this->transmittance, this->exitDirection, this->steps,
-    vol.Geometry(settings.stepSize), image, counts, envDims);
-  const cl_uint rowArg = 17;
+    vol.Geometry(settings.stepSize));
   // Bands of rows, so that progress is reported and an abort stops promptly.
   const int rows = std::max(1, std::min(H, static_cast<int>(65536 / std::max(W, 1))));
   for (int row0 = 0; row0 < H; row0 += rows)
   {
-    SetArgsFrom(kv, rowArg, row0, rows, static_cast<cl_int>(view.exitDirections ? 1 : 0));
+    img.row0 = row0;
+    img.rows = rows;
+    SetArgsFrom(kv, RS_VIEW_ARG_IMAGE, img);
     cl::Event e;
     q.enqueueNDRangeKernel(kv, cl::NullRange,
       cl::NDRange(RoundUp(static_cast<std::size_t>(W), 8),

@@ -76,6 +76,28 @@ typedef struct
   rs_int pad_;
 } rs_plane_map;
 
+/* Arguments of the Init kernels (rsInit.cl) besides their buffers. */
+typedef struct
+{
+  rs_volume volume; /* max_steps unused */
+  rs_float4 inv_2h; /* xyz: h / (2 spacing), central differences per h */
+  rs_int radius;    /* rs_smooth_axis: the Gaussian's 2 radius + 1 weights */
+  rs_int axis;      /* rs_smooth_axis: 0, 1, 2 */
+  rs_float eps;     /* rs_medium_points: least |n - 1| or |grad n| that refracts */
+  rs_int pad_;
+} rs_init_params;
+
+/* Arguments of the lattice kernels (rsLattice.cl) besides their buffers. */
+typedef struct
+{
+  rs_int4 dims;       /* xyz: sites, one per material point */
+  rs_int4 blocks;     /* xyz: blocks of RS_B^3 sites (rs_lbl_block) */
+  rs_int count;       /* sites: dims.x dims.y dims.z */
+  rs_float inv_scale; /* normalised power per fixed-point unit of a stage buffer */
+  rs_int num_sites;   /* monitored sites (rs_lbl_monitor) */
+  rs_int pad_;
+} rs_lattice_params;
+
 /* Arguments of rs_march besides its buffers. */
 typedef struct
 {
@@ -85,6 +107,15 @@ typedef struct
   rs_int num_rays;
   rs_int pad_[2];
 } rs_march_params;
+
+/* Arguments of rs_transfer besides its buffers. */
+typedef struct
+{
+  rs_int num_rays;
+  rs_float scale;      /* fixed-point units per unit of normalised power times h */
+  rs_int with_scatter; /* 1: accumulate the scattered power too (multiple scattering) */
+  rs_int pad_;
+} rs_transfer_params;
 
 /* Camera, ground plane and environment of the view pass, in kernel units. */
 typedef struct
@@ -104,6 +135,19 @@ typedef struct
   rs_float4 env_fwd;
 } rs_view_params;
 
+/* The image and the band of rows of one rs_view launch; rs_plane_direct_map
+ * reads counts only. */
+typedef struct
+{
+  rs_int4 image;    /* width, height, samples per pixel, seed hash */
+  rs_int4 counts;   /* plane map texels along u, v (0 without a plane), lights, 0 */
+  rs_int2 env_dims; /* environment map width, height (1, 1 without one) */
+  rs_int row0;      /* the band's first row */
+  rs_int rows;      /* rows in the band */
+  rs_int want_exit; /* 1: write the exit directions */
+  rs_int pad_[3];
+} rs_view_image;
+
 /* A light of the view pass, in kernel units. */
 typedef struct
 {
@@ -114,5 +158,15 @@ typedef struct
   rs_float cos_cone;   /* spot: cosine of the cone's half angle */
   rs_int pad_[2];
 } rs_light;
+
+/* Kernel arguments the host binds by index, apart from the others (the
+ * kernels' signatures list them in this order). */
+enum rs_kernel_arg
+{
+  RS_MARCH_ARG_HISTORY = 9,   /* rs_march: history, after the rays' state and tallies */
+  RS_MARCH_ARG_PARAMS = 20,   /* rs_march: rs_march_params */
+  RS_TRANSFER_ARG_ACC_SC = 3, /* rs_transfer: the scattered power's accumulator */
+  RS_VIEW_ARG_IMAGE = 14      /* rs_view: rs_view_image */
+};
 
 #endif

@@ -15,14 +15,18 @@
  *   rs_cell_occupancy  a cell is occupied when one of its 8 corners is flagged
  *   rs_brick_occupancy a brick of RS_BRICK^3 cells is occupied when one cell is
  *
- * Compile-time constants (-D): RS_BRICK (cells per brick edge). Needs
- * rsDeviceTypes.h and rsCommon.cl before it (rs_lin).
+ * Every kernel takes the grid's geometry and its own scalars in one
+ * rs_init_params. Compile-time constants (-D): RS_BRICK (cells per brick
+ * edge). Needs rsDeviceTypes.h and rsCommon.cl before it (rs_lin, the padded
+ * grid's dimensions).
  */
 
 /* Copies n of the material grid into the padded grid; vacuum (n = 1) outside. */
-__kernel void rs_pad_index(__global const float* n_in, __global float* n_pad, int4 dims, int pad)
+__kernel void rs_pad_index(__global const float* n_in, __global float* n_pad, rs_init_params p)
 {
   const int i = get_global_id(0), j = get_global_id(1), k = get_global_id(2);
+  const int4 dims = p.volume.dims;
+  const int pad = p.volume.pad;
   const int4 pd = rs_padded_dims(dims, pad);
   if (i >= pd.x || j >= pd.y || k >= pd.z)
   {
@@ -40,9 +44,11 @@ __kernel void rs_pad_index(__global const float* n_in, __global float* n_pad, in
 /* Separable Gaussian; samples past the padded grid are vacuum (n = 1). The
  * weights sum to one, so a uniform field is reproduced and a linear one too. */
 __kernel void rs_smooth_axis(__global const float* src, __global float* dst,
-  __constant float* weights, int radius, int axis, int4 pd)
+  __constant float* weights, rs_init_params p)
 {
   const int i = get_global_id(0), j = get_global_id(1), k = get_global_id(2);
+  const int4 pd = rs_padded_dims(p.volume.dims, p.volume.pad);
+  const int radius = p.radius, axis = p.axis;
   if (i >= pd.x || j >= pd.y || k >= pd.z)
   {
     return;
@@ -77,9 +83,11 @@ __kernel void rs_smooth_axis(__global const float* src, __global float* dst,
 
 /* grad n by central differences (per voxel unit h: inv_2h = h / (2 spacing));
  * on the outermost padded layer n is exactly 1 on both sides, so zero there. */
-__kernel void rs_gradient(__global const float* n_s, __global float4* grad_n, int4 pd, float4 inv_2h)
+__kernel void rs_gradient(__global const float* n_s, __global float4* grad_n, rs_init_params p)
 {
   const int i = get_global_id(0), j = get_global_id(1), k = get_global_id(2);
+  const int4 pd = rs_padded_dims(p.volume.dims, p.volume.pad);
+  const float4 inv_2h = p.inv_2h;
   if (i >= pd.x || j >= pd.y || k >= pd.z)
   {
     return;
@@ -104,9 +112,12 @@ __kernel void rs_gradient(__global const float* n_s, __global float4* grad_n, in
 /* A padded point is "medium" when light can interact with it: it extinguishes
  * (sigma_t > 0 in some channel) or refracts (n != 1 or grad n != 0). */
 __kernel void rs_medium_points(__global const float4* sigma_s, __global const float4* sigma_a,
-  __global const float4* grad_n, __global uchar* medium, int4 dims, int pad, float eps)
+  __global const float4* grad_n, __global uchar* medium, rs_init_params p)
 {
   const int i = get_global_id(0), j = get_global_id(1), k = get_global_id(2);
+  const int4 dims = p.volume.dims;
+  const int pad = p.volume.pad;
+  const float eps = p.eps;
   const int4 pd = rs_padded_dims(dims, pad);
   if (i >= pd.x || j >= pd.y || k >= pd.z)
   {
@@ -130,9 +141,10 @@ __kernel void rs_medium_points(__global const float4* sigma_s, __global const fl
 
 /* 3x3x3 max filter: points next to the medium get flagged too, so the dual
  * voxel of every flagged point lies inside occupied cells (see rsMarch.cl). */
-__kernel void rs_dilate(__global const uchar* src, __global uchar* dst, int4 pd)
+__kernel void rs_dilate(__global const uchar* src, __global uchar* dst, rs_init_params p)
 {
   const int i = get_global_id(0), j = get_global_id(1), k = get_global_id(2);
+  const int4 pd = rs_padded_dims(p.volume.dims, p.volume.pad);
   if (i >= pd.x || j >= pd.y || k >= pd.z)
   {
     return;
@@ -152,10 +164,11 @@ __kernel void rs_dilate(__global const uchar* src, __global uchar* dst, int4 pd)
 }
 
 /* Cells of the padded grid: (pd - 1) per axis. */
-__kernel void rs_cell_occupancy(__global const uchar* flag, __global uchar* occ, int4 pd)
+__kernel void rs_cell_occupancy(__global const uchar* flag, __global uchar* occ, rs_init_params p)
 {
   const int i = get_global_id(0), j = get_global_id(1), k = get_global_id(2);
-  const int4 cd = (int4)(pd.x - 1, pd.y - 1, pd.z - 1, 0);
+  const int4 pd = rs_padded_dims(p.volume.dims, p.volume.pad);
+  const int4 cd = rs_cell_dims(pd);
   if (i >= cd.x || j >= cd.y || k >= cd.z)
   {
     return;
@@ -175,9 +188,11 @@ __kernel void rs_cell_occupancy(__global const uchar* flag, __global uchar* occ,
 }
 
 /* Bricks of RS_BRICK^3 cells, for skipping empty space quickly. */
-__kernel void rs_brick_occupancy(__global const uchar* occ, __global uchar* bricks, int4 cd, int4 bd)
+__kernel void rs_brick_occupancy(__global const uchar* occ, __global uchar* bricks, rs_init_params p)
 {
   const int i = get_global_id(0), j = get_global_id(1), k = get_global_id(2);
+  const int4 cd = rs_cell_dims(rs_padded_dims(p.volume.dims, p.volume.pad));
+  const int4 bd = rs_brick_dims(cd);
   if (i >= bd.x || j >= bd.y || k >= bd.z)
   {
     return;

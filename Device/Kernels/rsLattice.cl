@@ -31,8 +31,10 @@
  * Per-site parameters (rs_lbl_params): P0 = (s_r, s_g, s_b, n; 0 for vacuum),
  * P1 = (a_r, a_g, a_b, 0), P2 = (w_r, w_g, w_b, 0) with w in h units.
  *
- * Compile-time constants (-D): RS_B (block edge b), RS_STEPS (LBL steps per
- * launch of the blocked kernel), RS_REFLECT (1: reflecting walls, test only).
+ * Every kernel takes the lattice's dimensions and scalars in one
+ * rs_lattice_params (rsDeviceTypes.h). Compile-time constants (-D): RS_B
+ * (block edge b), RS_STEPS (LBL steps per launch of the blocked kernel),
+ * RS_REFLECT (1: reflecting walls, test only).
  */
 
 #ifndef RS_B
@@ -87,10 +89,11 @@ inline float rs_transmit(float n0, float n1)
 
 /* Per-site lattice parameters from sigma (per h) and n. */
 __kernel void rs_lbl_params(__global const float4* sigma_s, __global const float4* sigma_a,
-  __global const float* n, __global float4* P0, __global float4* P1, __global float4* P2, int count)
+  __global const float* n, __global float4* P0, __global float4* P1, __global float4* P2,
+  rs_lattice_params lat)
 {
   const int id = get_global_id(0);
-  if (id >= count)
+  if (id >= lat.count)
   {
     return;
   }
@@ -123,8 +126,9 @@ inline float3 rs_staged(__global const ulong* stage, int id, float inv_scale)
  * of a cell that overlaps v's voxel is one of these neighbours, so the sum is
  * positive wherever power was deposited. */
 __kernel void rs_lbl_spill_weights(__global const float4* P0, __global const float4* sigma_s,
-  __global float4* spill, int4 dims)
+  __global float4* spill, rs_lattice_params lat)
 {
+  const int4 dims = lat.dims;
   const int4 r = (int4)(get_global_id(0), get_global_id(1), get_global_id(2), 0);
   if (!rs_inside(r, dims))
   {
@@ -159,8 +163,10 @@ __kernel void rs_lbl_spill_weights(__global const float4* P0, __global const flo
  * clears the stage afterwards (neighbours read it here). */
 __kernel void rs_lbl_inject(__global const ulong* stage, __global float4* f,
   __global float4* injected, __global const float4* P0, __global const float4* sigma_s,
-  __global const float4* spill, int4 dims, float inv_scale)
+  __global const float4* spill, rs_lattice_params lat)
 {
+  const int4 dims = lat.dims;
+  const float inv_scale = lat.inv_scale;
   const int4 r = (int4)(get_global_id(0), get_global_id(1), get_global_id(2), 0);
   if (!rs_inside(r, dims))
   {
@@ -203,10 +209,10 @@ __kernel void rs_lbl_inject(__global const ulong* stage, __global float4* f,
   }
 }
 
-__kernel void rs_lbl_clear(__global ulong* stage, int count)
+__kernel void rs_lbl_clear(__global ulong* stage, rs_lattice_params lat)
 {
   const int id = get_global_id(0);
-  if (id < 3 * count)
+  if (id < 3 * lat.count)
   {
     stage[id] = 0;
   }
@@ -242,8 +248,9 @@ inline void rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi,
 __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f_out,
   __global const float4* P0, __global const float4* P1, __global const float4* P2,
   __global float4* phi, __global float4* phi_c, __global float4* dphi, __global float4* absorbed,
-  __global float4* escaped, int4 dims)
+  __global float4* escaped, rs_lattice_params lat)
 {
+  const int4 dims = lat.dims;
   const int4 r = (int4)(get_global_id(0), get_global_id(1), get_global_id(2), 0);
   if (!rs_inside(r, dims))
   {
@@ -308,8 +315,10 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   __global float4* f, __global const float4* P0, __global const float4* P1,
   __global const float4* P2, __global const float4* iface_in, __global float4* iface_out,
   __global float4* phi, __global float4* phi_c, __global float4* dphi, __global float4* absorbed,
-  __global float4* escaped, int4 dims, int4 nb)
+  __global float4* escaped, rs_lattice_params lat)
 {
+  const int4 dims = lat.dims;
+  const int4 nb = lat.blocks;
   __local float4 fl[6 * RS_B3];
   const int lid = get_local_id(0);
   const int block = get_group_id(0);
@@ -444,8 +453,9 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
  * launch's increment (sums[2 g + 1]) of the monitored sites, for the
  * convergence test: one work-group g reduces a share of the sites. */
 __kernel void rs_lbl_monitor(__global const float4* phi, __global const float4* dphi,
-  __global const int* sites, int nsites, __global float4* sums, __local float4* scratch)
+  __global const int* sites, __global float4* sums, __local float4* scratch, rs_lattice_params lat)
 {
+  const int nsites = lat.num_sites;
   const int lid = get_local_id(0), n = get_local_size(0);
   float4 acc = (float4)(0.0f), dacc = (float4)(0.0f);
   for (int k = get_global_id(0); k < nsites; k += get_global_size(0))

@@ -390,8 +390,11 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
 /* Transfer: one work item per history slot; fixed point with `scale` units per
  * unit of (normalised) power times h. acc_* hold 3 channels per voxel. */
 __kernel void rs_transfer(__global const float4* history, __global const int* hist_count,
-  __global ulong* acc_phi, __global ulong* acc_sc, int num_rays, float scale, int with_scatter)
+  __global ulong* acc_phi, __global ulong* acc_sc, rs_transfer_params tp)
 {
+  const int num_rays = tp.num_rays;
+  const float scale = tp.scale;
+  const int with_scatter = tp.with_scatter;
   const int gid = get_global_id(0);
   const int r = gid / RS_HCAP;
   const int slot = gid - r * RS_HCAP;

@@ -162,8 +162,9 @@ inline float3 rs_plane_irradiance(float3 p, __global const rs_view_params* view,
  * by the deposits' bilinear splat (a tent of one texel each way, by the
  * midpoint rule on 4 x 4 cells of half a texel). */
 __kernel void rs_plane_direct_map(__global float4* plane_E, __global const rs_view_params* view,
-  __global const rs_light* lights, int4 counts, rs_volume vol)
+  __global const rs_light* lights, rs_view_image img, rs_volume vol)
 {
+  const int4 counts = img.counts;
   const int a = get_global_id(0), b = get_global_id(1);
   if (a >= counts.x || b >= counts.y)
   {
@@ -268,9 +269,11 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
   __global const float4* source, __global const uchar* cell_occ, __global const uchar* brick_occ,
   __global const float4* plane_E, __global const float4* env, __global const rs_view_params* view,
   __global const rs_light* lights, __global float4* radiance, __global float4* transmit,
-  __global float4* exit_dir, __global uint* steps_out, rs_volume vol, int4 image, int4 counts,
-  int2 env_dims, int row0, int rows, int want_exit)
+  __global float4* exit_dir, __global uint* steps_out, rs_volume vol, rs_view_image img)
 {
+  const int4 image = img.image, counts = img.counts;
+  const int2 env_dims = img.env_dims;
+  const int row0 = img.row0, rows = img.rows;
   const int i = get_global_id(0);
   const int j = row0 + (int)get_global_id(1);
   if (i >= image.x || j >= row0 + rows || j >= image.y)
@@ -404,7 +407,7 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
   const size_t out = (size_t)pixel;
   radiance[out] = (float4)(L_sum * inv, 0.0f);
   transmit[out] = (float4)(T_sum * inv, 0.0f);
-  if (want_exit)
+  if (img.want_exit)
   {
     exit_dir[out] = (float4)(d_sum * inv, 0.0f);
   }
