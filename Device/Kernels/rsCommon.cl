@@ -78,9 +78,9 @@ inline float4 rs_trilinear(__global const float4* f, float3 u, int4 d)
  * order: drift half a step along the direction, kick v with the gradient at
  * that midpoint, drift the other half along the new direction (leapfrog in arc
  * length; the system is separable, dx/ds depending on v only and dv/ds on x
- * only). One gradient sample per step, like the explicit Euler step of paper
- * Eq. 2-3 that it replaces (first order: it bent rays too little, a 5% energy
- * error in the graded-index validation scenes, halving with the step). |v| is
+ * only). One gradient sample per step, as the explicit Euler step of the
+ * paper's Eq. 2-3, which is first order: it bends rays too little, a 5% energy
+ * error in the graded-index validation scenes, halving with the step. |v| is
  * set to n at the new point, to first order n(x_m) + grad n . (x1 - x_m). */
 inline float3 rs_ray_step(float3 x, float3* v, __global const float4* grad_n, float3 inv_s, int4 pd)
 {
@@ -105,11 +105,11 @@ inline float rs_exit_t(float3 x, float3 d, float3 lo, float3 hi)
   return fmax(t, 0.0f);
 }
 
-/* Clips the segment a + t (b - a), t in [0, 1], to the box [lo, hi]. */
-inline int rs_clip(float3 a, float3 b, float3 lo, float3 hi, float* t0, float* t1)
+/* Slab method: narrows [s0, s1] to the parameters t where a + t d lies in
+ * the box [lo, hi]; 0 when that is empty (the outputs are then not set). */
+inline int rs_slab_range(
+  float3 a, float3 d, float3 lo, float3 hi, float s0, float s1, float* t0, float* t1)
 {
-  float s0 = 0.0f, s1 = 1.0f;
-  const float3 d = b - a;
   for (int c = 0; c < 3; ++c)
   {
     const float ac = c == 0 ? a.x : (c == 1 ? a.y : a.z);
@@ -139,6 +139,12 @@ inline int rs_clip(float3 a, float3 b, float3 lo, float3 hi, float* t0, float* t
   *t0 = s0;
   *t1 = s1;
   return s0 < s1;
+}
+
+/* Clips the segment a + t (b - a), t in [0, 1], to the box [lo, hi]. */
+inline int rs_clip(float3 a, float3 b, float3 lo, float3 hi, float* t0, float* t1)
+{
+  return rs_slab_range(a, b - a, lo, hi, 0.0f, 1.0f, t0, t1);
 }
 
 /* End of the piece of a march segment u(t) = ua + du t (voxel units, t up

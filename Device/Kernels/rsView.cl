@@ -36,34 +36,7 @@
 /* Entry and exit parameters of the line o + t d through the box [lo, hi]. */
 inline int rs_slab(float3 o, float3 d, float3 lo, float3 hi, float* t0, float* t1)
 {
-  float a = -FLT_MAX, b = FLT_MAX;
-  for (int c = 0; c < 3; ++c)
-  {
-    const float oc = c == 0 ? o.x : (c == 1 ? o.y : o.z);
-    const float dc = c == 0 ? d.x : (c == 1 ? d.y : d.z);
-    const float lc = c == 0 ? lo.x : (c == 1 ? lo.y : lo.z);
-    const float hc = c == 0 ? hi.x : (c == 1 ? hi.y : hi.z);
-    if (dc == 0.0f)
-    {
-      if (oc < lc || oc > hc)
-      {
-        return 0;
-      }
-      continue;
-    }
-    float ta = (lc - oc) / dc, tb = (hc - oc) / dc;
-    if (ta > tb)
-    {
-      const float tmp = ta;
-      ta = tb;
-      tb = tmp;
-    }
-    a = fmax(a, ta);
-    b = fmin(b, tb);
-  }
-  *t0 = a;
-  *t1 = b;
-  return a < b;
+  return rs_slab_range(o, d, lo, hi, -FLT_MAX, FLT_MAX, t0, t1);
 }
 
 /* Distance along (o, d) to the plane's front side, or -1 (none, or its back). */

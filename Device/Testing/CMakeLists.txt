@@ -18,7 +18,7 @@ target_link_libraries(RefractiveScatteringDeviceTests PRIVATE RefractiveScatteri
   RefractiveScatteringKernels OpenCL::OpenCL)
 target_compile_options(RefractiveScatteringDeviceTests PRIVATE -Wno-ignored-attributes)
 target_compile_options(RefractiveScatteringDeviceTests PRIVATE ${rs_warning_flags})
-# The outputs of the passes saved from an earlier commit (TestRegressionBaseline).
+# The stored reference outputs of the passes (TestRegressionBaseline).
 target_compile_definitions(RefractiveScatteringDeviceTests PRIVATE
   RS_REGRESSION_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/RegressionBaseline")
 foreach (test IN LISTS device_tests)

@@ -1,4 +1,5 @@
-// Lattice conservation (issue 3, test 1).
+// Lattice conservation: what the lattice holds, absorbs and lets escape adds
+// up to what was injected.
 // a) A closed box at albedo 1 with reflecting walls keeps its photon count to
 //    1e-4 (float32) over 1000 steps.
 // b) A reflecting box with a uniform source S per voxel in a homogeneous

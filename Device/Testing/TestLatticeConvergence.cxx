@@ -1,4 +1,4 @@
-// Convergence (issue 3, test 5). In a finite medium the slowest diffusion mode
+// Convergence of the lattice. In a finite medium the slowest diffusion mode
 // decays with the time 3 sigma_t Ld^2 / (1 + 3 pi^2 Ld^2 / L^2) (per unit
 // speed; Ld^2 = 1 / (3 sigma_a sigma_t) the diffusion length squared, L the
 // extrapolated size), so the steps to converge grow with the albedo and level

@@ -1,4 +1,4 @@
-// Diffusion theory (issue 3, test 2): an isotropic point source in a large
+// Diffusion theory: an isotropic point source in a large
 // homogeneous cube (96^3, mean free path 1 voxel, albedo 0.99). Away from the
 // source and the walls the fluence is phi ~ exp(-mu_eff r) / r, so the slope of
 // ln(r phi) against r must equal -mu_eff = -sqrt(3 sigma_a sigma_t) within 5%,

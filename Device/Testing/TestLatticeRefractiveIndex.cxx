@@ -1,4 +1,4 @@
-// Refractive index in the lattice (issue 3, test 4): diffuse light in
+// Refractive index in the lattice: diffuse light in
 // equilibrium has a density proportional to n^2.
 // a) Global lattice: a closed albedo-1 box whose halves have n = 1 and
 //    n = 1.5, all light injected in the n = 1 half, reaches a density ratio

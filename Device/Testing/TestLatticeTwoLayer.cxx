@@ -1,4 +1,4 @@
-// Heterogeneous interface (issue 3, test 6): two half-spaces whose sigma_t
+// Heterogeneous interface: two half-spaces whose sigma_t
 // differ 100x (0.3 and 30 per voxel), a plane source in the thin one, walls
 // reflecting (a 1D problem). Energy balance within 1%, and the fluence profile
 // matches the analytic two-layer diffusion solution (continuous phi and

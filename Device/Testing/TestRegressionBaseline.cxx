@@ -1,5 +1,5 @@
-// Outputs of the OpenCL passes against outputs saved from an earlier commit
-// of the code (Testing/Data/RegressionBaseline/, written by
+// Outputs of the OpenCL passes against stored reference outputs
+// (Testing/Data/RegressionBaseline/, written by
 //   RefractiveScatteringDeviceTests TestRegressionBaseline record DIR).
 // A refactoring that keeps the physics must keep:
 //  - the 64-bit fixed-point tallies bit for bit: the direct irradiance (the
