@@ -341,11 +341,17 @@ int vtkRefractiveScatteringFilter::RequestUpdateExtent(
         << "] (" << points << " points), needs about " << bytes / 1e9
         << " GB, beyond the memory budget of " << budget / 1e9
         << " GB: subsample or crop the volume first.");
+      // An empty extent, forwarded upstream (hence the 1 returned: after a
+      // 0 the executive does not forward the request, and the source would
+      // still execute at the extent it had), so that nothing upstream
+      // allocates; RequestData then leaves the outputs empty.
       const int empty[6] = { 0, -1, 0, -1, 0, -1 };
       volumeInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), empty, 6);
-      return 0;
+      this->ExtentRefused = true;
+      return 1;
     }
   }
+  this->ExtentRefused = false;
   for (int port = 0; port < 2; ++port)
   {
     for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
@@ -385,6 +391,10 @@ int vtkRefractiveScatteringFilter::RequestData(
   // execution, through the progress callback of the passes.)
   this->SetAbortExecute(0);
   vtkInternals& I = *this->Internals;
+  if (this->ExtentRefused)
+  {
+    return 1; // RequestUpdateExtent reported it
+  }
 
   // Validate, and adapt the material arrays.
   if (!this->ValidateInput(input) || !this->UpdateMaterial(input))

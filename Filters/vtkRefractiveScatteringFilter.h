@@ -582,7 +582,8 @@ protected:
   double GroundPlaneAlbedo[3] = { 0.8, 0.8, 0.8 };
   bool Checkerboard = false;
   double CheckerSize = 0.0;
-  double MemoryBudget = 0.0; // bytes; 0: the host's physical memory
+  double MemoryBudget = 0.0;  // bytes; 0: the host's physical memory
+  bool ExtentRefused = false; // the last update extent was beyond MemoryBudget
   char* EnvironmentFileName = nullptr;
   double EnvironmentScale = 1.0;
   int EnvironmentLightSamples = 32;

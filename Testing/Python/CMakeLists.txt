@@ -37,6 +37,17 @@ set_tests_properties(RefractiveScattering-Python-ImageBaselines PROPERTIES
   PASS_REGULAR_EXPRESSION "image baselines: OK"
   FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
 
+# A volume beyond the memory budget (a 4001^3 Wavelet) is refused before the
+# Wavelet allocates it, in ParaView's pipeline.
+add_test(NAME RefractiveScattering-Python-MemoryBudget
+  COMMAND "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestMemoryBudget.py"
+    "$<TARGET_FILE:RefractiveScattering>")
+set_tests_properties(RefractiveScattering-Python-MemoryBudget PROPERTIES
+  TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "memory budget: OK"
+  FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED|SIGABRT")
+
 # Scene inputs (Optical Material, Assign Material, Voxelize Materials) from
 # pvpython, feeding Refractive Scattering.
 add_test(NAME RefractiveScattering-Python-SceneInputs
