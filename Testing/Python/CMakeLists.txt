@@ -85,6 +85,7 @@ if (RS_XVFB_RUN)
       "${PROJECT_SOURCE_DIR}/Testing/Trace/TestTraceReplay.py"
       "$<TARGET_FILE:RefractiveScattering>"
       "${PROJECT_SOURCE_DIR}/Testing/Trace/TraceRefractiveScattering.py"
+      "${PROJECT_SOURCE_DIR}/Testing/Baselines"
       "${CMAKE_CURRENT_BINARY_DIR}/trace")
   set_tests_properties(RefractiveScattering-Python-TraceReplay PROPERTIES
     TIMEOUT 300

@@ -1,6 +1,6 @@
 """Replays the committed GUI trace in pvpython and checks what it built.
 
-    xvfb-run -a pvpython TestTraceReplay.py PLUGIN.so TRACE.py OUTPUT_DIR
+    xvfb-run -a pvpython TestTraceReplay.py PLUGIN.so TRACE.py BASELINE_DIR OUTPUT_DIR
 
 TRACE.py is Testing/Trace/TraceRefractiveScattering.py, recorded in the
 ParaView GUI by RecordTrace.py (Tools > Start Trace's machinery). It is run
@@ -8,11 +8,16 @@ unchanged after loading the plugin. Checks: the filter exists with the traced
 settings (spot key light placed by hand, a second light, ground plane); its
 port 0 carries the irradiance and the two lights in its Lights field data,
 the spot where the trace put it; the display uses the "Refractive
-Scattering" representation with the traced checkerboard; and the rendered
-view is a lit picture (a screenshot in OUTPUT_DIR, at least 5% of its pixels
-brighter than 40 of 255). Prints "trace replay: OK".
+Scattering" representation with the traced checkerboard; the rendered view
+is a lit picture (a 240 x 160 screenshot in OUTPUT_DIR, at least 5% of its
+pixels brighter than 40 of 255) and matches BASELINE_DIR/trace_replay.png by
+vtkImageDifference (rs_image_compare.py: per-pixel threshold 16, thresholded
+error <= 1, as TestStateReplay.py), so a trace saved with an earlier version
+of the plugin still renders the same picture. RS_UPDATE_BASELINES=1 rewrites
+the baseline. Prints "trace replay: OK".
 """
 import os
+import shutil
 import sys
 
 import numpy as np
@@ -22,9 +27,12 @@ from paraview.simple import (FindSource, GetActiveView, GetDisplayProperties, Lo
 
 # Into paraview.simple itself, so that the trace's "from paraview.simple import *" sees it.
 LoadPlugin(sys.argv[1], remote=False)
-trace, outdir = sys.argv[2], sys.argv[3]
+trace, baselines, outdir = sys.argv[2:5]
 os.makedirs(outdir, exist_ok=True)
 exec(compile(open(trace).read(), trace, "exec"), {"__name__": "__main__"})
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+from rs_image_compare import png_difference  # noqa: E402
 
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402
@@ -67,6 +75,13 @@ reader.Update()
 pixels = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3]
 lit = np.mean(pixels.max(axis=1) > 40)
 check(lit > 0.05, "the view shows a lit picture (%.0f%% of the pixels > 40)" % (100 * lit))
+baseline = os.path.join(baselines, "trace_replay.png")
+if os.environ.get("RS_UPDATE_BASELINES") == "1":
+    shutil.copyfile(shot, baseline)
+    print("baseline rewritten: %s" % baseline)
+diff = png_difference(shot, baseline)
+check(diff.GetThresholdedError() <= 1.0,
+      "screenshot against the baseline: thresholded error %.4f" % diff.GetThresholdedError())
 
 if failures:
     print("FAILED: %d checks" % len(failures))
