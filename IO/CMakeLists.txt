@@ -7,8 +7,8 @@ target_compile_options(RefractiveScatteringOpenVDB PRIVATE ${rs_warning_flags})
 set_target_properties(RefractiveScatteringOpenVDB PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(classes
-  vtkOpenVDBReader
-  vtkOpenVDBWriter)
+  vtkRSOpenVDBReader
+  vtkRSOpenVDBWriter)
 
 vtk_module_add_module(RefractiveScattering::IOOpenVDB
   FORCE_STATIC

@@ -1,7 +1,7 @@
 /**
  * @file rsOpenVDBFile.h
  * @brief Pure C++ (no VTK) conversion between OpenVDB files and dense
- * axis-aligned lattices, used by vtkOpenVDBReader and vtkOpenVDBWriter.
+ * axis-aligned lattices, used by vtkRSOpenVDBReader and vtkRSOpenVDBWriter.
  *
  * Reading has three steps, each of which reports failure through its return
  * value and an error message and never throws:

@@ -1,7 +1,7 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="sources">
     <SourceProxy name="OpenVDBReader"
-                 class="vtkOpenVDBReader"
+                 class="vtkRSOpenVDBReader"
                  label="OpenVDB Reader">
       <Documentation
         long_help="Read the float and vec3 grids of an OpenVDB (.vdb) file into a dense image, with the material arrays sigma_s, sigma_a and n."
@@ -208,7 +208,7 @@
 
   <ProxyGroup name="writers">
     <WriterProxy name="OpenVDBWriter"
-                 class="vtkOpenVDBWriter"
+                 class="vtkRSOpenVDBWriter"
                  label="OpenVDB Writer">
       <Documentation
         long_help="Write the point arrays of an image as grids of an OpenVDB (.vdb) file."

@@ -7,8 +7,8 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkOpenVDBReader.h"
 #include "vtkPointData.h"
+#include "vtkRSOpenVDBReader.h"
 
 #include "rsOpenVDBTestUtilities.h"
 
@@ -50,7 +50,7 @@ int TestOpenVDBReaderBudget(int argc, char* argv[])
   const std::string path = rsvdbtest::TempPath(argc, argv, "sparse.vdb");
   rsvdbtest::WriteGrids(path, { sparse });
 
-  vtkNew<vtkOpenVDBReader> reader;
+  vtkNew<vtkRSOpenVDBReader> reader;
   vtkNew<rsvdbtest::MessageObserver> messages;
   messages->Watch(reader);
   reader->SetFileName(path.c_str());
@@ -114,7 +114,7 @@ int TestOpenVDBReaderBudget(int argc, char* argv[])
   }
   const std::string spherePath = rsvdbtest::TempPath(argc, argv, "budget-sphere.vdb");
   rsvdbtest::WriteGrids(spherePath, { sphere });
-  vtkNew<vtkOpenVDBReader> small;
+  vtkNew<vtkRSOpenVDBReader> small;
   small->SetFileName(spherePath.c_str());
   small->SetMaxVoxels(20000);
   small->Update();

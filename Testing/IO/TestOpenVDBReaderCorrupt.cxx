@@ -5,8 +5,8 @@
 // header with a bad version. The valid file still reads afterwards.
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkOpenVDBReader.h"
 #include "vtkPointData.h"
+#include "vtkRSOpenVDBReader.h"
 
 #include "rsOpenVDBTestUtilities.h"
 
@@ -49,7 +49,7 @@ int TestOpenVDBReaderCorrupt(int argc, char* argv[])
     (std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::size_t size = bytes.size();
 
-  vtkNew<vtkOpenVDBReader> reader;
+  vtkNew<vtkRSOpenVDBReader> reader;
   vtkNew<rsvdbtest::MessageObserver> messages;
   messages->Watch(reader);
   const std::string path = rsvdbtest::TempPath(argc, argv, "corrupt.vdb");

@@ -6,8 +6,8 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkOpenVDBReader.h"
 #include "vtkPointData.h"
+#include "vtkRSOpenVDBReader.h"
 
 #include "rsOpenVDBTestUtilities.h"
 
@@ -85,7 +85,7 @@ int TestOpenVDBReaderFog(int argc, char* argv[])
   const std::string spherePath = rsvdbtest::TempPath(argc, argv, "fog-sphere.vdb");
   rsvdbtest::WriteGrids(spherePath, { sphere });
 
-  vtkNew<vtkOpenVDBReader> reader;
+  vtkNew<vtkRSOpenVDBReader> reader;
   vtkNew<rsvdbtest::MessageObserver> messages;
   messages->Watch(reader);
   reader->SetFileName(spherePath.c_str());
@@ -142,7 +142,7 @@ int TestOpenVDBReaderFog(int argc, char* argv[])
   fog->setName("density");
   const std::string cubePath = rsvdbtest::TempPath(argc, argv, "fog-cube.vdb");
   rsvdbtest::WriteGrids(cubePath, { fog, sdf });
-  vtkNew<vtkOpenVDBReader> cubeReader;
+  vtkNew<vtkRSOpenVDBReader> cubeReader;
   messages->Reset();
   messages->Watch(cubeReader);
   cubeReader->SetFileName(cubePath.c_str());

@@ -6,8 +6,8 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkOpenVDBReader.h"
 #include "vtkPointData.h"
+#include "vtkRSOpenVDBReader.h"
 
 #include "rsOpenVDBTestUtilities.h"
 
@@ -112,7 +112,7 @@ int TestOpenVDBReaderTransforms(int argc, char* argv[])
   const std::string path = rsvdbtest::TempPath(argc, argv, "several-grids.vdb");
   rsvdbtest::WriteGrids(path, { density, color, temperature, flags, fine });
 
-  vtkNew<vtkOpenVDBReader> reader;
+  vtkNew<vtkRSOpenVDBReader> reader;
   vtkNew<rsvdbtest::MessageObserver> messages;
   messages->Watch(reader);
   reader->SetFileName(path.c_str());
@@ -171,7 +171,7 @@ int TestOpenVDBReaderTransforms(int argc, char* argv[])
   Fill(*rotated, 5, openvdb::CoordBBox(openvdb::Coord(0, 0, 0), openvdb::Coord(15, 7, 5)));
   const std::string rotatedPath = rsvdbtest::TempPath(argc, argv, "rotated.vdb");
   rsvdbtest::WriteGrids(rotatedPath, { rotated });
-  vtkNew<vtkOpenVDBReader> rotatedReader;
+  vtkNew<vtkRSOpenVDBReader> rotatedReader;
   messages->Reset();
   messages->Watch(rotatedReader);
   rotatedReader->SetFileName(rotatedPath.c_str());
@@ -207,7 +207,7 @@ int TestOpenVDBReaderTransforms(int argc, char* argv[])
   frustum->tree().setValue(openvdb::Coord(1, 1, 1), 1.0f);
   const std::string frustumPath = rsvdbtest::TempPath(argc, argv, "frustum.vdb");
   rsvdbtest::WriteGrids(frustumPath, { frustum });
-  vtkNew<vtkOpenVDBReader> frustumReader;
+  vtkNew<vtkRSOpenVDBReader> frustumReader;
   messages->Reset();
   messages->Watch(frustumReader);
   frustumReader->SetFileName(frustumPath.c_str());

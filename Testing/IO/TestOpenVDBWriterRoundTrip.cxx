@@ -1,14 +1,14 @@
 // Writer round trip: an image with the irradiance and material arrays is
 // written as .vdb (non-uniform spacing: scale map; uniform: uniform scale map;
-// a non-zero extent start) and read back with vtkOpenVDBReader; every point
+// a non-zero extent start) and read back with vtkRSOpenVDBReader; every point
 // keeps its world position and its values. Values within Tolerance of 0 stay
 // inactive. Bad input gives an error and no file.
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkOpenVDBReader.h"
-#include "vtkOpenVDBWriter.h"
 #include "vtkPointData.h"
+#include "vtkRSOpenVDBReader.h"
+#include "vtkRSOpenVDBWriter.h"
 
 #include "rsOpenVDBTestUtilities.h"
 
@@ -115,7 +115,7 @@ int TestOpenVDBWriterRoundTrip(int argc, char* argv[])
 
     const std::string path =
       rsvdbtest::TempPath(argc, argv, run == 0 ? "roundtrip-scale.vdb" : "roundtrip-uniform.vdb");
-    vtkNew<vtkOpenVDBWriter> writer;
+    vtkNew<vtkRSOpenVDBWriter> writer;
     vtkNew<rsvdbtest::MessageObserver> messages;
     messages->Watch(writer);
     writer->SetInputData(image);
@@ -157,7 +157,7 @@ int TestOpenVDBWriterRoundTrip(int argc, char* argv[])
       }
     }
 
-    vtkNew<vtkOpenVDBReader> reader;
+    vtkNew<vtkRSOpenVDBReader> reader;
     messages->Reset();
     messages->Watch(reader);
     reader->SetFileName(path.c_str());
@@ -187,7 +187,7 @@ int TestOpenVDBWriterRoundTrip(int argc, char* argv[])
     }
     image->GetPointData()->AddArray(a);
     const std::string path = rsvdbtest::TempPath(argc, argv, "tolerance.vdb");
-    vtkNew<vtkOpenVDBWriter> writer;
+    vtkNew<vtkRSOpenVDBWriter> writer;
     writer->SetInputData(image);
     writer->SetFileName(path.c_str());
     writer->SetTolerance(0.45);
@@ -205,7 +205,7 @@ int TestOpenVDBWriterRoundTrip(int argc, char* argv[])
   {
     vtkNew<vtkImageData> image;
     image->SetDimensions(4, 4, 4);
-    vtkNew<vtkOpenVDBWriter> writer;
+    vtkNew<vtkRSOpenVDBWriter> writer;
     vtkNew<rsvdbtest::MessageObserver> messages;
     messages->Watch(writer);
     writer->SetInputData(image);

@@ -1,8 +1,8 @@
 /**
- * @class   vtkOpenVDBWriter
+ * @class   vtkRSOpenVDBWriter
  * @brief   Writes the point arrays of a vtkImageData as grids of an OpenVDB (.vdb) file.
  *
- * vtkOpenVDBWriter saves every point array of a 3D image (or only
+ * vtkRSOpenVDBWriter saves every point array of a 3D image (or only
  * ArrayNames when set) as one grid named after the array: 1-component arrays
  * (sigma_s of grey materials, n, density, ...) as float grids, 3-component
  * arrays (Irradiance, DirectIrradiance, ScatteredIrradiance, sigma_s, sigma_a,
@@ -13,7 +13,7 @@
  * (the extent indices), so voxel centres are the points: a uniform spacing
  * gives a uniform scale map, a non-uniform one an axis-aligned scale map, plus
  * the translation that puts index (0,0,0) at the image's origin.
- * vtkOpenVDBReader reads such a file back onto the same points.
+ * vtkRSOpenVDBReader reads such a file back onto the same points.
  *
  * Sparseness: values within Tolerance of 0 (every component, for vectors;
  * NaN also compares equal) are left inactive, with background 0; reading them
@@ -23,10 +23,10 @@
  * array to write, no FileName) or an OpenVDB failure gives a vtkErrorMacro
  * message and no file. The input is never modified.
  *
- * @sa vtkOpenVDBReader
+ * @sa vtkRSOpenVDBReader
  */
-#ifndef vtkOpenVDBWriter_h
-#define vtkOpenVDBWriter_h
+#ifndef vtkRSOpenVDBWriter_h
+#define vtkRSOpenVDBWriter_h
 
 #include "vtkRefractiveScatteringIOOpenVDBModule.h" // for export macro
 #include "vtkWriter.h"
@@ -36,11 +36,11 @@
 
 class vtkImageData;
 
-class VTKREFRACTIVESCATTERINGIOOPENVDB_EXPORT vtkOpenVDBWriter : public vtkWriter
+class VTKREFRACTIVESCATTERINGIOOPENVDB_EXPORT vtkRSOpenVDBWriter : public vtkWriter
 {
 public:
-  static vtkOpenVDBWriter* New();
-  vtkTypeMacro(vtkOpenVDBWriter, vtkWriter);
+  static vtkRSOpenVDBWriter* New();
+  vtkTypeMacro(vtkRSOpenVDBWriter, vtkWriter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -76,8 +76,8 @@ public:
   vtkGetMacro(Succeeded, bool);
 
 protected:
-  vtkOpenVDBWriter();
-  ~vtkOpenVDBWriter() override;
+  vtkRSOpenVDBWriter();
+  ~vtkRSOpenVDBWriter() override;
 
   void WriteData() override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
@@ -88,8 +88,8 @@ protected:
   bool Succeeded = false;              // last Write() wrote a file
 
 private:
-  vtkOpenVDBWriter(const vtkOpenVDBWriter&) = delete;
-  void operator=(const vtkOpenVDBWriter&) = delete;
+  vtkRSOpenVDBWriter(const vtkRSOpenVDBWriter&) = delete;
+  void operator=(const vtkRSOpenVDBWriter&) = delete;
 };
 
 #endif

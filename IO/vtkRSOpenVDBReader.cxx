@@ -1,4 +1,4 @@
-#include "vtkOpenVDBReader.h"
+#include "vtkRSOpenVDBReader.h"
 
 #include "vtkDataArraySelection.h"
 #include "vtkFloatArray.h"
@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-vtkStandardNewMacro(vtkOpenVDBReader);
+vtkStandardNewMacro(vtkRSOpenVDBReader);
 
 namespace
 {
@@ -45,7 +45,7 @@ int PositionOf(std::vector<int>& load, int grid)
 }
 } // namespace
 
-struct vtkOpenVDBReader::Internals
+struct vtkRSOpenVDBReader::Internals
 {
   rs::vdb::File File;
   std::string ScannedFileName; // the file the grid selection was filled from
@@ -56,7 +56,7 @@ struct vtkOpenVDBReader::Internals
 };
 
 //------------------------------------------------------------------------------
-vtkOpenVDBReader::vtkOpenVDBReader()
+vtkRSOpenVDBReader::vtkRSOpenVDBReader()
   : GridSelection(vtkDataArraySelection::New())
   , Impl(new Internals)
 {
@@ -65,7 +65,7 @@ vtkOpenVDBReader::vtkOpenVDBReader()
 }
 
 //------------------------------------------------------------------------------
-vtkOpenVDBReader::~vtkOpenVDBReader()
+vtkRSOpenVDBReader::~vtkRSOpenVDBReader()
 {
   this->SetFileName(nullptr);
   this->SetDensityGrid(nullptr);
@@ -73,13 +73,13 @@ vtkOpenVDBReader::~vtkOpenVDBReader()
 }
 
 //------------------------------------------------------------------------------
-vtkMTimeType vtkOpenVDBReader::GetMTime()
+vtkMTimeType vtkRSOpenVDBReader::GetMTime()
 {
   return std::max(this->Superclass::GetMTime(), this->GridSelection->GetMTime());
 }
 
 //------------------------------------------------------------------------------
-int vtkOpenVDBReader::CanReadFile(const char* fileName)
+int vtkRSOpenVDBReader::CanReadFile(const char* fileName)
 {
   if (!fileName)
   {
@@ -91,25 +91,25 @@ int vtkOpenVDBReader::CanReadFile(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
-int vtkOpenVDBReader::GetNumberOfGridArrays()
+int vtkRSOpenVDBReader::GetNumberOfGridArrays()
 {
   return this->GridSelection->GetNumberOfArrays();
 }
 
 //------------------------------------------------------------------------------
-const char* vtkOpenVDBReader::GetGridArrayName(int index)
+const char* vtkRSOpenVDBReader::GetGridArrayName(int index)
 {
   return this->GridSelection->GetArrayName(index);
 }
 
 //------------------------------------------------------------------------------
-int vtkOpenVDBReader::GetGridArrayStatus(const char* name)
+int vtkRSOpenVDBReader::GetGridArrayStatus(const char* name)
 {
   return this->GridSelection->ArrayIsEnabled(name);
 }
 
 //------------------------------------------------------------------------------
-void vtkOpenVDBReader::SetGridArrayStatus(const char* name, int status)
+void vtkRSOpenVDBReader::SetGridArrayStatus(const char* name, int status)
 {
   if (status)
   {
@@ -122,7 +122,7 @@ void vtkOpenVDBReader::SetGridArrayStatus(const char* name, int status)
 }
 
 //------------------------------------------------------------------------------
-int vtkOpenVDBReader::RequestInformation(
+int vtkRSOpenVDBReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   Internals& impl = *this->Impl;
@@ -255,7 +255,7 @@ int vtkOpenVDBReader::RequestInformation(
 }
 
 //------------------------------------------------------------------------------
-int vtkOpenVDBReader::RequestData(
+int vtkRSOpenVDBReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkImageData* output = vtkImageData::GetData(outputVector);
@@ -405,7 +405,7 @@ int vtkOpenVDBReader::RequestData(
 }
 
 //------------------------------------------------------------------------------
-void vtkOpenVDBReader::PrintSelf(ostream& os, vtkIndent indent)
+void vtkRSOpenVDBReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";

@@ -1,4 +1,4 @@
-#include "vtkOpenVDBWriter.h"
+#include "vtkRSOpenVDBWriter.h"
 
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -15,19 +15,19 @@
 #include <algorithm>
 #include <cmath>
 
-vtkStandardNewMacro(vtkOpenVDBWriter);
+vtkStandardNewMacro(vtkRSOpenVDBWriter);
 
 //------------------------------------------------------------------------------
-vtkOpenVDBWriter::vtkOpenVDBWriter() = default;
+vtkRSOpenVDBWriter::vtkRSOpenVDBWriter() = default;
 
 //------------------------------------------------------------------------------
-vtkOpenVDBWriter::~vtkOpenVDBWriter()
+vtkRSOpenVDBWriter::~vtkRSOpenVDBWriter()
 {
   this->SetFileName(nullptr);
 }
 
 //------------------------------------------------------------------------------
-void vtkOpenVDBWriter::AddArrayName(const char* name)
+void vtkRSOpenVDBWriter::AddArrayName(const char* name)
 {
   if (name)
   {
@@ -37,7 +37,7 @@ void vtkOpenVDBWriter::AddArrayName(const char* name)
 }
 
 //------------------------------------------------------------------------------
-void vtkOpenVDBWriter::ClearArrayNames()
+void vtkRSOpenVDBWriter::ClearArrayNames()
 {
   if (!this->ArrayNames.empty())
   {
@@ -47,20 +47,20 @@ void vtkOpenVDBWriter::ClearArrayNames()
 }
 
 //------------------------------------------------------------------------------
-vtkImageData* vtkOpenVDBWriter::GetInput()
+vtkImageData* vtkRSOpenVDBWriter::GetInput()
 {
   return vtkImageData::SafeDownCast(this->Superclass::GetInput());
 }
 
 //------------------------------------------------------------------------------
-int vtkOpenVDBWriter::FillInputPortInformation(int, vtkInformation* info)
+int vtkRSOpenVDBWriter::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
   return 1;
 }
 
 //------------------------------------------------------------------------------
-void vtkOpenVDBWriter::WriteData()
+void vtkRSOpenVDBWriter::WriteData()
 {
   this->Succeeded = false;
   vtkImageData* input = this->GetInput();
@@ -158,7 +158,7 @@ void vtkOpenVDBWriter::WriteData()
 }
 
 //------------------------------------------------------------------------------
-void vtkOpenVDBWriter::PrintSelf(ostream& os, vtkIndent indent)
+void vtkRSOpenVDBWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";

@@ -1,8 +1,8 @@
 /**
- * @class   vtkOpenVDBReader
+ * @class   vtkRSOpenVDBReader
  * @brief   Reads float and vec3 grids of an OpenVDB (.vdb) file into a dense vtkImageData.
  *
- * vtkOpenVDBReader lists the grids of a .vdb file (GetNumberOfGridArrays,
+ * vtkRSOpenVDBReader lists the grids of a .vdb file (GetNumberOfGridArrays,
  * GetGridArrayName; float, double, vec3s and vec3d grids are supported, other
  * types are listed by the scan but skipped) and converts the enabled ones into
  * point arrays of one dense image (float, 1 or 3 components, named after the
@@ -45,10 +45,10 @@
  * an empty output. Files written as a stream (without grid offsets) are not
  * supported.
  *
- * @sa vtkOpenVDBWriter vtkRefractiveScatteringFilter
+ * @sa vtkRSOpenVDBWriter vtkRefractiveScatteringFilter
  */
-#ifndef vtkOpenVDBReader_h
-#define vtkOpenVDBReader_h
+#ifndef vtkRSOpenVDBReader_h
+#define vtkRSOpenVDBReader_h
 
 #include "vtkImageAlgorithm.h"
 #include "vtkRefractiveScatteringIOOpenVDBModule.h" // for export macro
@@ -57,11 +57,11 @@
 
 class vtkDataArraySelection;
 
-class VTKREFRACTIVESCATTERINGIOOPENVDB_EXPORT vtkOpenVDBReader : public vtkImageAlgorithm
+class VTKREFRACTIVESCATTERINGIOOPENVDB_EXPORT vtkRSOpenVDBReader : public vtkImageAlgorithm
 {
 public:
-  static vtkOpenVDBReader* New();
-  vtkTypeMacro(vtkOpenVDBReader, vtkImageAlgorithm);
+  static vtkRSOpenVDBReader* New();
+  vtkTypeMacro(vtkRSOpenVDBReader, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -194,8 +194,8 @@ public:
   vtkMTimeType GetMTime() override;
 
 protected:
-  vtkOpenVDBReader();
-  ~vtkOpenVDBReader() override;
+  vtkRSOpenVDBReader();
+  ~vtkRSOpenVDBReader() override;
 
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -217,8 +217,8 @@ protected:
   bool Resampled = false;                  // last update resampled
 
 private:
-  vtkOpenVDBReader(const vtkOpenVDBReader&) = delete;
-  void operator=(const vtkOpenVDBReader&) = delete;
+  vtkRSOpenVDBReader(const vtkRSOpenVDBReader&) = delete;
+  void operator=(const vtkRSOpenVDBReader&) = delete;
 
   struct Internals;
   std::unique_ptr<Internals> Impl;
