@@ -11,11 +11,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <limits>
 #include <mutex>
 #include <new>
+#include <set>
 #include <sstream>
 
 namespace rs
@@ -31,10 +33,48 @@ constexpr std::int32_t MaxGrids = 1 << 16;
 // Separator OpenVDB puts between a grid name and its duplicate counter.
 const char UniqueNameSeparator = '\x1e';
 
+/**
+ * The grids held by every live File. A process that calls exit() with a
+ * reader still alive (pvpython after sys.exit: ParaView's session, which owns
+ * the reader, is then destroyed among the static objects) would free its
+ * trees after libtbb's runtime is gone, and OpenVDB frees trees with
+ * tbb::parallel_for ("pure virtual method called", SIGABRT). The exit handler
+ * that InitializeOpenVDB registers frees them while libtbb is still alive;
+ * the File objects then stay valid, with no grids loaded. Never destroyed,
+ * so that it outlives every File.
+ */
+struct LoadedGrids
+{
+  std::mutex Mutex;
+  std::set<std::vector<openvdb::GridBase::Ptr>*> Lists;
+
+  static LoadedGrids& Get()
+  {
+    static LoadedGrids* registry = new LoadedGrids;
+    return *registry;
+  }
+
+  static void ReleaseAll()
+  {
+    LoadedGrids& r = Get();
+    std::lock_guard<std::mutex> lock(r.Mutex);
+    for (std::vector<openvdb::GridBase::Ptr>* list : r.Lists)
+    {
+      list->clear();
+    }
+  }
+};
+
 void InitializeOpenVDB()
 {
   static std::once_flag once;
-  std::call_once(once, [] { openvdb::initialize(); });
+  std::call_once(once,
+    []
+    {
+      openvdb::initialize();
+      // Registered after libtbb was loaded and initialized, so it runs first.
+      std::atexit(&LoadedGrids::ReleaseAll);
+    });
 }
 
 /** A bounds-checked little-endian reader over a byte range. */
@@ -702,6 +742,21 @@ struct File::Internals
   std::vector<GridSummary> Grids;
   std::vector<openvdb::GridBase::Ptr> Loaded; // the grids chosen by Load, in that order
   std::vector<int> LoadedIndex;               // their indices in Grids
+
+  Internals()
+  {
+    LoadedGrids& r = LoadedGrids::Get();
+    std::lock_guard<std::mutex> lock(r.Mutex);
+    r.Lists.insert(&this->Loaded);
+  }
+  ~Internals()
+  {
+    LoadedGrids& r = LoadedGrids::Get();
+    std::lock_guard<std::mutex> lock(r.Mutex);
+    r.Lists.erase(&this->Loaded);
+  }
+  Internals(const Internals&) = delete;
+  Internals& operator=(const Internals&) = delete;
 };
 
 File::File()

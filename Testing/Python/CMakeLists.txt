@@ -62,6 +62,17 @@ if (TARGET RefractiveScatteringOpenVDBTests)
     FIXTURES_REQUIRED rs_vdb_files
     PASS_REGULAR_EXPRESSION "OPENVDB-PLUGIN-OK"
     FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
+  # sys.exit with live readers: the exit status must be 0 (no pass expression,
+  # so ctest checks it) and the abort's message must not appear.
+  add_test(NAME RefractiveScattering-Python-OpenVDBExit
+    COMMAND "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestOpenVDBExit.py"
+      "$<TARGET_FILE:RefractiveScattering>" "${rs_vdb_temp}/fog-sphere.vdb")
+  set_tests_properties(RefractiveScattering-Python-OpenVDBExit PROPERTIES
+    TIMEOUT 300
+    DEPENDS RefractiveScattering-TestOpenVDBReaderFog
+    FIXTURES_REQUIRED rs_vdb_files
+    FAIL_REGULAR_EXPRESSION "pure virtual|terminate called|Segmentation|AddressSanitizer|Traceback|FAILED")
 endif ()
 
 # The render-view representation (needs an X display: under xvfb-run).
