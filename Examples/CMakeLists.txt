@@ -6,7 +6,12 @@ if (BUILD_TESTING)
     COMMAND RefractiveScatteringExample "${CMAKE_CURRENT_BINARY_DIR}/example_cxx.vti" 32)
   set_tests_properties(RefractiveScattering-Example-Cxx PROPERTIES
     PASS_REGULAR_EXPRESSION "wrote the irradiance volume")
-  find_program(RS_PVPYTHON pvpython REQUIRED)
+  find_program(RS_PVPYTHON pvpython)
+  if (NOT RS_PVPYTHON)
+    message(STATUS "pvpython not found: the pvpython examples are not added as tests.")
+  endif ()
+endif ()
+if (BUILD_TESTING AND RS_PVPYTHON)
   add_test(NAME RefractiveScattering-Example-pvpython
     COMMAND "${RS_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/pvpython/sphere_and_lens.py"
             "$<TARGET_FILE:RefractiveScattering>" "${CMAKE_CURRENT_BINARY_DIR}/example_pv.vti" 32)
@@ -26,9 +31,9 @@ if (BUILD_TESTING)
   endforeach ()
 endif ()
 
-# Scene-input examples (issue 6): meshes and a scalar field turned into
-# material volumes, lit, and written under the build tree.
-if (BUILD_TESTING)
+# Scene-input examples: meshes and a scalar field turned into material
+# volumes, lit, and written under the build tree.
+if (BUILD_TESTING AND RS_PVPYTHON)
   foreach (example IN ITEMS torus_in_sphere spheres_in_cube noise_cloud wavelet_material)
     add_test(NAME RefractiveScattering-Example-pvpython-${example}
       COMMAND "${RS_PVPYTHON}" --force-offscreen-rendering

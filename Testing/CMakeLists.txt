@@ -24,7 +24,7 @@ if (RS_XVFB_RUN AND RS_PARAVIEW_GUI)
     FAIL_REGULAR_EXPRESSION "FAILED|Traceback"
     TIMEOUT 300)
 else ()
-  message(FATAL_ERROR "xvfb-run and paraview are needed for the GUI test (scripts/install-deps.sh installs them)")
+  message(STATUS "xvfb-run or paraview not found: the GUI tests are not added (scripts/install-deps.sh installs both).")
 endif ()
 
 # Formatting: the project's C++ follows VTK's clang-format style (.clang-format).
