@@ -77,3 +77,6 @@ add_subdirectory(Examples)
 if (BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()
+
+# ctest labels by test name (quick, validation, python, gui), for every directory above.
+include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/rsTestLabels.cmake")

@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # The test suite a second time, built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (RS_SANITIZE=ON) into ./build-asan, then a short
-# libFuzzer run. Documentation/hardening.md explains every option below.
+# libFuzzer run. Documentation/hardening.md explains every option below. The
+# tests labelled `validation` (cmake/rsTestLabels.cmake: long comparisons with
+# the reference renderer and the Mitsuba truth, convergence studies) run only
+# in the normal build (scripts/run-tests.sh): they exercise the same code as
+# the quick tests, at sizes that take minutes under the sanitizers.
 #
 #   bash scripts/run-sanitized-tests.sh            # all of it
 #   RS_FUZZ_RUNS=0 bash scripts/run-sanitized-tests.sh   # without the fuzz run
@@ -29,9 +33,9 @@ mkdir -p "$POCL_CACHE_DIR"
 # UBSan: stop at the first finding, with a stack (the code is also built with
 # -fno-sanitize-recover=undefined, so a finding aborts the process).
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-# The pvpython, ParaView-GUI and example-pvpython tests load the plugin into
-# uninstrumented executables; all other tests run instrumented executables.
-python_tests="Python|pvpython|GUI"
+# The tests labelled python or gui (pvpython, the ParaView GUI, the pvpython
+# examples) load the plugin into uninstrumented executables; the quick tests
+# run instrumented executables.
 # Runs in the normal build only: its corrupt .vdb files make libopenvdb's
 # blosc reader request up to 2^54 bytes. The normal build's operator new
 # throws std::bad_alloc, which the reader turns into an error (asserted by
@@ -45,7 +49,7 @@ normal_build_only="TestOpenVDBReaderCorrupt"
 cd "$build"
 ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1" \
 LSAN_OPTIONS="suppressions=$root/Testing/Sanitizers/lsan.supp:print_suppressions=0" \
-  ctest --output-on-failure --timeout 600 -E "$python_tests|$normal_build_only"
+  ctest --output-on-failure --timeout 600 -LE "validation|python|gui" -E "$normal_build_only"
 
 # 2. pvpython and paraview: the ASan runtime must come first in the library
 #    list, so it is preloaded (the plugin links it, but an executable that
@@ -55,7 +59,7 @@ LSAN_OPTIONS="suppressions=$root/Testing/Sanitizers/lsan.supp:print_suppressions
 #    tests above check for leaks).
 LD_PRELOAD="$(gcc -print-file-name=libasan.so)" \
 ASAN_OPTIONS="halt_on_error=1:detect_leaks=0" \
-  ctest --output-on-failure --timeout 600 -R "$python_tests"
+  ctest --output-on-failure --timeout 600 -L "python|gui" -LE validation
 echo "run-sanitized-tests: sanitized tests passed after $((SECONDS - start)) s"
 
 # 3. A short fuzz run of the material-validation harness (libFuzzer, clang),
