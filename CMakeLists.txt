@@ -52,6 +52,8 @@ endif ()
 # The OpenCL kernels (plain .cl files) and the pure C++ core (no VTK).
 add_subdirectory(Kernels)
 add_subdirectory(Core)
+# Test oracles (reference renderer, closed forms), linked only by tests.
+add_subdirectory(Reference)
 
 # The ParaView plugin with its VTK module (Filters/).
 paraview_plugin_scan(

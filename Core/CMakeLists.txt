@@ -2,13 +2,10 @@
 # launching and scene math (GLM). It includes no VTK header (checked by the
 # test RefractiveScatteringCore-NoVTK) and keeps OpenCL types out of its headers.
 add_library(RefractiveScatteringCore STATIC
-  rsAnalytic.h
   rsLightRays.cxx
   rsLightRays.h
   rsLightTransport.cxx
   rsLightTransport.h
-  rsReferenceRenderer.cxx
-  rsReferenceRenderer.h
   rsScene.h
   rsView.cxx
   rsView.h

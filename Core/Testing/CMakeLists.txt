@@ -8,139 +8,19 @@ set(core_tests
   TestLatticeTwoLayer.cxx
   TestLightRays.cxx
   TestViewPass.cxx
-  TestValidationView.cxx
-  TestValidationFluence.cxx
-  TestValidationConvergence.cxx
-  TestValidationBlocked.cxx
-  TestReferenceBeerLambert.cxx
-  RenderReferenceTruth.cxx
-  TestReferenceMitsuba.cxx
-  TestReferenceEnergy.cxx
-  TestReferenceModes.cxx
-  TestReferenceRayPath.cxx
-  TestReferenceSingleScattering.cxx
-  TestReferenceTruth.cxx
   TestRegressionBaseline.cxx)
 create_test_sourcelist(core_test_sources RefractiveScatteringCoreTests.cxx ${core_tests})
-add_executable(RefractiveScatteringCoreTests ${core_test_sources} rsLatticeTestUtilities.h
-  rsReferenceTestUtilities.h rsValidationScenes.h)
-target_link_libraries(RefractiveScatteringCoreTests PRIVATE RefractiveScatteringCore)
+add_executable(RefractiveScatteringCoreTests ${core_test_sources} rsLatticeTestUtilities.h)
+# RefractiveScatteringReference: the closed forms of rsAnalytic.h.
+target_link_libraries(RefractiveScatteringCoreTests PRIVATE RefractiveScatteringCore
+  RefractiveScatteringReference)
 target_compile_options(RefractiveScatteringCoreTests PRIVATE ${rs_warning_flags})
-# The Mitsuba truth (Testing/Validation) the reference renderer is compared with.
 target_compile_definitions(RefractiveScatteringCoreTests PRIVATE
-  RS_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/Testing/Validation"
   RS_REGRESSION_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/RegressionBaseline")
-list(REMOVE_ITEM core_tests RenderReferenceTruth.cxx TestReferenceMitsuba.cxx TestReferenceTruth.cxx
-  TestValidationView.cxx TestValidationFluence.cxx TestValidationConvergence.cxx
-  TestValidationBlocked.cxx)
 foreach (test IN LISTS core_tests)
   get_filename_component(name "${test}" NAME_WE)
   add_test(NAME RefractiveScatteringCore-${name}
     COMMAND RefractiveScatteringCoreTests ${name})
-endforeach ()
-
-# One test per validation scene and method: scene:samples per pixel:method (64 x 64 images;
-# PathTracing everywhere, FluenceMarching on the scenes that exercise its photon emitters).
-foreach (case IN ITEMS slab:256:PathTracing sphere_a0500:512:PathTracing
-                       sphere_a0950:512:PathTracing sphere_a0999:512:PathTracing
-                       two_spheres:512:PathTracing cloud_spot:1024:PathTracing
-                       thin_point:1024:PathTracing sphere_spot:1024:PathTracing
-                       sphere_a0500:16:FluenceMarching
-                       cloud_spot:16:FluenceMarching thin_point:16:FluenceMarching)
-  string(REPLACE ":" ";" fields "${case}")
-  list(GET fields 0 scene)
-  list(GET fields 1 spp)
-  list(GET fields 2 method)
-  set(name RefractiveScatteringCore-TestReferenceMitsuba-${scene}-${method})
-  add_test(NAME ${name}
-    COMMAND RefractiveScatteringCoreTests TestReferenceMitsuba ${scene} ${spp} ${method})
-  set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR: ")
-endforeach ()
-
-# The refracting scenes against the reference renderer's own committed truth:
-# scene:samples per pixel:photons per light.
-foreach (case IN ITEMS luneburg_lens:4:524288 graded_sphere:4:524288)
-  string(REPLACE ":" ";" fields "${case}")
-  list(GET fields 0 scene)
-  list(GET fields 1 spp)
-  list(GET fields 2 photons)
-  add_test(NAME RefractiveScatteringCore-TestReferenceTruth-${scene}
-    COMMAND RefractiveScatteringCoreTests TestReferenceTruth ${scene} ${spp} ${photons})
-  set_tests_properties(RefractiveScatteringCore-TestReferenceTruth-${scene} PROPERTIES
-    FAIL_REGULAR_EXPRESSION "ERROR: ")
-endforeach ()
-
-# Our renderer (light pass, lattice, view pass) against the truth of each
-# validation scene: scene:samples per pixel:relative RMSE limit:energy limit.
-# Limits: the measured value (Documentation/validation.md) plus a margin of
-# about a third, within issue 5's targets (0.10 and 0.05). sphere_spot is the
-# paper's Fig. 7; sphere_spot_n13 is the same sphere with n = 1.3 inside.
-foreach (case IN ITEMS slab:16:0.01:0.005 sphere_a0500:16:0.045:0.025 sphere_a0950:16:0.065:0.03
-                       sphere_a0999:16:0.09:0.035 two_spheres:16:0.055:0.02
-                       cloud_spot:16:0.035:0.01 thin_point:16:0.02:0.01
-                       luneburg_lens:16:0.10:0.04 graded_sphere:16:0.075:0.05
-                       sphere_spot:16:0.085:0.045 sphere_spot_n13:16:0.09:0.04)
-  # ours
-  string(REPLACE ":" ";" fields "${case}")
-  list(GET fields 0 scene)
-  list(GET fields 1 spp)
-  list(GET fields 2 rmse)
-  list(GET fields 3 energy)
-  add_test(NAME RefractiveScatteringCore-TestValidationView-${scene}
-    COMMAND RefractiveScatteringCoreTests TestValidationView ${scene} ${spp} ${rmse} ${energy})
-  set_tests_properties(RefractiveScatteringCore-TestValidationView-${scene} PROPERTIES
-    FAIL_REGULAR_EXPRESSION "ERROR: ")
-endforeach ()
-
-# Our fluence rate against the reference renderer's photon fluence:
-# scene:photons per light:radius:absorbed-power limit:core-fluence limit,
-# limits the measured deviation plus about a third (Documentation/validation.md;
-# the reference's photon noise on these sums is about 1% at 2^18 photons). The
-# lattice's former index rule measured 1.110 and 1.197 in graded_sphere.
-foreach (case IN ITEMS sphere_a0950:4194304:0.7:0.01:0.05 luneburg_lens:1048576:0.75:0.03:0.10
-                       graded_sphere:1048576:0.7:0.075:0.17)
-  string(REPLACE ":" ";" fields "${case}")
-  list(GET fields 0 scene)
-  list(GET fields 1 photons)
-  list(GET fields 2 radius)
-  list(GET fields 3 absorbed)
-  list(GET fields 4 core)
-  add_test(NAME RefractiveScatteringCore-TestValidationFluence-${scene}
-    COMMAND RefractiveScatteringCoreTests TestValidationFluence ${scene} ${photons} ${radius}
-            ${absorbed} ${core})
-  set_tests_properties(RefractiveScatteringCore-TestValidationFluence-${scene} PROPERTIES
-    FAIL_REGULAR_EXPRESSION "ERROR: ")
-endforeach ()
-
-# Convergence studies (error against grid size, StepSize, ConvergenceThreshold), the CI
-# subsets; the full sweeps for Documentation/validation.md are
-# Testing/Validation/make_convergence_plots.py --run BUILD_DIR (not tests).
-foreach (study IN ITEMS resolution stepsize threshold)
-  add_test(NAME RefractiveScatteringCore-TestValidationConvergence-${study}
-    COMMAND RefractiveScatteringCoreTests TestValidationConvergence ${study})
-  set_tests_properties(RefractiveScatteringCore-TestValidationConvergence-${study} PROPERTIES
-    FAIL_REGULAR_EXPRESSION "ERROR: ")
-endforeach ()
-
-# The paper's Fig. 6: blocked against global lattice through the whole renderer
-# (Core/Testing/TestValidationBlocked.cxx): scene:samples per pixel:converged
-# relative RMSE limit:converged energy limit:fixed step counts. Converged limits:
-# each run stops with an estimated remaining fluence under 1e-4 of its total and
-# both tend to the same fluence, so 2e-4 (measured: below 1e-5).
-foreach (case IN ITEMS sphere_a0500:16:2e-4:2e-4:16,32,64 sphere_a0999:16:2e-4:2e-4:32,128)
-  # Fig. 6
-  string(REPLACE ":" ";" fields "${case}")
-  list(GET fields 0 scene)
-  list(GET fields 1 spp)
-  list(GET fields 2 rmse)
-  list(GET fields 3 energy)
-  list(GET fields 4 steps)
-  string(REPLACE "," ";" steps "${steps}")
-  add_test(NAME RefractiveScatteringCore-TestValidationBlocked-${scene}
-    COMMAND RefractiveScatteringCoreTests TestValidationBlocked ${scene} ${spp} ${rmse} ${energy}
-            ${steps})
-  set_tests_properties(RefractiveScatteringCore-TestValidationBlocked-${scene} PROPERTIES
-    FAIL_REGULAR_EXPRESSION "ERROR: ")
 endforeach ()
 
 # The core must stay free of VTK.

@@ -18,8 +18,8 @@ create_test_sourcelist(filter_test_sources RefractiveScatteringFilterTests.cxx $
 add_executable(RefractiveScatteringFilterTests ${filter_test_sources} rsTestUtilities.h
   rsSceneTestUtilities.h)
 target_link_libraries(RefractiveScatteringFilterTests PRIVATE
-  RefractiveScattering::Filters RefractiveScatteringCore VTK::CommonMath
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingCore
+  RefractiveScattering::Filters RefractiveScatteringCore RefractiveScatteringReference
+  VTK::CommonMath VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingCore
   VTK::CommonTransforms VTK::CommonComputationalGeometry VTK::FiltersGeneral VTK::FiltersSources
   VTK::FiltersCore VTK::IOImage)
 target_compile_options(RefractiveScatteringFilterTests PRIVATE ${rs_warning_flags})

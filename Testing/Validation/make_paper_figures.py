@@ -3,8 +3,8 @@
     pvpython Testing/Validation/make_paper_figures.py BUILD_DIR
 
 (python3 works too where the vtkmodules of python3-paraview are importable.)
-Runs the tests' binary `BUILD_DIR/bin/RefractiveScatteringCoreTests` with the cases
-of Core/Testing/CMakeLists.txt and RS_VALIDATION_OUTPUT set, reads the float
+Runs the tests' binary `BUILD_DIR/bin/RefractiveScatteringReferenceTests` with the cases
+of Reference/Testing/CMakeLists.txt and RS_VALIDATION_OUTPUT set, reads the float
 images they write and makes, under Documentation/images/validation/paper/:
 
 * fig6.png: the paper's Fig. 6, blocked against global lattice-Boltzmann
@@ -45,15 +45,15 @@ images = os.path.join(root, "Documentation", "images", "validation", "paper")
 os.makedirs(images, exist_ok=True)
 out = os.path.join(build, "paper-figures-output")
 os.makedirs(out, exist_ok=True)
-exe = os.path.join(build, "bin", "RefractiveScatteringCoreTests")
+exe = os.path.join(build, "bin", "RefractiveScatteringReferenceTests")
 env = dict(os.environ, RS_VALIDATION_OUTPUT=out)
-cmake = open(os.path.join(root, "Core", "Testing", "CMakeLists.txt")).read()
+cmake = open(os.path.join(root, "Reference", "Testing", "CMakeLists.txt")).read()
 
 
 def cases(marker):
     m = re.search(r"foreach \(case IN ITEMS ([^)]*)\)\n  # " + marker, cmake)
     if not m:
-        sys.exit("no '# %s' case list in Core/Testing/CMakeLists.txt" % marker)
+        sys.exit("no '# %s' case list in Reference/Testing/CMakeLists.txt" % marker)
     return [c.split(":") for c in m.group(1).split()]
 
 
@@ -148,12 +148,12 @@ for r in fig7:
 
 L = [SECTION, "",
      "Regenerate (images, tables and this section) with one command after building",
-     "(`ninja -C build RefractiveScatteringCoreTests`):",
+     "(`ninja -C build RefractiveScatteringReferenceTests`):",
      "",
      "    pvpython Testing/Validation/make_paper_figures.py build",
      "",
      "It runs the tests `RefractiveScatteringCore-TestValidationBlocked-<scene>`",
-     "(`Core/Testing/TestValidationBlocked.cxx`) and `RefractiveScatteringCore-TestValidationView-<scene>`",
+     "(`Reference/Testing/TestValidationBlocked.cxx`) and `RefractiveScatteringCore-TestValidationView-<scene>`",
      "with their CMake arguments (35 s to 2.5 min on 2 shared CPU cores, PoCL) and writes",
      "`Documentation/images/validation/paper/`.",
      "",
@@ -197,7 +197,7 @@ for r in fig6:
     L.append("| `%s` | %s | %.2e | %.5f | %.5f | %d / %d | %.1f / %.1f |" % (
         r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]))
 L += ["",
-      "Asserted (limits in `Core/Testing/CMakeLists.txt`): converged relative RMSE and |energy",
+      "Asserted (limits in `Reference/Testing/CMakeLists.txt`): converged relative RMSE and |energy",
       "ratio − 1| within the limits below (each run stops with an estimated remaining fluence under",
       "1e-4 of its total and both tend to the same fluence, so 2e-4 allows each its whole",
       "threshold); at each fixed step count the blocked scattered fluence is below the global one's by",
@@ -218,7 +218,7 @@ L += ["",
       "(FluenceMarching) where the sphere refracts. `sphere_spot`: a sphere of radius 0.7, albedo",
       "0.95, σt R = 5, lit by a spot light whose 7° cone lights a patch of its near side;",
       "`sphere_spot_n13`: the same sphere with n = 1.3 inside (its truth rendered by",
-      "`RefractiveScatteringCoreTests RenderReferenceTruth`, as the other refracting scenes; the",
+      "`RefractiveScatteringReferenceTests RenderReferenceTruth`, as the other refracting scenes; the",
       "paper's own truth also bent its photons with the eikonal equation). The refracting",
       "numbers depend on the lattice's hop rule at index steps and on the smoothing of n. Strip:",
       "ours | truth | (ours − truth) × %g (red: ours brighter), same exposure." % FIG7_SCALE,
@@ -251,14 +251,14 @@ for r in fig7:
         L.append("| `%s` | %g to %g | %d | %.3f | %.3f |" % (r[0], lo, hi, count, ratio, share))
 L += ["",
       "The tests `RefractiveScatteringCore-TestValidationView-<scene>` assert the limits in the",
-      "last two columns (issue 5's targets: relative RMSE <= 0.10, energy within 5%). The Mitsuba",
+      "last two columns (validation targets: relative RMSE <= 0.10, energy within 5%). The Mitsuba",
       "truth of `sphere_spot` is cross-checked by the reference renderer's PathTracing",
       "(`TestReferenceMitsuba-sphere_spot-PathTracing`, see `Testing/Validation/README.md`).",
       ""]
 for r in fig7:
     if abs(r[3] - 1.0) > 0.05 or r[1] > 0.10:
-        L += ["**Open (issue 5):** `%s` is %.1f%% %s than its truth (relative RMSE %.3f), beyond "
-              "issue 5's targets (RMSE 0.10, energy 5%%); its test asserts the measured values "
+        L += ["**Open:** `%s` is %.1f%% %s than its truth (relative RMSE %.3f), beyond "
+              "the validation targets (RMSE 0.10, energy 5%%); its test asserts the measured values "
               "with a margin." % (r[0], 100 * abs(r[3] - 1.0),
                                   "brighter" if r[3] > 1.0 else "darker", r[1]), ""]
 

@@ -1,6 +1,6 @@
 """Parser and grid generator of Testing/Validation/scenes.txt (Python side).
 
-The C++ side (Core/Testing/rsValidationScenes.h) implements the same rules;
+The C++ side (Reference/Testing/rsValidationScenes.h) implements the same rules;
 the truth sidecars record sums of the grids so the C++ test can check that
 both sides built identical volumes.
 """

@@ -1,4 +1,4 @@
-// The paper's Fig. 6 (issue 5): the blocked lattice (b^3 blocks in local
+// The paper's Fig. 6: the blocked lattice (b^3 blocks in local
 // memory exchanging density through interface buffers, the paper's §III-C)
 // against one global lattice over the volume, "a single light in a
 // homogeneous material", through the whole renderer (light pass, lattice,

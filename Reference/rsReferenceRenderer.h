@@ -1,8 +1,9 @@
 /**
  * @file rsReferenceRenderer.h
- * @brief A slow, simple CPU Monte Carlo reference renderer (ground truth of issue 5).
+ * @brief A slow, simple CPU Monte Carlo reference renderer (validation truth).
  *
- * Part of the pure C++ core (no VTK, no OpenCL). It renders the image the view
+ * Pure C++ on the core's scene types (no VTK, no OpenCL), in the test-only
+ * library RefractiveScatteringReference. It renders the image the view
  * pass renders (rsView.h: camera, radiance units, row 0 at the bottom,
  * environment lookups), from the same inputs: a MaterialVolume (point samples,
  * trilinear, vacuum outside the points' bounds, coefficients per world unit)

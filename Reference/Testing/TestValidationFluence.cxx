@@ -8,7 +8,7 @@
 // the ratio of the mean phi over the points within radius / 2 of the origin
 // (the core) and over radius / 2 < r < radius (the shell). Asserted:
 // |absorbed ratio - 1| <= absorbedLimit and |core ratio - 1| <= coreLimit,
-// limits set from the measured values in Core/Testing/CMakeLists.txt.
+// limits set from the measured values in Reference/Testing/CMakeLists.txt.
 // graded_sphere is the scene that showed the lattice's old index rule
 // (T = q^2 down a step, 1 up) holding diffuse light back where n is high
 // (core ratio 1.20, absorbed 0.401 W against 0.361 W); see

@@ -1,7 +1,7 @@
 // Not a test: renders the truth of a refracting validation scene with the
 // reference renderer (FluenceMarching), as render_mitsuba_truth.py does for
 // the index-matched ones.
-//   RefractiveScatteringCoreTests RenderReferenceTruth <scene> <dir> [photonsPerLight] [spp]
+//   RefractiveScatteringReferenceTests RenderReferenceTruth <scene> <dir> [photonsPerLight] [spp]
 // Writes <dir>/<scene>.f32 (float32 RGB at the scene's camera size, row 0 at
 // the bottom), <scene>.se64.f32 (standard error of the 2 x 2-downsampled image
 // from 4 passes with independent photon seeds) and <scene>.json.

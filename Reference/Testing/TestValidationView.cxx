@@ -13,8 +13,8 @@
 // sum t^2)), the per-pixel relative RMSE, the ratio of total image energy,
 // chi2 against the truth's standard errors, and both run times. Asserted:
 // relative RMSE <= rmseLimit and |energy ratio - 1| <= energyLimit, limits set
-// from the measured values in Core/Testing/CMakeLists.txt (issue 5's targets
-// are 0.10 and 0.05). For luneburg_lens also the focus: the brightest voxel of
+// from the measured values in Reference/Testing/CMakeLists.txt (the validation
+// targets are 0.10 and 0.05). For luneburg_lens also the focus: the brightest voxel of
 // our direct irradiance against the lens's analytic focus (a Luneburg lens
 // focuses parallel light on its surface, opposite the light), within 2 voxels.
 #include "rsLightTransport.h"

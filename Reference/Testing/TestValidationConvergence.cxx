@@ -1,5 +1,5 @@
 // Convergence studies of our renderer (light pass + lattice + view pass,
-// rs::LightTransport) against ground truth (issue 5), one study per call:
+// rs::LightTransport) against ground truth, one study per call:
 //
 //   TestValidationConvergence resolution [full]
 //     sphere_a0950 point-sampled on N^3 grids over [-1, 1]^3 against Mitsuba's

@@ -21,7 +21,8 @@ namespace analytic
  * fluence is E exp(-sigma_t z / cos(theta)); averaged over a voxel [z - h/2,
  * z + h/2] that is
  *   E cos(theta) (exp(-sigma_t (z - h/2) / cos) - exp(-sigma_t (z + h/2) / cos)) / (sigma_t h).
- * (For theta = 0 this is the issue's normal-incidence formula.)
+ * At normal incidence (theta = 0) that is
+ *   E (exp(-sigma_t (z - h/2)) - exp(-sigma_t (z + h/2))) / (sigma_t h).
  */
 inline double SlabVoxelFluence(double E, double sigma_t, double z, double h, double theta)
 {

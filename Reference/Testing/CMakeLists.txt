@@ -1,0 +1,143 @@
+# Tests of the reference renderer and of our renderer against it (no VTK):
+# one driver, as VTK's create_test_sourcelist style. The test names keep the
+# RefractiveScatteringCore- prefix that scripts and documents cite.
+set(reference_tests
+  TestValidationView.cxx
+  TestValidationFluence.cxx
+  TestValidationConvergence.cxx
+  TestValidationBlocked.cxx
+  TestReferenceBeerLambert.cxx
+  RenderReferenceTruth.cxx
+  TestReferenceMitsuba.cxx
+  TestReferenceEnergy.cxx
+  TestReferenceModes.cxx
+  TestReferenceRayPath.cxx
+  TestReferenceSingleScattering.cxx
+  TestReferenceTruth.cxx)
+create_test_sourcelist(reference_test_sources RefractiveScatteringReferenceTests.cxx
+  ${reference_tests})
+add_executable(RefractiveScatteringReferenceTests ${reference_test_sources}
+  rsReferenceTestUtilities.h rsValidationScenes.h)
+# The validation tests run our renderer (rs::LightTransport) too.
+target_link_libraries(RefractiveScatteringReferenceTests PRIVATE RefractiveScatteringReference
+  RefractiveScatteringCore)
+target_compile_options(RefractiveScatteringReferenceTests PRIVATE ${rs_warning_flags})
+# The scenes and the Mitsuba truth (Testing/Validation) the renderers are compared with.
+target_compile_definitions(RefractiveScatteringReferenceTests PRIVATE
+  RS_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/Testing/Validation")
+list(REMOVE_ITEM reference_tests RenderReferenceTruth.cxx TestReferenceMitsuba.cxx
+  TestReferenceTruth.cxx TestValidationView.cxx TestValidationFluence.cxx
+  TestValidationConvergence.cxx TestValidationBlocked.cxx)
+foreach (test IN LISTS reference_tests)
+  get_filename_component(name "${test}" NAME_WE)
+  add_test(NAME RefractiveScatteringCore-${name}
+    COMMAND RefractiveScatteringReferenceTests ${name})
+endforeach ()
+
+# One test per validation scene and method: scene:samples per pixel:method (64 x 64 images;
+# PathTracing everywhere, FluenceMarching on the scenes that exercise its photon emitters).
+foreach (case IN ITEMS slab:256:PathTracing sphere_a0500:512:PathTracing
+                       sphere_a0950:512:PathTracing sphere_a0999:512:PathTracing
+                       two_spheres:512:PathTracing cloud_spot:1024:PathTracing
+                       thin_point:1024:PathTracing sphere_spot:1024:PathTracing
+                       sphere_a0500:16:FluenceMarching
+                       cloud_spot:16:FluenceMarching thin_point:16:FluenceMarching)
+  string(REPLACE ":" ";" fields "${case}")
+  list(GET fields 0 scene)
+  list(GET fields 1 spp)
+  list(GET fields 2 method)
+  set(name RefractiveScatteringCore-TestReferenceMitsuba-${scene}-${method})
+  add_test(NAME ${name}
+    COMMAND RefractiveScatteringReferenceTests TestReferenceMitsuba ${scene} ${spp} ${method})
+  set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR: ")
+endforeach ()
+
+# The refracting scenes against the reference renderer's own committed truth:
+# scene:samples per pixel:photons per light.
+foreach (case IN ITEMS luneburg_lens:4:524288 graded_sphere:4:524288)
+  string(REPLACE ":" ";" fields "${case}")
+  list(GET fields 0 scene)
+  list(GET fields 1 spp)
+  list(GET fields 2 photons)
+  add_test(NAME RefractiveScatteringCore-TestReferenceTruth-${scene}
+    COMMAND RefractiveScatteringReferenceTests TestReferenceTruth ${scene} ${spp} ${photons})
+  set_tests_properties(RefractiveScatteringCore-TestReferenceTruth-${scene} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
+endforeach ()
+
+# Our renderer (light pass, lattice, view pass) against the truth of each
+# validation scene: scene:samples per pixel:relative RMSE limit:energy limit.
+# Limits: the measured value (Documentation/validation.md) plus a margin of
+# about a third, within the validation targets (0.10 and 0.05). sphere_spot is the
+# paper's Fig. 7; sphere_spot_n13 is the same sphere with n = 1.3 inside.
+foreach (case IN ITEMS slab:16:0.01:0.005 sphere_a0500:16:0.045:0.025 sphere_a0950:16:0.065:0.03
+                       sphere_a0999:16:0.09:0.035 two_spheres:16:0.055:0.02
+                       cloud_spot:16:0.035:0.01 thin_point:16:0.02:0.01
+                       luneburg_lens:16:0.10:0.04 graded_sphere:16:0.075:0.05
+                       sphere_spot:16:0.085:0.045 sphere_spot_n13:16:0.09:0.04)
+  # ours
+  string(REPLACE ":" ";" fields "${case}")
+  list(GET fields 0 scene)
+  list(GET fields 1 spp)
+  list(GET fields 2 rmse)
+  list(GET fields 3 energy)
+  add_test(NAME RefractiveScatteringCore-TestValidationView-${scene}
+    COMMAND RefractiveScatteringReferenceTests TestValidationView ${scene} ${spp} ${rmse} ${energy})
+  set_tests_properties(RefractiveScatteringCore-TestValidationView-${scene} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
+endforeach ()
+
+# Our fluence rate against the reference renderer's photon fluence:
+# scene:photons per light:radius:absorbed-power limit:core-fluence limit,
+# limits the measured deviation plus about a third (Documentation/validation.md;
+# the reference's photon noise on these sums is about 1% at 2^18 photons).
+foreach (case IN ITEMS sphere_a0950:4194304:0.7:0.01:0.05 luneburg_lens:1048576:0.75:0.03:0.10
+                       graded_sphere:1048576:0.7:0.075:0.17)
+  string(REPLACE ":" ";" fields "${case}")
+  list(GET fields 0 scene)
+  list(GET fields 1 photons)
+  list(GET fields 2 radius)
+  list(GET fields 3 absorbed)
+  list(GET fields 4 core)
+  add_test(NAME RefractiveScatteringCore-TestValidationFluence-${scene}
+    COMMAND RefractiveScatteringReferenceTests TestValidationFluence ${scene} ${photons} ${radius}
+            ${absorbed} ${core})
+  set_tests_properties(RefractiveScatteringCore-TestValidationFluence-${scene} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
+endforeach ()
+
+# Convergence studies (error against grid size, StepSize, ConvergenceThreshold), the CI
+# subsets; the full sweeps for Documentation/validation.md are
+# Testing/Validation/make_convergence_plots.py --run BUILD_DIR (not tests).
+foreach (study IN ITEMS resolution stepsize threshold)
+  add_test(NAME RefractiveScatteringCore-TestValidationConvergence-${study}
+    COMMAND RefractiveScatteringReferenceTests TestValidationConvergence ${study})
+  set_tests_properties(RefractiveScatteringCore-TestValidationConvergence-${study} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
+endforeach ()
+
+# The paper's Fig. 6: blocked against global lattice through the whole renderer
+# (Reference/Testing/TestValidationBlocked.cxx): scene:samples per pixel:converged
+# relative RMSE limit:converged energy limit:fixed step counts. Converged limits:
+# each run stops with an estimated remaining fluence under 1e-4 of its total and
+# both tend to the same fluence, so 2e-4 (measured: below 1e-5).
+foreach (case IN ITEMS sphere_a0500:16:2e-4:2e-4:16,32,64 sphere_a0999:16:2e-4:2e-4:32,128)
+  # Fig. 6
+  string(REPLACE ":" ";" fields "${case}")
+  list(GET fields 0 scene)
+  list(GET fields 1 spp)
+  list(GET fields 2 rmse)
+  list(GET fields 3 energy)
+  list(GET fields 4 steps)
+  string(REPLACE "," ";" steps "${steps}")
+  add_test(NAME RefractiveScatteringCore-TestValidationBlocked-${scene}
+    COMMAND RefractiveScatteringReferenceTests TestValidationBlocked ${scene} ${spp} ${rmse} ${energy}
+            ${steps})
+  set_tests_properties(RefractiveScatteringCore-TestValidationBlocked-${scene} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
+endforeach ()
+
+# The reference must stay free of VTK.
+add_test(NAME RefractiveScatteringReference-NoVTK
+  COMMAND "${CMAKE_COMMAND}" -DDIR=${PROJECT_SOURCE_DIR}/Reference
+          -P "${PROJECT_SOURCE_DIR}/cmake/rsCheckNoVTK.cmake")
