@@ -16,6 +16,11 @@ set(rs_test_label_rules
   "-Python-|-Example-pvpython" "python"
   "^RefractiveScattering[A-Za-z]*-(Test[A-Za-z0-9_]+|NoVTK|Format|Example-Cxx)$" "quick")
 
+# Tests that compare their own latencies (an abort's response against a full
+# run in the same process) run alone under ctest -j, so that a concurrent test
+# does not stretch one of the two.
+set(rs_serial_tests_regex "-TestRefractiveScattering(View)?Abort$")
+
 # The tests of a directory and of all directories below it.
 function (rs_collect_tests dir out)
   get_property(tests DIRECTORY "${dir}" PROPERTY TESTS)
@@ -42,6 +47,9 @@ if (BUILD_TESTING)
     endwhile ()
     if (labels)
       string(APPEND rs_label_script "set_tests_properties(\"${test}\" PROPERTIES LABELS \"${labels}\")\n")
+      if (test MATCHES "${rs_serial_tests_regex}")
+        string(APPEND rs_label_script "set_tests_properties(\"${test}\" PROPERTIES RUN_SERIAL TRUE)\n")
+      endif ()
     else ()
       list(APPEND rs_unlabelled "${test}")
     endif ()
