@@ -14,7 +14,6 @@ BASELINE_DIR/state_wavelet.png by vtkImageDifference (per-pixel threshold
 rewrites the baseline. Prints "state replay: OK".
 """
 import os
-import shutil
 import sys
 
 from paraview.simple import (FindSource, GetActiveView, GetDisplayProperties, LoadPlugin, LoadState,
@@ -26,7 +25,7 @@ os.makedirs(outdir, exist_ok=True)
 LoadState(state)
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from rs_image_compare import png_difference  # noqa: E402
+from rs_image_compare import screenshot_error  # noqa: E402
 
 failures = []
 
@@ -52,13 +51,8 @@ check(display.Representation == "Refractive Scattering" and display.RefractiveCh
 Render(view)
 shot = os.path.join(outdir, "state_wavelet.png")
 SaveScreenshot(shot, view, ImageResolution=[240, 180])
-baseline = os.path.join(baselines, "state_wavelet.png")
-if os.environ.get("RS_UPDATE_BASELINES") == "1":
-    shutil.copyfile(shot, baseline)
-    print("baseline rewritten: %s" % baseline)
-diff = png_difference(shot, baseline)
-check(diff.GetThresholdedError() <= 1.0,
-      "screenshot against the baseline: thresholded error %.4f" % diff.GetThresholdedError())
+error = screenshot_error(shot, os.path.join(baselines, "state_wavelet.png"))
+check(error <= 1.0, "screenshot against the baseline: thresholded error %.4f" % error)
 
 if failures:
     print("FAILED: %d checks" % len(failures))

@@ -2,6 +2,9 @@
 vtkImageDifference with a per-channel threshold of 16 levels, no shift and no
 averaging, so that only real changes count. The tests accept a thresholded
 error <= 1."""
+import os
+import shutil
+
 from vtkmodules.vtkImagingCore import vtkImageDifference
 from vtkmodules.vtkIOImage import vtkPNGReader
 
@@ -23,3 +26,12 @@ def png_difference(a, b):
     diff.AveragingOff()
     diff.Update()
     return diff
+
+
+def screenshot_error(shot, baseline):
+    """The thresholded error of screenshot `shot` against `baseline`, after
+    copying `shot` over `baseline` when RS_UPDATE_BASELINES=1."""
+    if os.environ.get("RS_UPDATE_BASELINES") == "1":
+        shutil.copyfile(shot, baseline)
+        print("baseline rewritten: %s" % baseline)
+    return png_difference(shot, baseline).GetThresholdedError()

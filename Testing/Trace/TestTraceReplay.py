@@ -17,7 +17,6 @@ of the plugin still renders the same picture. RS_UPDATE_BASELINES=1 rewrites
 the baseline. Prints "trace replay: OK".
 """
 import os
-import shutil
 import sys
 
 import numpy as np
@@ -32,7 +31,7 @@ os.makedirs(outdir, exist_ok=True)
 exec(compile(open(trace).read(), trace, "exec"), {"__name__": "__main__"})
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
-from rs_image_compare import png_difference  # noqa: E402
+from rs_image_compare import screenshot_error  # noqa: E402
 
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402
@@ -75,13 +74,8 @@ reader.Update()
 pixels = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3]
 lit = np.mean(pixels.max(axis=1) > 40)
 check(lit > 0.05, "the view shows a lit picture (%.0f%% of the pixels > 40)" % (100 * lit))
-baseline = os.path.join(baselines, "trace_replay.png")
-if os.environ.get("RS_UPDATE_BASELINES") == "1":
-    shutil.copyfile(shot, baseline)
-    print("baseline rewritten: %s" % baseline)
-diff = png_difference(shot, baseline)
-check(diff.GetThresholdedError() <= 1.0,
-      "screenshot against the baseline: thresholded error %.4f" % diff.GetThresholdedError())
+error = screenshot_error(shot, os.path.join(baselines, "trace_replay.png"))
+check(error <= 1.0, "screenshot against the baseline: thresholded error %.4f" % error)
 
 if failures:
     print("FAILED: %d checks" % len(failures))
