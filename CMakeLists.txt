@@ -53,6 +53,8 @@ endif ()
 # code and kernels, no VTK).
 add_subdirectory(Core)
 add_subdirectory(Device)
+# Test oracles (reference renderer, closed forms), linked only by tests.
+add_subdirectory(Reference)
 
 # The ParaView plugin with its VTK module (Filters/).
 paraview_plugin_scan(
@@ -78,3 +80,6 @@ add_subdirectory(Examples)
 if (BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()
+
+# ctest labels by test name (quick, validation, python, gui), for every directory above.
+include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/rsTestLabels.cmake")

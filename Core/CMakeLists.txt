@@ -3,13 +3,10 @@
 # no VTK, no OpenCL and no MPI header (checked by the test
 # RefractiveScatteringCore-NoVTK); the device layer is Device/.
 add_library(RefractiveScatteringCore STATIC
-  rsAnalytic.h
   rsGroundPlaneMap.cxx
   rsGroundPlaneMap.h
   rsLightRays.cxx
   rsLightRays.h
-  rsReferenceRenderer.cxx
-  rsReferenceRenderer.h
   rsResults.h
   rsScene.h
   rsSceneDefaults.cxx

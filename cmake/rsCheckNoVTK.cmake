@@ -1,5 +1,6 @@
 # The include rules of the layers (ctest script mode, -DROOT=<source dir>):
-#  - Core/ (the scene model) includes no VTK, no OpenCL and no MPI header;
+#  - Core/ (the scene model) and Reference/ (the test oracles) include no
+#    VTK, no OpenCL and no MPI header;
 #  - Device/ (the OpenCL host code and kernels) includes no VTK header;
 #  - nothing outside Device/ includes CL/opencl.hpp or CL/cl.h.
 # Fails with the offending lines.
@@ -30,6 +31,9 @@ set(rs_mpi "mpi\\.h|mpi/|mpi\\.hpp")
 file(GLOB_RECURSE core_files "${ROOT}/Core/*.h" "${ROOT}/Core/*.cxx")
 rs_check_includes("Core: no VTK, OpenCL or MPI" "${rs_vtk}|${rs_cl}|${rs_mpi}" ${core_files})
 
+file(GLOB_RECURSE reference_files "${ROOT}/Reference/*.h" "${ROOT}/Reference/*.cxx")
+rs_check_includes("Reference: no VTK, OpenCL or MPI" "${rs_vtk}|${rs_cl}|${rs_mpi}" ${reference_files})
+
 file(GLOB_RECURSE device_files "${ROOT}/Device/*.h" "${ROOT}/Device/*.cxx" "${ROOT}/Device/*.cl")
 rs_check_includes("Device: no VTK" "${rs_vtk}" ${device_files})
 
@@ -47,5 +51,5 @@ if (bad)
   string(REPLACE ";" "\n" bad "${bad}")
   message(FATAL_ERROR "Include rules broken:\n${bad}")
 endif ()
-message(STATUS "checked ${count} files: Core includes no VTK, OpenCL or MPI header; Device no VTK; "
+message(STATUS "checked ${count} files: Core and Reference include no VTK, OpenCL or MPI header; Device no VTK; "
   "only Device/ includes the OpenCL headers")

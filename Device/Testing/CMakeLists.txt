@@ -14,8 +14,9 @@ set(device_tests
 create_test_sourcelist(device_test_sources RefractiveScatteringDeviceTests.cxx ${device_tests})
 add_executable(RefractiveScatteringDeviceTests ${device_test_sources} rsLatticeTestUtilities.h)
 # The layout test builds its own kernel against rsDeviceTypes.h with CLContext.
+# RefractiveScatteringReference: the closed forms of rsAnalytic.h.
 target_link_libraries(RefractiveScatteringDeviceTests PRIVATE RefractiveScatteringDeviceTesting
-  RefractiveScatteringKernels OpenCL::OpenCL)
+  RefractiveScatteringReference RefractiveScatteringKernels OpenCL::OpenCL)
 target_compile_options(RefractiveScatteringDeviceTests PRIVATE -Wno-ignored-attributes)
 target_compile_options(RefractiveScatteringDeviceTests PRIVATE ${rs_warning_flags})
 # The stored reference outputs of the passes (TestRegressionBaseline).
