@@ -1,5 +1,5 @@
 // Multiple scattering through the whole filter, and its energy budget.
-// energy budget). The lattice is linear and time-invariant, so once converged
+// The lattice is linear and time-invariant, so once converged
 // (threshold 1e-6) Blocked and Global agree within 1e-4, and so do Concurrent
 // and Sequential, at albedo 0.5 and 0.99. The budget closes: the marching's
 // entered power = absorbed + escaped + in flight + scattered, and the
