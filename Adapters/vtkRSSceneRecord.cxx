@@ -115,10 +115,10 @@ struct Reader
   }
 };
 
-/** The light types as stored: 0 directional, 1 point, 2 spot (as AddAdditionalLight). */
+/** The light types as stored: rs::Light::Code (0 directional, 1 point, 2 spot). */
 std::int32_t LightCode(rs::Light::Type type)
 {
-  return type == rs::Light::Type::Directional ? 0 : type == rs::Light::Type::Point ? 1 : 2;
+  return rs::Light::Code(type);
 }
 
 /** Inverse sRGB transfer curve. */
@@ -242,9 +242,7 @@ bool vtkRSSceneRecord::Read(vtkFieldData* fd)
     rs::Light l;
     std::int32_t code = 0;
     r.Get(code);
-    l.type = code == 1 ? rs::Light::Type::Point
-      : code == 2      ? rs::Light::Type::Spot
-                       : rs::Light::Type::Directional;
+    l.type = rs::Light::FromCode(code);
     r.Get(l.position);
     r.Get(l.focalPoint);
     r.Get(l.color);

@@ -59,12 +59,26 @@ struct MaterialVolume
 /** A light in physical units. */
 struct Light
 {
+  /**
+   * The values are the light's code everywhere a type is stored as a number:
+   * the AdditionalLights rows, the scene record on port 0 and the kernels'
+   * rs_light_type (Device/Kernels/rsDeviceTypes.h, checked there).
+   */
   enum class Type
   {
-    Directional, //!< irradiance E = color * intensity (W / world unit^2) across the beam
-    Point,       //!< radiant intensity I = color * intensity (W / sr)
-    Spot         //!< a point light restricted to a hard-edged cone
+    Directional = 0, //!< irradiance E = color * intensity (W / world unit^2) across the beam
+    Point = 1,       //!< radiant intensity I = color * intensity (W / sr)
+    Spot = 2         //!< a point light restricted to a hard-edged cone
   };
+  static constexpr int TypeCount = 3;
+
+  /** The type's code (see Type). */
+  static constexpr int Code(Type t) { return static_cast<int>(t); }
+  /** The type of a code; a code outside [0, TypeCount) gives Directional. */
+  static constexpr Type FromCode(int code)
+  {
+    return code > 0 && code < TypeCount ? static_cast<Type>(code) : Type::Directional;
+  }
   Type type = Type::Directional;
   glm::dvec3 position{ 0.0, 0.0, 1.0 };
   glm::dvec3 focalPoint{ 0.0 };

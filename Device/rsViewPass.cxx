@@ -16,10 +16,15 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
+// rs::Light's type codes are the kernels' rs_light_type.
+static_assert(static_cast<int>(Light::Type::Directional) == RS_LIGHT_DIRECTIONAL &&
+    static_cast<int>(Light::Type::Point) == RS_LIGHT_POINT &&
+    static_cast<int>(Light::Type::Spot) == RS_LIGHT_SPOT,
+  "Light::Type and rs_light_type disagree");
+
 rs_int LightType(Light::Type t)
 {
-  return t == Light::Type::Directional ? RS_LIGHT_DIRECTIONAL
-                                       : (t == Light::Type::Point ? RS_LIGHT_POINT : RS_LIGHT_SPOT);
+  return Light::Code(t);
 }
 }
 

@@ -16,13 +16,18 @@ glm::dvec3 Vec(const double v[3])
   return glm::dvec3(v[0], v[1], v[2]);
 }
 
+// The filter's LightType values are rs::Light's type codes.
+static_assert(
+  vtkRefractiveScatteringFilter::DIRECTIONAL == rs::Light::Code(rs::Light::Type::Directional) &&
+    vtkRefractiveScatteringFilter::POINT == rs::Light::Code(rs::Light::Type::Point) &&
+    vtkRefractiveScatteringFilter::SPOT == rs::Light::Code(rs::Light::Type::Spot),
+  "vtkRefractiveScatteringFilter::LightTypes and rs::Light::Type disagree");
+
 rs::Light FromParameters(int type, const double pos[3], const double focal[3],
   const double color[3], double intensity, double cone)
 {
   rs::Light l;
-  l.type = type == vtkRefractiveScatteringFilter::POINT ? rs::Light::Type::Point
-    : type == vtkRefractiveScatteringFilter::SPOT       ? rs::Light::Type::Spot
-                                                        : rs::Light::Type::Directional;
+  l.type = rs::Light::FromCode(type);
   l.position = Vec(pos);
   l.focalPoint = Vec(focal);
   l.color = Vec(color);
@@ -54,11 +59,9 @@ rs::Light FromVTKLight(vtkLight* light)
 //------------------------------------------------------------------------------
 std::array<double, 12> vtkRSFilterScene::LightRow(const rs::Light& l)
 {
-  const double type = l.type == rs::Light::Type::Directional ? 0.0
-    : l.type == rs::Light::Type::Point                       ? 1.0
-                                                             : 2.0;
-  return { type, l.position.x, l.position.y, l.position.z, l.focalPoint.x, l.focalPoint.y,
-    l.focalPoint.z, l.color.x, l.color.y, l.color.z, l.intensity, l.coneAngle };
+  return { static_cast<double>(rs::Light::Code(l.type)), l.position.x, l.position.y, l.position.z,
+    l.focalPoint.x, l.focalPoint.y, l.focalPoint.z, l.color.x, l.color.y, l.color.z, l.intensity,
+    l.coneAngle };
 }
 
 //------------------------------------------------------------------------------
