@@ -164,6 +164,17 @@ inline float rs_piece_end(float3 ua, float3 du, float t, float t1, float offset)
   return fmax(tn, t);
 }
 
+/* The piece of the march segment u(t) = ua + du t (length L in h) that
+ * starts at t: its end *tn (rs_piece_end; the last piece a step may have
+ * keeps the rest of it, up to t1), its length *l and its midpoint *um. */
+inline void rs_piece(float3 ua, float3 du, float t, float t1, float L, float offset, int last,
+  float* tn, float* l, float3* um)
+{
+  *tn = last ? t1 : rs_piece_end(ua, du, t, t1, offset);
+  *l = (*tn - t) * L;
+  *um = ua + du * (0.5f * (t + *tn));
+}
+
 /* Path weight of a piece of length l with constant sigma_t and
  * transmittance T = exp(-sigma_t l): w = int_0^l exp(-sigma_t s) ds, with its
  * series for small optical depth. */

@@ -194,11 +194,11 @@ inline void rs_deposit_pieces(float3 x, float3 x1, float t0, float t1, float3 in
     const float3 p = base + sgn * (1e-5f + 5e-7f * fabs(base));
     const int3 j = convert_int3(clamp(floor(p + 0.5f), (float3)(0.0f), idx_hi));
     /* never reached for |dx| <= 2 delta; the last piece keeps all path */
-    const float tn = piece == RS_MAX_PIECES - 1 ? t1 : rs_piece_end(ua, du, t, t1, 0.5f);
-    const float l = (tn - t) * L;
+    float tn, l;
+    float3 um;
+    rs_piece(ua, du, t, t1, L, 0.5f, piece == RS_MAX_PIECES - 1, &tn, &l, &um);
     if (l > 0.0f)
     {
-      const float3 um = ua + du * (0.5f * (t + tn));
       const float3 ss = rs_trilinear(sigma_s, um, dims).xyz;
       const float3 sa = rs_trilinear(sigma_a, um, dims).xyz;
       const float3 st = ss + sa;

@@ -346,11 +346,11 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
           float t = t0;
           for (int piece = 0; piece < RS_MAX_PIECES && t < t1; ++piece)
           {
-            const float tn = piece == RS_MAX_PIECES - 1 ? t1 : rs_piece_end(ua, du, t, t1, 0.0f);
-            const float l = (tn - t) * L;
+            float tn, l;
+            float3 um;
+            rs_piece(ua, du, t, t1, L, 0.0f, piece == RS_MAX_PIECES - 1, &tn, &l, &um);
             if (l > 0.0f)
             {
-              const float3 um = ua + du * (0.5f * (t + tn));
               const float3 st = rs_trilinear(sigma_t, um, dims).xyz;
               const float3 S = rs_trilinear(source, um, dims).xyz;
               const float3 Tp = exp(-st * l);
