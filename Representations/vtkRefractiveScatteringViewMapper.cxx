@@ -84,6 +84,54 @@ struct FrameKey
     return values(*this) == values(o);
   }
 };
+
+/**
+ * The view pass's camera of the renderer's active camera, for an image of
+ * `scale` times the viewport's `size`.
+ */
+rs::Camera LiveCamera(vtkRenderer* renderer, vtkRenderWindow* window, const int* size, double scale,
+  int samplesPerPixel)
+{
+  rs::Camera cam;
+  cam.width = std::max(1, static_cast<int>(std::lround(scale * size[0])));
+  cam.height = std::max(1, static_cast<int>(std::lround(scale * size[1])));
+  cam.samplesPerPixel = samplesPerPixel;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double* p = camera->GetPosition();
+  const double* f = camera->GetFocalPoint();
+  const double* u = camera->GetViewUp();
+  cam.position = glm::dvec3(p[0], p[1], p[2]);
+  cam.focalPoint = glm::dvec3(f[0], f[1], f[2]);
+  cam.viewUp = glm::dvec3(u[0], u[1], u[2]);
+  cam.viewAngle = camera->GetViewAngle();
+  if (camera->GetUseHorizontalViewAngle())
+  {
+    const double aspect = static_cast<double>(size[0]) / size[1];
+    cam.viewAngle =
+      2.0 * glm::degrees(std::atan(std::tan(0.5 * glm::radians(cam.viewAngle)) / aspect));
+  }
+  cam.parallelProjection = camera->GetParallelProjection() != 0;
+  cam.parallelScale = camera->GetParallelScale();
+  // Tiled rendering (vtkWindowToImageFilter with a scale, for screenshots
+  // larger than the window): the viewport's size is then the magnified one,
+  // and each tile's camera is narrowed by the tile's share of the viewport
+  // (and shifted by the window center). Undo that so that every tile asks
+  // for the same magnified image of the original camera, rendered once; the
+  // quad spans the magnified viewport and each tile shows its part of it.
+  int tiles[2] = { 1, 1 };
+  if (window)
+  {
+    window->GetTileScale(tiles);
+  }
+  if (tiles[1] > 1)
+  {
+    const double mag = 1.0 / tiles[1];
+    cam.viewAngle =
+      2.0 * glm::degrees(std::atan(std::tan(0.5 * glm::radians(cam.viewAngle)) / mag));
+    cam.parallelScale /= mag;
+  }
+  return cam;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -211,44 +259,8 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
     this->Interacting || (window && window->GetDesiredUpdateRate() >= this->InteractiveUpdateRate);
   const double scale = interactive ? this->InteractiveImageScale : this->ImageScale;
   rs::ViewSettings view;
-  rs::Camera& cam = view.camera;
-  cam.width = std::max(1, static_cast<int>(std::lround(scale * size[0])));
-  cam.height = std::max(1, static_cast<int>(std::lround(scale * size[1])));
-  cam.samplesPerPixel = this->SamplesPerPixel;
-  vtkCamera* camera = renderer->GetActiveCamera();
-  const double* p = camera->GetPosition();
-  const double* f = camera->GetFocalPoint();
-  const double* u = camera->GetViewUp();
-  cam.position = glm::dvec3(p[0], p[1], p[2]);
-  cam.focalPoint = glm::dvec3(f[0], f[1], f[2]);
-  cam.viewUp = glm::dvec3(u[0], u[1], u[2]);
-  cam.viewAngle = camera->GetViewAngle();
-  if (camera->GetUseHorizontalViewAngle())
-  {
-    const double aspect = static_cast<double>(size[0]) / size[1];
-    cam.viewAngle =
-      2.0 * glm::degrees(std::atan(std::tan(0.5 * glm::radians(cam.viewAngle)) / aspect));
-  }
-  cam.parallelProjection = camera->GetParallelProjection() != 0;
-  cam.parallelScale = camera->GetParallelScale();
-  // Tiled rendering (vtkWindowToImageFilter with a scale, for screenshots
-  // larger than the window): the viewport's size is then the magnified one,
-  // and each tile's camera is narrowed by the tile's share of the viewport
-  // (and shifted by the window center). Undo that so that every tile asks
-  // for the same magnified image of the original camera, rendered once; the
-  // quad spans the magnified viewport and each tile shows its part of it.
-  int tiles[2] = { 1, 1 };
-  if (window)
-  {
-    window->GetTileScale(tiles);
-  }
-  if (tiles[1] > 1)
-  {
-    const double mag = 1.0 / tiles[1];
-    cam.viewAngle =
-      2.0 * glm::degrees(std::atan(std::tan(0.5 * glm::radians(cam.viewAngle)) / mag));
-    cam.parallelScale /= mag;
-  }
+  view.camera = LiveCamera(renderer, window, size, scale, this->SamplesPerPixel);
+  const rs::Camera& cam = view.camera;
   const vtkRSSceneRecord::Scene& scene = I.Record->GetScene();
   view.plane = scene.Plane;
   view.plane.enabled = scene.HavePlane;
@@ -297,7 +309,17 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
   }
   this->LastExposure = exposure;
 
-  const int W = cam.width, H = cam.height;
+  this->StoreImage(result, exposure, cam.width, cam.height, size);
+  I.Frame = frame;
+  I.Valid = true;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkRefractiveScatteringViewMapper::StoreImage(
+  const rs::ViewResult& result, double exposure, int W, int H, const int* size)
+{
+  vtkInternals& I = *this->Internals;
   vtkNew<vtkImageData> image;
   image->SetExtent(0, W - 1, 0, H - 1, 0, 0);
   vtkNew<vtkUnsignedCharArray> color;
@@ -326,9 +348,6 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
   points->SetPoint(3, 0.0, size[1], 0.0);
   points->Modified();
   I.Quad->Modified();
-  I.Frame = frame;
-  I.Valid = true;
-  return true;
 }
 
 //------------------------------------------------------------------------------

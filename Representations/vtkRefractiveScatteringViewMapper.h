@@ -52,6 +52,10 @@
 #include <string> // for std::string
 
 class vtkImageData;
+namespace rs
+{
+struct ViewResult;
+}
 
 class VTKREFRACTIVESCATTERINGREPRESENTATIONS_EXPORT vtkRefractiveScatteringViewMapper
   : public vtkMapper2D
@@ -185,6 +189,12 @@ private:
 
   /** Runs the view pass when needed; false when nothing can be drawn. */
   bool UpdateImage(vtkViewport* viewport);
+
+  /**
+   * Tone maps the view pass's W x H radiance into the image and sizes the
+   * quad to the viewport's `size`.
+   */
+  void StoreImage(const rs::ViewResult& result, double exposure, int W, int H, const int* size);
 
   /** Reads the scene record, the material and the irradiance; the error, else empty. */
   std::string ReadInput(vtkImageData* input);
