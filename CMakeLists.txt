@@ -56,7 +56,14 @@ add_subdirectory(Device)
 # Test oracles (reference renderer, closed forms), linked only by tests.
 add_subdirectory(Reference)
 
-# The ParaView plugin with its VTK module (Filters/).
+# The programs and paths the Python and GUI tests use, found before the plugin
+# build configures the modules' Testing folders.
+if (BUILD_TESTING)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/rsTestPrograms.cmake")
+endif ()
+
+# The ParaView plugin with its VTK modules (Adapters/, Filters/, IO/,
+# Representations/); vtk_module_build adds each module's Testing folder.
 paraview_plugin_scan(
   PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
   PROVIDES_PLUGINS  plugins

@@ -1,6 +1,6 @@
 # pvpython tests of the ParaView plugin (server-manager XML and filter together).
-find_program(RS_PVPYTHON_EXECUTABLE NAMES pvpython HINTS /usr/bin
-  DOC "pvpython used by the Python plugin tests")
+# RS_PVPYTHON_EXECUTABLE, RS_XVFB_RUN, RS_XVFB_RUN_TEST and
+# RS_TEST_PYTHON_ENVIRONMENT come from cmake/rsTestPrograms.cmake.
 if (NOT RS_PVPYTHON_EXECUTABLE)
   message(STATUS "pvpython not found: the Python plugin tests are not added.")
   return ()
@@ -33,6 +33,7 @@ add_test(NAME RefractiveScattering-Python-ImageBaselines
     "$<TARGET_FILE:RefractiveScattering>" "${PROJECT_SOURCE_DIR}/Testing/Baselines"
     "${CMAKE_CURRENT_BINARY_DIR}/images")
 set_tests_properties(RefractiveScattering-Python-ImageBaselines PROPERTIES
+  ENVIRONMENT "${RS_TEST_PYTHON_ENVIRONMENT}"
   TIMEOUT 300
   PASS_REGULAR_EXPRESSION "image baselines: OK"
   FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
@@ -60,9 +61,10 @@ set_tests_properties(RefractiveScattering-Python-SceneInputs PROPERTIES
 
 # The OpenVDB reader and writer through the server-manager XML: OpenDataFile
 # and SaveData pick them by extension. The input is the fog sphere that the
-# C++ test TestOpenVDBReaderFog writes (hence the fixture).
+# C++ test TestOpenVDBReaderFog writes (hence the fixture) into the folder that
+# IO/Testing/Cxx hands on.
 if (TARGET RefractiveScatteringOpenVDBTests)
-  set(rs_vdb_temp "${PROJECT_BINARY_DIR}/Testing/IO/Temporary")
+  get_property(rs_vdb_temp GLOBAL PROPERTY RS_VDB_TEST_TEMPORARY)
   add_test(NAME RefractiveScattering-Python-OpenVDB
     COMMAND "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/TestOpenVDBPlugin.py"
@@ -86,35 +88,23 @@ if (TARGET RefractiveScatteringOpenVDBTests)
     FAIL_REGULAR_EXPRESSION "pure virtual|terminate called|Segmentation|AddressSanitizer|Traceback|FAILED")
 endif ()
 
-# The render-view representation (needs an X display: under xvfb-run).
-find_program(RS_XVFB_RUN xvfb-run)
-if (RS_XVFB_RUN)
-  add_test(NAME RefractiveScattering-Python-Representation
-    COMMAND "${PROJECT_SOURCE_DIR}/Testing/xvfb-run-test.sh" "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
-      "${CMAKE_CURRENT_SOURCE_DIR}/TestRepresentation.py"
-      "$<TARGET_FILE:RefractiveScattering>")
-  set_tests_properties(RefractiveScattering-Python-Representation PROPERTIES
-    TIMEOUT 300
-    PASS_REGULAR_EXPRESSION "representation: OK"
-    FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
-endif ()
-
 # A Python trace recorded in the GUI (Testing/Trace/RecordTrace.py) replayed in pvpython,
 # and the example state file loaded in pvpython (both render: under xvfb-run).
 if (RS_XVFB_RUN)
   add_test(NAME RefractiveScattering-Python-TraceReplay
-    COMMAND "${PROJECT_SOURCE_DIR}/Testing/xvfb-run-test.sh" "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+    COMMAND "${RS_XVFB_RUN_TEST}" "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
       "${PROJECT_SOURCE_DIR}/Testing/Trace/TestTraceReplay.py"
       "$<TARGET_FILE:RefractiveScattering>"
       "${PROJECT_SOURCE_DIR}/Testing/Trace/TraceRefractiveScattering.py"
       "${PROJECT_SOURCE_DIR}/Testing/Baselines"
       "${CMAKE_CURRENT_BINARY_DIR}/trace")
   set_tests_properties(RefractiveScattering-Python-TraceReplay PROPERTIES
+    ENVIRONMENT "${RS_TEST_PYTHON_ENVIRONMENT}"
     TIMEOUT 300
     PASS_REGULAR_EXPRESSION "trace replay: OK"
     FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
   add_test(NAME RefractiveScattering-Python-StateReplay
-    COMMAND "${PROJECT_SOURCE_DIR}/Testing/xvfb-run-test.sh" "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+    COMMAND "${RS_XVFB_RUN_TEST}" "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/TestStateReplay.py"
       "$<TARGET_FILE:RefractiveScattering>"
       "${PROJECT_SOURCE_DIR}/Examples/pvsm/wavelet_scattering.pvsm"

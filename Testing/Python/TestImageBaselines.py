@@ -1,6 +1,9 @@
 """Image regression of the view pass against committed baseline PNGs.
 
-Usage: pvpython TestImageBaselines.py PLUGIN.so BASELINE_DIR OUTPUT_DIR
+Usage: RS_EXAMPLE_SCENES_DIR=Examples/pvpython \
+           pvpython TestImageBaselines.py PLUGIN.so BASELINE_DIR OUTPUT_DIR
+
+RS_EXAMPLE_SCENES_DIR is the folder of rs_scenes.py (ctest sets it).
 
 Renders three example scenes (Examples/pvpython/rs_scenes.py) small: a
 translucent sphere, a sphere with a refracting (Luneburg) lens inside, and a
@@ -23,7 +26,7 @@ from vtkmodules.vtkIOImage import vtkPNGWriter
 plugin, baselines, outdir = sys.argv[1], sys.argv[2], sys.argv[3]
 LoadPlugin(plugin, remote=False)
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, "..", "..", "Examples", "pvpython"))
+sys.path.insert(0, os.environ["RS_EXAMPLE_SCENES_DIR"])
 sys.path.insert(0, here)
 import rs_scenes  # noqa: E402
 from rs_image_compare import png_difference  # noqa: E402

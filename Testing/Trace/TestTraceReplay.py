@@ -1,6 +1,9 @@
 """Replays the committed GUI trace in pvpython and checks what it built.
 
-    xvfb-run -a pvpython TestTraceReplay.py PLUGIN.so TRACE.py BASELINE_DIR OUTPUT_DIR
+    RS_TEST_PYTHON_DIR=Testing/Python \
+        xvfb-run -a pvpython TestTraceReplay.py PLUGIN.so TRACE.py BASELINE_DIR OUTPUT_DIR
+
+RS_TEST_PYTHON_DIR is the folder of rs_image_compare.py (ctest sets it).
 
 TRACE.py is Testing/Trace/TraceRefractiveScattering.py, recorded in the
 ParaView GUI by RecordTrace.py (Tools > Start Trace's machinery). It is run
@@ -30,7 +33,7 @@ trace, baselines, outdir = sys.argv[2:5]
 os.makedirs(outdir, exist_ok=True)
 exec(compile(open(trace).read(), trace, "exec"), {"__name__": "__main__"})
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+sys.path.insert(0, os.environ["RS_TEST_PYTHON_DIR"])
 from rs_image_compare import screenshot_error  # noqa: E402
 
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402

@@ -13,8 +13,15 @@ target_link_libraries(RefractiveScatteringOpenVDBTests PRIVATE
   RefractiveScattering::IOOpenVDB RefractiveScatteringOpenVDB
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
 target_compile_options(RefractiveScatteringOpenVDBTests PRIVATE ${rs_warning_flags})
+# In bin/ with the project's other test drivers (scripts/run-valgrind.sh runs them
+# there): inside the plugin build, executables would go to the plugin's folder.
+set_target_properties(RefractiveScatteringOpenVDBTests PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+# The tests' .vdb files; the pvpython OpenVDB tests (Testing/Python) read the
+# fog sphere from here, so the folder is handed on as a global property.
 set(vdb_temp "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 file(MAKE_DIRECTORY "${vdb_temp}")
+set_property(GLOBAL PROPERTY RS_VDB_TEST_TEMPORARY "${vdb_temp}")
 foreach (test IN LISTS vdb_tests)
   get_filename_component(name "${test}" NAME_WE)
   add_test(NAME RefractiveScattering-${name}

@@ -1,6 +1,9 @@
 """The render-view representation "Refractive Scattering" in pvpython.
 
-    pvpython --force-offscreen-rendering TestRepresentation.py PLUGIN.so
+    RS_EXAMPLE_SCENES_DIR=Examples/pvpython \
+        pvpython --force-offscreen-rendering TestRepresentation.py PLUGIN.so
+
+RS_EXAMPLE_SCENES_DIR is the folder of rs_scenes.py (ctest sets it).
 
 A 32^3 translucent sphere over a ground plane, lit by the filter; its output
 port 0 shown with the representation in a 160 x 120 render view, exposure
@@ -37,7 +40,7 @@ from paraview.simple import (CreateView, Delete, LoadPlugin, Render, SaveScreens
                              servermanager)
 
 LoadPlugin(sys.argv[1], remote=False, ns=globals())
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "Examples", "pvpython"))
+sys.path.insert(0, os.environ["RS_EXAMPLE_SCENES_DIR"])
 import rs_scenes  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402

@@ -18,7 +18,9 @@ representation "Refractive Scattering" (checkerboard floor), then:
 * orbits the camera by 60 degrees and checks the screenshot changed while the
   filter did not execute again (its port 0 output keeps its MTime).
 
-Environment: RS_PLUGIN (the plugin .so), RS_SOURCE_DIR (the repository), RS_BASELINES (the baseline folder),
+Environment: RS_PLUGIN (the plugin .so), RS_EXAMPLE_SCENES_DIR (the folder of
+rs_scenes.py, Examples/pvpython), RS_TEST_PYTHON_DIR (the folder of
+rs_image_compare.py, Testing/Python), RS_BASELINES (the baseline folder),
 RS_OUTPUT (where the screenshots go), RS_UPDATE_BASELINES=1 rewrites the
 baseline. Prints GUI-REPRESENTATION-OK on success.
 """
@@ -28,11 +30,12 @@ import sys
 from paraview.simple import (GetActiveViewOrCreate, LoadPlugin, Render, SaveScreenshot, Show,
                              servermanager)
 
-# (paraview --script runs the file without __file__: RS_SOURCE_DIR is the repository.)
-sys.path.insert(0, os.path.join(os.environ["RS_SOURCE_DIR"], "Examples", "pvpython"))
+# (paraview --script runs the file without __file__: the helpers' folders come
+# from the environment.)
+sys.path.insert(0, os.environ["RS_EXAMPLE_SCENES_DIR"])
 LoadPlugin(os.environ["RS_PLUGIN"], remote=False, ns=globals())
 import rs_scenes  # noqa: E402
-sys.path.insert(0, os.path.join(os.environ["RS_SOURCE_DIR"], "Testing", "Python"))
+sys.path.insert(0, os.environ["RS_TEST_PYTHON_DIR"])
 from rs_image_compare import png_difference  # noqa: E402
 
 failures = []
