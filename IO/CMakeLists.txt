@@ -1,6 +1,11 @@
 # OpenVDB file conversion without VTK (the reader's and writer's core, also
 # compiled into the fuzzer, Testing/Fuzz).
-add_library(RefractiveScatteringOpenVDB STATIC rsOpenVDBFile.cxx rsOpenVDBFile.h)
+add_library(RefractiveScatteringOpenVDB STATIC
+  rsOpenVDBFile.cxx
+  rsOpenVDBFile.h
+  rsOpenVDBSampling.cxx
+  rsOpenVDBSampling.h
+  rsOpenVDBScan.cxx)
 target_include_directories(RefractiveScatteringOpenVDB PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(RefractiveScatteringOpenVDB PUBLIC OpenVDB::openvdb)
 target_compile_options(RefractiveScatteringOpenVDB PRIVATE ${rs_warning_flags})

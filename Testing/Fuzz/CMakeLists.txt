@@ -29,10 +29,11 @@ target_link_libraries(FuzzMaterialValidation PRIVATE glm::glm)
 target_compile_options(FuzzMaterialValidation PRIVATE ${rs_fuzz_flags} -Wall -Wextra)
 target_link_options(FuzzMaterialValidation PRIVATE ${rs_fuzz_flags})
 
-# The OpenVDB reader's core (IO/rsOpenVDBFile.cxx) against Debian's libopenvdb
+# The OpenVDB reader's core (IO/rsOpenVDB*.cxx) against Debian's libopenvdb
 # (not instrumented; it links against libstdc++ like clang's default).
 include("${rs_root}/cmake/rsFindOpenVDB.cmake")
-add_executable(FuzzOpenVDBReader FuzzOpenVDBReader.cxx "${rs_root}/IO/rsOpenVDBFile.cxx")
+add_executable(FuzzOpenVDBReader FuzzOpenVDBReader.cxx "${rs_root}/IO/rsOpenVDBFile.cxx"
+  "${rs_root}/IO/rsOpenVDBSampling.cxx" "${rs_root}/IO/rsOpenVDBScan.cxx")
 target_include_directories(FuzzOpenVDBReader PRIVATE "${rs_root}/IO")
 target_link_libraries(FuzzOpenVDBReader PRIVATE OpenVDB::openvdb)
 # -fno-sanitize=alignment: oneTBB's concurrent_hash_map (used by OpenVDB's
