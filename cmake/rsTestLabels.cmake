@@ -11,6 +11,9 @@
 # test is put in a set on purpose.
 set(rs_test_label_rules
   "-Test(Validation[A-Za-z]*|ReferenceMitsuba|ReferenceTruth)-" "validation"
+  # The lattice against diffusion theory on a 96^3 grid, and its steps to
+  # converge against the theory's decay rate: long physics validations too.
+  "^RefractiveScatteringDevice-TestLattice(Diffusion|Convergence)$" "validation"
   "^RefractiveScattering-GUI" "gui"
   "-Python-(Representation|TraceReplay|StateReplay)$" "python,gui"
   "-Python-|-Example-pvpython" "python"
