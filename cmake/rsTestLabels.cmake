@@ -14,6 +14,10 @@ set(rs_test_label_rules
   # The lattice against diffusion theory on a 96^3 grid, and its steps to
   # converge against the theory's decay rate: long physics validations too.
   "^RefractiveScatteringDevice-TestLattice(Diffusion|Convergence)$" "validation"
+  # The reference renderer's own long Monte Carlo checks (energy balance, its
+  # two methods against each other, single scattering against a quadrature):
+  # test-oracle code, which ASan slows most.
+  "^RefractiveScatteringCore-TestReference(Energy|Modes|SingleScattering)$" "validation"
   "^RefractiveScattering-GUI" "gui"
   "-Python-(Representation|TraceReplay|StateReplay)$" "python,gui"
   "-Python-|-Example-pvpython" "python"

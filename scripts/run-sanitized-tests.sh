@@ -47,9 +47,28 @@ normal_build_only="TestOpenVDBReaderCorrupt"
 #    format and no-VTK checks), with leak detection: leaks inside PoCL/LLVM
 #    are suppressed (Testing/Sanitizers/lsan.supp), the project's are errors.
 cd "$build"
-ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1" \
-LSAN_OPTIONS="suppressions=$root/Testing/Sanitizers/lsan.supp:print_suppressions=0" \
-  ctest --output-on-failure --timeout 600 -LE "validation|python|gui" -E "$normal_build_only"
+run_instrumented() {
+  ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1" \
+  LSAN_OPTIONS="suppressions=$root/Testing/Sanitizers/lsan.supp:print_suppressions=0" \
+    ctest --output-on-failure --timeout 600 "$@"
+}
+if ! run_instrumented -LE "validation|python|gui" -E "$normal_build_only"; then
+  # LeakSanitizer's own tracer can crash while it stops the process's threads
+  # (PoCL's workers among them) for the leak check at exit: "Tracer caught
+  # signal 11" and "LeakSanitizer has encountered a fatal error", an internal
+  # failure of the checker that says nothing about the code. Tests that failed
+  # only so run once more; any other failure fails the run.
+  lsan="$(awk '/^[0-9]+\/[0-9]+ Testing: /{name=$3}
+               /LeakSanitizer has encountered a fatal error/{print name}' \
+    Testing/Temporary/LastTest.log | sort -u)"
+  other="$(cut -d: -f2- Testing/Temporary/LastTestsFailed.log | sort -u | comm -23 - <(echo "$lsan"))"
+  if [ -n "$other" ]; then
+    echo "run-sanitized-tests: failed: $other"
+    exit 1
+  fi
+  echo "run-sanitized-tests: LeakSanitizer's tracer failed in a test; running the failed tests again"
+  run_instrumented --rerun-failed
+fi
 
 # 2. pvpython and paraview: the ASan runtime must come first in the library
 #    list, so it is preloaded (the plugin links it, but an executable that
