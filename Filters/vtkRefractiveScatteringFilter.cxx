@@ -345,8 +345,13 @@ int vtkRefractiveScatteringFilter::RequestUpdateExtent(
       // 0 the executive does not forward the request, and the source would
       // still execute at the extent it had), so that nothing upstream
       // allocates; RequestData then leaves the outputs empty.
+      // One piece of an empty extent: a structured source asked for piece p
+      // of N would otherwise split its whole extent into N pieces itself.
       const int empty[6] = { 0, -1, 0, -1, 0, -1 };
       volumeInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), empty, 6);
+      volumeInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+      volumeInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+      volumeInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
       this->ExtentRefused = true;
       return 1;
     }

@@ -67,6 +67,9 @@ int TestRefractiveScatteringMemoryBudget(int, char*[])
     s.Filter->UpdatePiece(1, 4, 0);
     Check(s.Errors->Errors.find("memory budget") != std::string::npos,
       "a piece request is refused by the extent asked of the input");
+    // The extent first: the point count of a huge extent overflows an int.
+    const int* e = s.Source->GetOutput()->GetExtent();
+    Check(e[1] < e[0] || e[3] < e[2] || e[5] < e[4], "the source executed on an empty extent");
     Check(s.Source->GetOutput()->GetNumberOfPoints() == 0, "the source allocated nothing");
   }
   {
