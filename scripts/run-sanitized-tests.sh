@@ -52,22 +52,29 @@ run_instrumented() {
   LSAN_OPTIONS="suppressions=$root/Testing/Sanitizers/lsan.supp:print_suppressions=0" \
     ctest --output-on-failure --timeout 600 "$@"
 }
-if ! run_instrumented -LE "validation|python|gui" -E "$normal_build_only"; then
-  # LeakSanitizer's own tracer can crash while it stops the process's threads
-  # (PoCL's workers among them) for the leak check at exit: "Tracer caught
-  # signal 11" and "LeakSanitizer has encountered a fatal error", an internal
-  # failure of the checker that says nothing about the code. Tests that failed
-  # only so run once more; any other failure fails the run.
+# LeakSanitizer's own tracer can crash while it stops the process's threads
+# (PoCL's workers among them) for the leak check at exit: "Tracer caught
+# signal 11" and "LeakSanitizer has encountered a fatal error", an internal
+# failure of the checker that says nothing about the code. Tests that failed
+# only so run again, up to twice; any other failure fails the run.
+lsan_only_failures() {
+  local lsan other
   lsan="$(awk '/^[0-9]+\/[0-9]+ Testing: /{name=$3}
                /LeakSanitizer has encountered a fatal error/{print name}' \
     Testing/Temporary/LastTest.log | sort -u)"
   other="$(cut -d: -f2- Testing/Temporary/LastTestsFailed.log | sort -u | comm -23 - <(echo "$lsan"))"
   if [ -n "$other" ]; then
     echo "run-sanitized-tests: failed: $other"
-    exit 1
+    return 1
   fi
-  echo "run-sanitized-tests: LeakSanitizer's tracer failed in a test; running the failed tests again"
-  run_instrumented --rerun-failed
+  echo "run-sanitized-tests: LeakSanitizer's tracer failed in: $lsan; running it again"
+}
+if ! run_instrumented -LE "validation|python|gui" -E "$normal_build_only"; then
+  lsan_only_failures
+  if ! run_instrumented --rerun-failed; then
+    lsan_only_failures
+    run_instrumented --rerun-failed
+  fi
 fi
 
 # 2. pvpython and paraview: the ASan runtime must come first in the library
