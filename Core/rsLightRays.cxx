@@ -139,6 +139,10 @@ RaySet DirectionalRays(
     // From the extents, not from f1 - f0: with a tiny cell the floors lose
     // all precision while the true count is astronomic.
     *count = ((hi1 - lo1) / c + 2.0) * ((hi2 - lo2) / c + 2.0);
+    if (!(*count >= 0.0))
+    {
+      *count = std::numeric_limits<double>::infinity(); // c underflowed: beyond any budget
+    }
     return rays;
   }
   if (!(std::abs(f0) < 1e15 && std::abs(f1) < 1e15 && std::abs(g0) < 1e15 && std::abs(g1) < 1e15))

@@ -14,6 +14,9 @@ constexpr double MaxIndex = 10.0;
 // World coordinates and light strengths beyond this are rejected: the
 // arithmetic on bounds, directions and powers would overflow (found by fuzzing).
 constexpr double MaxMagnitude = 1e30;
+// The smallest grid spacing: a voxel size below it underflows the ray lattice
+// cell (voxel size / sqrt(rays per voxel)) and every count derived from it.
+constexpr double MinSpacing = 1e-30;
 }
 
 //------------------------------------------------------------------------------
@@ -76,6 +79,13 @@ std::string ValidateMaterial(const MaterialVolume& m)
     {
       return "the grid spacing must be positive and finite (axis " + std::to_string(a) + ": " +
         std::to_string(g.spacing[a]) + ")";
+    }
+    if (!(g.spacing[a] >= MinSpacing))
+    {
+      std::ostringstream os;
+      os << "the grid spacing must be at least 1e-30 world units (axis " << a << ": "
+         << g.spacing[a] << ")";
+      return os.str();
     }
     if (!std::isfinite(g.origin[a]))
     {

@@ -95,8 +95,20 @@ if [ "$runs" != 0 ]; then
   RS_FUZZ_BUILD="$root/build-fuzz" bash "$root/scripts/build-fuzzers.sh"
   corpus="$root/build-fuzz/corpus-ci"
   mkdir -p "$corpus"
-  (cd "$root/build-fuzz" && ./FuzzMaterialValidation -runs="$runs" -seed=1 -print_final_stats=1 \
-    -rss_limit_mb=2048 -timeout=25 "$corpus" "$root/Testing/Fuzz/known" 2>&1 | grep -E "DONE|^stat::|ERROR|runtime error|==[0-9]+==")
+  rm -f "$root"/build-fuzz/crash-* "$root"/build-fuzz/timeout-* "$root"/build-fuzz/oom-*
+  # A finding prints the harness's message, the reproducer and its decoded input.
+  if ! (cd "$root/build-fuzz" && ./FuzzMaterialValidation -runs="$runs" -seed=1 -print_final_stats=1 \
+    -rss_limit_mb=2048 -timeout=25 -artifact_prefix="$root/build-fuzz/" "$corpus" "$root/Testing/Fuzz/known" \
+    > "$root/build-fuzz/fuzz-ci.log" 2>&1); then
+    grep -E "FuzzMaterialValidation:|runtime error|ERROR|SUMMARY|Test unit written|^stat::" "$root/build-fuzz/fuzz-ci.log"
+    for unit in "$root"/build-fuzz/crash-* "$root"/build-fuzz/timeout-* "$root"/build-fuzz/oom-*; do
+      [ -f "$unit" ] || continue
+      echo "run-sanitized-tests: fuzz finding $unit (base64: $(base64 -w0 "$unit"))"
+      (cd "$root/build-fuzz" && RS_FUZZ_PRINT=1 ./FuzzMaterialValidation "$unit" 2>&1 | grep -vE "^ +#|^INFO" | head -40) || true
+    done
+    exit 1
+  fi
+  grep -E "DONE|^stat::" "$root/build-fuzz/fuzz-ci.log"
   echo "run-sanitized-tests: fuzzing done after $((SECONDS - start)) s"
 fi
 echo "run-sanitized-tests: OK ($((SECONDS - start)) s)"

@@ -225,6 +225,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   //  4. the ray count grows with (box size / voxel size)^2 x density without
   //     bound; rs::LightTransport::Run now rejects more than 2^25 rays using
   //     rs::EstimateLightRays. The harness generates at most MaxRays.
+  //  5. a denormal spacing made the ray cell 0 and the estimate NaN; the
+  //     spacing must now be at least 1e-30.
   const double estimate = rs::EstimateLightRays(light, box, h, rpv);
   if (!(estimate >= 0.0))
   {
