@@ -17,6 +17,9 @@ option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(BUILD_TESTING "Build the tests" ON)
 option(RS_WARNINGS_AS_ERRORS "Treat warnings in the project's own code as errors" ON)
 option(RS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The sanitized CI pass does not run the validation tests (cmake/rsTestLabels.cmake):
+# it need not build them either.
+option(RS_VALIDATION_TESTS "Build the validation tests (comparisons with the reference renderer and Mitsuba)" ON)
 
 # Sanitizers (Documentation/hardening.md): every target of this project
 # (core, kernels library, VTK module, plugin and its wrapping, tests, examples)

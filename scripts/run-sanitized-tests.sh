@@ -20,6 +20,7 @@ start=$SECONDS
 bash "$root/scripts/install-deps.sh"
 mkdir -p "$build"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRS_SANITIZE=ON \
+  -DRS_VALIDATION_TESTS=OFF \
   > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" --parallel "$(nproc)"
 echo "run-sanitized-tests: built in $((SECONDS - start)) s"

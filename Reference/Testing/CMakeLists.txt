@@ -1,19 +1,25 @@
 # Tests of the reference renderer and of our renderer against it (no VTK):
 # one driver, as VTK's create_test_sourcelist style. The test names keep the
-# RefractiveScatteringCore- prefix that scripts and documents cite.
-set(reference_tests
-  TestValidationView.cxx
-  TestValidationFluence.cxx
-  TestValidationConvergence.cxx
-  TestValidationBlocked.cxx
+# RefractiveScatteringCore- prefix that scripts and documents cite. Without
+# RS_VALIDATION_TESTS only the reference renderer's quick checks are built.
+set(reference_quick_tests
   TestReferenceBeerLambert.cxx
-  RenderReferenceTruth.cxx
-  TestReferenceMitsuba.cxx
+  TestReferenceRayPath.cxx)
+set(reference_validation_tests
   TestReferenceEnergy.cxx
   TestReferenceModes.cxx
-  TestReferenceRayPath.cxx
-  TestReferenceSingleScattering.cxx
-  TestReferenceTruth.cxx)
+  TestReferenceSingleScattering.cxx)
+set(reference_tests ${reference_quick_tests})
+if (RS_VALIDATION_TESTS)
+  list(APPEND reference_tests ${reference_validation_tests}
+    TestValidationView.cxx
+    TestValidationFluence.cxx
+    TestValidationConvergence.cxx
+    TestValidationBlocked.cxx
+    RenderReferenceTruth.cxx
+    TestReferenceMitsuba.cxx
+    TestReferenceTruth.cxx)
+endif ()
 create_test_sourcelist(reference_test_sources RefractiveScatteringReferenceTests.cxx
   ${reference_tests})
 add_executable(RefractiveScatteringReferenceTests ${reference_test_sources}
@@ -26,14 +32,17 @@ target_compile_options(RefractiveScatteringReferenceTests PRIVATE ${rs_warning_f
 # The scenes and the Mitsuba truth (Testing/Validation) the renderers are compared with.
 target_compile_definitions(RefractiveScatteringReferenceTests PRIVATE
   RS_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/Testing/Validation")
-list(REMOVE_ITEM reference_tests RenderReferenceTruth.cxx TestReferenceMitsuba.cxx
-  TestReferenceTruth.cxx TestValidationView.cxx TestValidationFluence.cxx
-  TestValidationConvergence.cxx TestValidationBlocked.cxx)
-foreach (test IN LISTS reference_tests)
+foreach (test IN LISTS reference_quick_tests reference_validation_tests)
+  if (NOT RS_VALIDATION_TESTS AND NOT test IN_LIST reference_quick_tests)
+    continue ()
+  endif ()
   get_filename_component(name "${test}" NAME_WE)
   add_test(NAME RefractiveScatteringCore-${name}
     COMMAND RefractiveScatteringReferenceTests ${name})
 endforeach ()
+if (NOT RS_VALIDATION_TESTS)
+  return ()
+endif ()
 
 # One test per validation scene and method: scene:samples per pixel:method (64 x 64 images;
 # PathTracing everywhere, FluenceMarching on the scenes that exercise its photon emitters).
