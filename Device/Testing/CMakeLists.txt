@@ -5,6 +5,8 @@ set(device_tests
   TestGradientIndexPath.cxx
   TestLatticeConservation.cxx
   TestLatticeDiffusion.cxx
+  TestLatticeMilne.cxx
+  TestLatticePositivity.cxx
   TestLatticeRefractiveIndex.cxx
   TestLatticeConvergence.cxx
   TestLatticeTwoLayer.cxx
