@@ -26,7 +26,7 @@ namespace testing
 /** Lattice controls that only tests use. */
 struct LatticeControls
 {
-  bool reflectingBoundary = false; //!< the grid's walls reflect (empty voxels stay vacuum)
+  bool reflectingBoundary = false; //!< walls reflect instead of letting density escape
   int fixedSteps = 0;              //!< > 0: run exactly this many LBL steps (no convergence test)
 };
 

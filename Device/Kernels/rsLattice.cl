@@ -20,8 +20,8 @@
  * leaves diffusion across a smooth gradient unhindered. The lattice holds the medium's
  * sites (sigma_t > 0 in some channel); outside it, in the grid's empty
  * voxels and beyond the grid, is vacuum (n = 1): the transmitted part of a
- * hop out of the medium escapes (or, in the test-only reflecting mode, a
- * hop into the grid's walls is reflected).
+ * hop out of the medium escapes (or, in the test-only reflecting mode,
+ * everything is reflected).
  *
  * Fluence: the density present at a site during a step travels one hop h,
  * decaying by a, so it adds the path w sum_i f_i with w = (1 - a) / sigma_a
@@ -34,8 +34,7 @@
  * Every kernel takes the lattice's dimensions and scalars in one
  * rs_lattice_params (rsDeviceTypes.h). Compile-time constants (-D): RS_B
  * (block edge b), RS_STEPS (LBL steps per launch of the blocked kernel),
- * RS_REFLECT (1: the grid's walls reflect, test only; empty voxels inside
- * the grid stay vacuum).
+ * RS_REFLECT (1: reflecting walls, test only).
  */
 
 #ifndef RS_B
@@ -56,112 +55,36 @@ inline int4 rs_dir(int i)
   return (int4)(i / 2 == 0 ? s : 0, i / 2 == 1 ? s : 0, i / 2 == 2 ? s : 0, 0);
 }
 
-/* Index of a block's face site (two coordinates other than direction i's axis). */
-inline int rs_face_site(int i, int4 l)
-{
-  const int ax = i / 2;
-  const int u = ax == 0 ? l.y : l.x;
-  const int v = ax == 2 ? l.y : l.z;
-  return u + RS_B * v;
-}
-
 inline int rs_inside(int4 p, int4 d)
 {
   return p.x >= 0 && p.y >= 0 && p.z >= 0 && p.x < d.x && p.y < d.y && p.z < d.z;
 }
 
-/* Transmitted fraction of a hop between two medium sites, from index n0 to
- * n1; the rest, 1 - T, is reflected back into the opposite direction at the
- * same site. With q2 = (n_low / n_high)^2 and m = (1 - q2)^(3/2),
- *   T_up = 2 / (1 + q2 + 2 m / 3),   T_down = q2 T_up.
+/* Transmitted fraction of a hop from index n0 to n1 (n1 = 1 for a hop out
+ * of the medium into vacuum); the rest, 1 - T, is reflected back into the
+ * opposite direction at the same site (a negative share for T > 1: the hop
+ * up an index step draws it from the opposite direction). With
+ * q2 = (n_low / n_high)^2 and m = (1 - q2)^(3/2),
+ *   T_down = 2 q2 / (1 + q2 + m),   T_up = 2 / (1 + q2 + m).
  * Diffuse light at a step without Fresnel reflection (P1 radiance
  * (phi + 3 mu J) / 4 pi on each side) loses by total internal reflection the
  * share 1 - q2 of the isotropic part of the partial current going down and
  * only m of its flux part (the rays beyond the critical angle carry little
- * normal flux); going up everything is transmitted: phi_low = q2 phi_high -
- * 2 m J. The lattice's steady state across one link (fluence tally F = phi)
- * gives T_down phi_high - T_up phi_low = 3 J (2 - T_down - T_up); the two
- * agree for T_down / T_up = q2 (detailed balance: the equilibrium density is
- * proportional to n^2) and 3 (2 - T_down - T_up) / T_up = 2 m
- * (Documentation/lattice-boltzmann.md). Across a smooth gradient
- * m = O(dn^(3/2)) per hop, so the diffusion coefficient stays 1 / (3 sigma_t).
- * T_up lies in [1, 1.2]: the hop up draws up to a fifth of a hop from the
- * opposite direction (owed and paid from the arrivals, so that the densities
- * stay non-negative: rs_lbl_global_step). */
+ * normal flux); going up everything is transmitted. These T make the
+ * lattice's two-stream balance across a hop reproduce both conditions:
+ * T_down / T_up = q2 is detailed balance for an equilibrium density
+ * proportional to n^2, and (2 - T_down - T_up) / T_up = m is the flux part's
+ * reflection (Documentation/lattice-boltzmann.md). Across a smooth gradient
+ * m = O(dn^(3/2)) per hop, so the lattice's diffusion coefficient stays
+ * 1 / (3 sigma_t), as in the diffusion equation of a graded index,
+ * J = -D (grad phi - phi grad ln n^2); at a large step T -> (q2, 1). */
 inline float rs_transmit(float n0, float n1)
 {
   const float lo = fmin(n0, n1), hi = fmax(n0, n1);
   const float q2 = (lo / hi) * (lo / hi);
   const float c2 = 1.0f - q2;
-  const float up = 2.0f / (1.0f + q2 + (2.0f / 3.0f) * c2 * sqrt(c2));
+  const float up = 2.0f / (1.0f + q2 + c2 * sqrt(c2));
   return n1 < n0 ? q2 * up : up;
-}
-
-/* Vacuum boundary (no density outside the medium). A diffusing medium of
- * index n below vacuum has the extrapolation length
- *   lambda = 0.7104 (1 + m) / (q2 sigma_t),   q2 = 1 / n^2,  m = (1 - q2)^(3/2):
- * Milne's exact 0.7104 / sigma_t for the conservative half-space at n = 1,
- * scaled by the Marshak condition's factor (1 + m) / q2 for total internal
- * reflection at n > 1 (no Fresnel reflection). The lattice's own length, with
- * a share R of the density leaving the medium reflected back, is
- * 3 D (1 + R) / (1 - R) = (1 + R) / ((1 - R) sigma_t) from the medium's surface
- * half a site past the last site (Documentation/lattice-boltzmann.md):
- * R = (L - 1) / (L + 1), L = lambda sigma_t, where L >= 1 (n >= 1.13); for
- * L < 1 no R >= 0 is short enough, and R = 0 while the site next to vacuum
- * also lets the share 1 - kappa of all its density escape (rs_vacuum_keep). */
-#define RS_MILNE_LENGTH 0.7104f
-inline float rs_vacuum_length(float n)
-{
-  const float q2 = 1.0f / (n * n);
-  const float c2 = 1.0f - q2;
-  return RS_MILNE_LENGTH * (1.0f + c2 * sqrt(c2)) / q2;
-}
-
-inline float rs_vacuum_reflect(float n)
-{
-  const float L = rs_vacuum_length(n);
-  return L > 1.0f ? (L - 1.0f) / (L + 1.0f) : 0.0f;
-}
-
-/* Share kappa of a boundary site's density that stays, per vacuum face and
- * step, for lattice scattering fraction s (per channel): the root in (0, 1] of
- *   c2 k^2 + c1 k + c0 = 0,   with x = 2 L s / tau_t = 4 L / (2 + tau_t),
- *   c2 = s (s - 1) (x + s + 2),  c1 = -x s + 6 x - 5 s^2 + 24 s - 12,
- *   c0 = -6 (x + 3 s - 2),
- * the steady state of the lattice next to a flat vacuum face, in which the
- * extrapolation length from the surface is L / sigma_t
- * (Documentation/lattice-boltzmann.md). kappa = 1 for L >= 1; below
- * tau_t = 0.3 (L = 0.7104) no kappa > 0 reaches L and kappa = 0. */
-inline float rs_keep1(float s, float L)
-{
-  if (L >= 1.0f || s <= 0.0f)
-  {
-    return 1.0f;
-  }
-  const float tau = 2.0f * s / (2.0f - s);
-  const float x = 4.0f * L / (2.0f + tau);
-  const float c2 = s * (s - 1.0f) * (x + s + 2.0f);
-  const float c1 = -x * s + 6.0f * x - 5.0f * s * s + 24.0f * s - 12.0f;
-  const float c0 = -6.0f * (x + 3.0f * s - 2.0f);
-  float k;
-  if (fabs(c2) < 1e-6f * fabs(c1))
-  {
-    k = -c0 / c1;
-  }
-  else
-  {
-    const float disc = fmax(c1 * c1 - 4.0f * c2 * c0, 0.0f);
-    const float q = -0.5f * (c1 + copysign(sqrt(disc), c1));
-    const float k1 = q / c2, k2 = c0 / q;
-    k = (k2 > 0.0f && k2 <= 1.0f) ? k2 : k1;
-  }
-  return clamp(k, 0.0f, 1.0f);
-}
-
-inline float4 rs_vacuum_keep(float4 p0)
-{
-  const float L = rs_vacuum_length(p0.w);
-  return (float4)(rs_keep1(p0.x, L), rs_keep1(p0.y, L), rs_keep1(p0.z, L), 1.0f);
 }
 
 /* Per-site lattice parameters from sigma (per h) and n. */
@@ -305,26 +228,18 @@ inline void rs_kahan_add(__global float4* sum, __global float4* c, int id, float
   sum[id] = t;
 }
 
-/* Collision at one site; accumulates fluence path and absorption. For
- * tau_t > 2 the matched s exceeds 1 (over-relaxation): a density well above
- * the site's mean would become negative, so s is limited, per channel, to the
- * largest value that keeps every density non-negative,
- * s <= f_max / (f_max - F / 6). The collision conserves sum_i f_i for any s;
- * the limit only acts on strongly directional densities. */
+/* Collision at one site; accumulates fluence path and absorption. */
 inline void rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi, float4* absorbed)
 {
   float4 sum = fi[0] + fi[1] + fi[2] + fi[3] + fi[4] + fi[5];
-  float4 fmaxi = fmax(fmax(fmax(fi[0], fi[1]), fmax(fi[2], fi[3])), fmax(fi[4], fi[5]));
-  float4 s = (float4)(p0.xyz, 0.0f);
-  const float4 excess = fmaxi - sum * (1.0f / 6.0f);
-  s = select(s, fmin(s, fmaxi / excess), (s > 1.0f) & (excess > 0.0f));
+  const float4 s = (float4)(p0.xyz, 0.0f);
   const float4 a = (float4)(p1.xyz, 0.0f);
   *phi += (float4)(p2.xyz, 0.0f) * sum;
   *absorbed += ((float4)(1.0f) - a) * sum;
   const float4 iso = s * sum * (1.0f / 6.0f);
   for (int i = 0; i < 6; ++i)
   {
-    fi[i] = fmax(a * (((float4)(1.0f) - s) * fi[i] + iso), (float4)(0.0f));
+    fi[i] = a * (((float4)(1.0f) - s) * fi[i] + iso);
   }
 }
 
@@ -332,8 +247,8 @@ inline void rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi,
  * f_out hold 6 arrays of `count` float4 each. */
 __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f_out,
   __global const float4* P0, __global const float4* P1, __global const float4* P2,
-  __global float4* debt, __global float4* phi, __global float4* phi_c, __global float4* dphi,
-  __global float4* absorbed, __global float4* escaped, rs_lattice_params lat)
+  __global float4* phi, __global float4* phi_c, __global float4* dphi, __global float4* absorbed,
+  __global float4* escaped, rs_lattice_params lat)
 {
   const int4 dims = lat.dims;
   const int4 r = (int4)(get_global_id(0), get_global_id(1), get_global_id(2), 0);
@@ -354,7 +269,6 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
   }
   float4 fi[6];
   float4 esc = (float4)(0.0f);
-  float4 keep = (float4)(1.0f);
   for (int i = 0; i < 6; ++i)
   {
     const int4 src = r - rs_dir(i);
@@ -363,32 +277,15 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
     const float nsrc = rs_inside(src, dims) ? P0[sid].w : 0.0f;
     if (nsrc > 0.0f)
     {
-      /* The negative reflected share of a hop up an index step (t_out > 1)
-       * is owed, per site and direction, and paid from what arrives in that
-       * direction: the densities stay non-negative, and the link conserves
-       * f_src + own once the debt is paid. */
-      const float t_out = rs_transmit(p0.w, nsrc);
-      const float4 raw = rs_transmit(nsrc, p0.w) * f_in[(size_t)i * count + sid] +
-        (1.0f - fmin(t_out, 1.0f)) * own;
-      float4 owed = debt[(size_t)i * count + id] + fmax(t_out - 1.0f, 0.0f) * own;
-      const float4 pay = fmin(raw, owed);
-      fi[i] = raw - pay;
-      debt[(size_t)i * count + id] = owed - pay;
+      fi[i] = rs_transmit(nsrc, p0.w) * f_in[(size_t)i * count + sid] +
+        (1.0f - rs_transmit(p0.w, nsrc)) * own;
     }
     else
     {
-      const int wall = RS_REFLECT && !rs_inside(src, dims);
-      const float t = wall ? 0.0f : 1.0f - rs_vacuum_reflect(p0.w);
+      const float t = RS_REFLECT ? 0.0f : rs_transmit(p0.w, 1.0f);
       fi[i] = (1.0f - t) * own;
       esc += t * own;
-      keep *= wall ? (float4)(1.0f) : rs_vacuum_keep(p0);
     }
-  }
-  /* A site next to vacuum: the share 1 - keep of its density escapes too. */
-  for (int i = 0; i < 6; ++i)
-  {
-    esc += (1.0f - keep) * fi[i];
-    fi[i] *= keep;
   }
   float4 ph = (float4)(0.0f), ab = (float4)(0.0f);
   rs_collide(fi, p0, P1[id], P2[id], &ph, &ab);
@@ -417,7 +314,7 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
 __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   __global float4* f, __global const float4* P0, __global const float4* P1,
   __global const float4* P2, __global const float4* iface_in, __global float4* iface_out,
-  __global float4* debt_g, __global float4* phi, __global float4* phi_c, __global float4* dphi, __global float4* absorbed,
+  __global float4* phi, __global float4* phi_c, __global float4* dphi, __global float4* absorbed,
   __global float4* escaped, rs_lattice_params lat)
 {
   const int4 dims = lat.dims;
@@ -434,9 +331,6 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
 
   float4 p0 = (float4)(0.0f, 0.0f, 0.0f, 1.0f), p1 = (float4)(1.0f), p2 = (float4)(0.0f);
   float nsrc[6], tsrc[6], town[6];
-  float4 keep = (float4)(1.0f); /* share kept per step next to vacuum (rs_vacuum_keep) */
-  float4 debt[6];                /* owed across block faces (see below) */
-  float4 arrival[6];             /* arriving across block faces per step */
   int srcKind[6]; /* 0: in block, 1: other block, 2: outside the grid */
   int srcLocal[6];
   if (active)
@@ -468,27 +362,8 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
       srcKind[i] = inBlock ? 0 : 1;
       srcLocal[i] = inBlock ? ls.x + RS_B * (ls.y + RS_B * ls.z) : 0;
     }
-    debt[i] = (float4)(0.0f);
-    arrival[i] = (float4)(0.0f);
-    if (active)
-    {
-      debt[i] = debt_g[(size_t)i * count + id];
-    }
-    if (active && srcKind[i] == 1)
-    {
-      const int4 nbk = bi - c;
-      const int nblock = nbk.x + nb.x * (nbk.y + nb.y * nbk.z);
-      arrival[i] = iface_in[((size_t)nblock * 6 + i) * (RS_B * RS_B) + rs_face_site(i, l)] *
-        (1.0f / RS_STEPS);
-    }
     tsrc[i] = rs_transmit(nsrc[i], p0.w); /* hop src -> r */
-    town[i] = rs_transmit(p0.w, nsrc[i]); /* r -> src */
-    if (srcKind[i] == 2)
-    {
-      const int wall = RS_REFLECT && !rs_inside(src, dims);
-      town[i] = wall ? 0.0f : 1.0f - rs_vacuum_reflect(p0.w);
-      keep *= (wall || !active) ? (float4)(1.0f) : rs_vacuum_keep(p0);
-    }
+    town[i] = (srcKind[i] == 2 && RS_REFLECT) ? 0.0f : rs_transmit(p0.w, nsrc[i]); /* r -> src */
   }
   barrier(CLK_LOCAL_MEM_FENCE);
 
@@ -514,34 +389,24 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
       {
         /* Our own density towards the other block leaves through the face. */
         out[i ^ 1] += town[i] * own;
-        /* What the neighbour sent during its last launch arrives during
-         * this one, an equal share per step (arrival, read before the
-         * steps). Any delay leaves the time-integrated fluence of the linear
-         * lattice unchanged; spreading it keeps the densities as isotropic
-         * as the unblocked lattice's, so that the collision's positivity
-         * limit does not act on a launch's worth of density at once. */
-        in = arrival[i];
+        if (step == 0)
+        {
+          /* What the neighbour sent during its last launch arrives now. */
+          const int4 c = rs_dir(i);
+          const int4 nbk = bi - c;
+          const int nblock = nbk.x + nb.x * (nbk.y + nb.y * nbk.z);
+          /* face site coordinates: the two axes other than i / 2 */
+          const int ax = i / 2;
+          const int u = ax == 0 ? l.y : l.x;
+          const int v = ax == 2 ? l.y : l.z;
+          in = iface_in[((size_t)nblock * 6 + i) * (RS_B * RS_B) + u + RS_B * v];
+        }
       }
-      if (srcKind[i] != 2)
+      else
       {
-        /* The negative reflected share of a hop up an index step
-         * (town > 1) is owed and paid from what arrives in that direction,
-         * as in rs_lbl_global_step. */
-        debt[i] += fmax(town[i] - 1.0f, 0.0f) * own;
-        const float4 raw = in + (1.0f - fmin(town[i], 1.0f)) * own;
-        const float4 pay = fmin(raw, debt[i]);
-        debt[i] -= pay;
-        fi[i] = raw - pay;
-        continue;
+        esc += town[i] * own;
       }
-      esc += town[i] * own;
       fi[i] = in + (1.0f - town[i]) * own;
-    }
-    /* A site next to vacuum: the share 1 - keep of its density escapes too. */
-    for (int i = 0; i < 6; ++i)
-    {
-      esc += (1.0f - keep) * fi[i];
-      fi[i] *= keep;
     }
     barrier(CLK_LOCAL_MEM_FENCE);
     if (active)
@@ -563,10 +428,6 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   {
     f[(size_t)i * count + id] = fl[i * RS_B3 + lid];
   }
-  for (int i = 0; i < 6; ++i)
-  {
-    debt_g[(size_t)i * count + id] = debt[i];
-  }
   /* Outgoing face sums (only face sites have any). */
   for (int j = 0; j < 6; ++j)
   {
@@ -576,7 +437,10 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
       ln.z < RS_B);
     if (crosses)
     {
-      iface_out[((size_t)block * 6 + j) * (RS_B * RS_B) + rs_face_site(j, l)] = out[j];
+      const int ax = j / 2;
+      const int u = ax == 0 ? l.y : l.x;
+      const int v = ax == 2 ? l.y : l.z;
+      iface_out[((size_t)block * 6 + j) * (RS_B * RS_B) + u + RS_B * v] = out[j];
     }
   }
   rs_kahan_add(phi, phi_c, id, ph);

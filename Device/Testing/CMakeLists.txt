@@ -5,8 +5,6 @@ set(device_tests
   TestGradientIndexPath.cxx
   TestLatticeConservation.cxx
   TestLatticeDiffusion.cxx
-  TestLatticeMilne.cxx
-  TestLatticePositivity.cxx
   TestLatticeRefractiveIndex.cxx
   TestLatticeConvergence.cxx
   TestLatticeTwoLayer.cxx
