@@ -42,6 +42,7 @@ struct LatticeStats
   double seconds = 0.0;           //!< lattice kernels (device time)
   std::vector<double> history;    //!< remainingFraction after each check (after marching)
   std::vector<double> increments; //!< monitored fluence added by each launch (all channels)
+  double minDensity = 0.0;        //!< smallest directional density in the lattice at the end (>= 0)
 };
 
 /** What a run produces. Arrays hold 3 floats (RGB) per material point. */

@@ -37,7 +37,7 @@ LatticePass::Layout LatticePass::MakeLayout(const Grid& g, int blockSize, bool g
   l.stage = 3 * n;
   l.perPoint = n;
   l.f = 6 * n;
-  l.fBuffers = global ? 2 : 1;
+  l.fBuffers = global ? 3 : 2; // f (and f_alt), and the debts of hops up an index step
   if (!global)
   {
     std::size_t blocks = 1;
@@ -116,6 +116,8 @@ void LatticePass::Setup(const PreparedVolume& vol, const MaterialVolume& m,
     b = CLBuffer<cl_float4>(ctx, "iface", l.iface);
     b.Fill(q, zero);
   }
+  this->debt = CLBuffer<cl_float4>(ctx, "debt", l.f);
+  this->debt.Fill(q, zero);
   this->spill = CLBuffer<cl_float4>(ctx, "spill", l.perPoint);
   this->sigmaS = vol.sigmaS;
   this->phi = CLBuffer<cl_float4>(ctx, "phi", l.perPoint);
@@ -286,7 +288,7 @@ void LatticePass::Launch()
   if (this->blocked)
   {
     SetArgs(this->kBlock, this->f, this->P0, this->P1, this->P2, this->iface[this->parity],
-      this->iface[1 - this->parity], this->phi, this->phiC, this->dphi, this->absorbed,
+      this->iface[1 - this->parity], this->debt, this->phi, this->phiC, this->dphi, this->absorbed,
       this->escaped, params);
     const std::size_t b3 =
       static_cast<std::size_t>(this->blockEdge) * this->blockEdge * this->blockEdge;
@@ -300,8 +302,8 @@ void LatticePass::Launch()
     this->dphi.Fill(q, Float4(0, 0, 0));
     for (int s = 0; s < this->stepsPerLaunch; ++s)
     {
-      SetArgs(this->kGlobal, this->f, this->fAlt, this->P0, this->P1, this->P2, this->phi,
-        this->phiC, this->dphi, this->absorbed, this->escaped, params);
+      SetArgs(this->kGlobal, this->f, this->fAlt, this->P0, this->P1, this->P2, this->debt,
+        this->phi, this->phiC, this->dphi, this->absorbed, this->escaped, params);
       q.enqueueNDRangeKernel(this->kGlobal, cl::NullRange,
         Range3(this->dims[0], this->dims[1], this->dims[2]), cl::NullRange, nullptr, &e);
       this->events.push_back(e);
@@ -417,7 +419,7 @@ void LatticePass::Finish(const Grid& g, double powerNorm, TransportResult& resul
   }
   std::vector<cl_float4> phiH(n), absH(n), escH(n), injH(n), fH(6 * n);
   const std::size_t nIface = this->nBlocks * 6 * this->blockEdge * this->blockEdge;
-  std::vector<cl_float4> ifH(nIface);
+  std::vector<cl_float4> ifH(nIface), debtH(6 * n);
   this->phi.Read(q, phiH.data(), n, false);
   this->absorbed.Read(q, absH.data(), n, false);
   this->escaped.Read(q, escH.data(), n, false);
@@ -427,11 +429,13 @@ void LatticePass::Finish(const Grid& g, double powerNorm, TransportResult& resul
   {
     this->iface[this->parity].Read(q, ifH.data(), nIface, false);
   }
+  this->debt.Read(q, debtH.data(), 6 * n, false);
   q.finish();
   EnergyBudget& b = result.budget;
   result.scatteredIrradiance.assign(3 * n, 0.0f);
   result.latticeDensity.assign(3 * n, 0.0f);
   const double h = g.voxelSize();
+  double minDensity = 0.0;
   std::size_t i = 0;
   for (int z = 0; z < g.dims[2]; ++z)
   {
@@ -447,6 +451,10 @@ void LatticePass::Finish(const Grid& g, double powerNorm, TransportResult& resul
         for (int d = 0; d < 6; ++d)
         {
           density += Vec3(fH[d * n + i]);
+          for (int c = 0; c < 3; ++c)
+          {
+            minDensity = std::min(minDensity, static_cast<double>(fH[d * n + i].s[c]));
+          }
         }
         b.latticeRemaining += powerNorm * density;
         for (int c = 0; c < 3; ++c)
@@ -461,6 +469,16 @@ void LatticePass::Finish(const Grid& g, double powerNorm, TransportResult& resul
   for (const auto& v : ifH)
   {
     b.latticeRemaining += powerNorm * Vec3(v);
+    for (int c = 0; c < 3; ++c)
+    {
+      minDensity = std::min(minDensity, static_cast<double>(v.s[c]));
+    }
+  }
+  result.lattice.minDensity = minDensity * powerNorm;
+  // Density sent up an index step ahead of its payment is owed.
+  for (const auto& v : debtH)
+  {
+    b.latticeRemaining -= powerNorm * Vec3(v);
   }
 }
 }

@@ -55,6 +55,15 @@ inline int4 rs_dir(int i)
   return (int4)(i / 2 == 0 ? s : 0, i / 2 == 1 ? s : 0, i / 2 == 2 ? s : 0, 0);
 }
 
+/* Index of a block's face site (two coordinates other than direction i's axis). */
+inline int rs_face_site(int i, int4 l)
+{
+  const int ax = i / 2;
+  const int u = ax == 0 ? l.y : l.x;
+  const int v = ax == 2 ? l.y : l.z;
+  return u + RS_B * v;
+}
+
 inline int rs_inside(int4 p, int4 d)
 {
   return p.x >= 0 && p.y >= 0 && p.z >= 0 && p.x < d.x && p.y < d.y && p.z < d.z;
@@ -74,7 +83,9 @@ inline int rs_inside(int4 p, int4 d)
  * lattice's two-stream balance across a hop reproduce both conditions:
  * T_down / T_up = q2 is detailed balance for an equilibrium density
  * proportional to n^2, and (2 - T_down - T_up) / T_up = m is the flux part's
- * reflection (Documentation/lattice-boltzmann.md). Across a smooth gradient
+ * reflection (Documentation/lattice-boltzmann.md). T_up is at most 1.080
+ * (q2 = 5/9): its negative reflected share is owed and paid from later
+ * arrivals (rs_lbl_global_step), so densities stay non-negative. Across a smooth gradient
  * m = O(dn^(3/2)) per hop, so the lattice's diffusion coefficient stays
  * 1 / (3 sigma_t), as in the diffusion equation of a graded index,
  * J = -D (grad phi - phi grad ln n^2); at a large step T -> (q2, 1). */
@@ -228,18 +239,26 @@ inline void rs_kahan_add(__global float4* sum, __global float4* c, int id, float
   sum[id] = t;
 }
 
-/* Collision at one site; accumulates fluence path and absorption. */
+/* Collision at one site; accumulates fluence path and absorption. For
+ * tau_t > 2 the matched s exceeds 1 (over-relaxation): a density well above
+ * the site's mean would become negative, so s is limited, per channel, to the
+ * largest value that keeps every density non-negative,
+ * s <= f_max / (f_max - F / 6). The collision conserves sum_i f_i for any s;
+ * the limit only acts on strongly directional densities. */
 inline void rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi, float4* absorbed)
 {
-  float4 sum = fi[0] + fi[1] + fi[2] + fi[3] + fi[4] + fi[5];
-  const float4 s = (float4)(p0.xyz, 0.0f);
+  const float4 sum = fi[0] + fi[1] + fi[2] + fi[3] + fi[4] + fi[5];
+  const float4 fmaxi = fmax(fmax(fmax(fi[0], fi[1]), fmax(fi[2], fi[3])), fmax(fi[4], fi[5]));
+  float4 s = (float4)(p0.xyz, 0.0f);
+  const float4 excess = fmaxi - sum * (1.0f / 6.0f);
+  s = select(s, fmin(s, fmaxi / excess), (s > 1.0f) & (excess > 0.0f));
   const float4 a = (float4)(p1.xyz, 0.0f);
   *phi += (float4)(p2.xyz, 0.0f) * sum;
   *absorbed += ((float4)(1.0f) - a) * sum;
   const float4 iso = s * sum * (1.0f / 6.0f);
   for (int i = 0; i < 6; ++i)
   {
-    fi[i] = a * (((float4)(1.0f) - s) * fi[i] + iso);
+    fi[i] = fmax(a * (((float4)(1.0f) - s) * fi[i] + iso), (float4)(0.0f));
   }
 }
 
@@ -247,8 +266,8 @@ inline void rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi,
  * f_out hold 6 arrays of `count` float4 each. */
 __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f_out,
   __global const float4* P0, __global const float4* P1, __global const float4* P2,
-  __global float4* phi, __global float4* phi_c, __global float4* dphi, __global float4* absorbed,
-  __global float4* escaped, rs_lattice_params lat)
+  __global float4* debt, __global float4* phi, __global float4* phi_c, __global float4* dphi,
+  __global float4* absorbed, __global float4* escaped, rs_lattice_params lat)
 {
   const int4 dims = lat.dims;
   const int4 r = (int4)(get_global_id(0), get_global_id(1), get_global_id(2), 0);
@@ -277,8 +296,17 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
     const float nsrc = rs_inside(src, dims) ? P0[sid].w : 0.0f;
     if (nsrc > 0.0f)
     {
-      fi[i] = rs_transmit(nsrc, p0.w) * f_in[(size_t)i * count + sid] +
-        (1.0f - rs_transmit(p0.w, nsrc)) * own;
+      /* The negative reflected share of a hop up an index step (t_out > 1)
+       * is owed, per site and direction, and paid from what arrives in that
+       * direction: the densities stay non-negative, and the link conserves
+       * f_src + own once the debt is paid. */
+      const float t_out = rs_transmit(p0.w, nsrc);
+      const float4 raw = rs_transmit(nsrc, p0.w) * f_in[(size_t)i * count + sid] +
+        (1.0f - fmin(t_out, 1.0f)) * own;
+      const float4 owed = debt[(size_t)i * count + id] + fmax(t_out - 1.0f, 0.0f) * own;
+      const float4 pay = fmin(raw, owed);
+      fi[i] = raw - pay;
+      debt[(size_t)i * count + id] = owed - pay;
     }
     else
     {
@@ -314,7 +342,7 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
 __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   __global float4* f, __global const float4* P0, __global const float4* P1,
   __global const float4* P2, __global const float4* iface_in, __global float4* iface_out,
-  __global float4* phi, __global float4* phi_c, __global float4* dphi, __global float4* absorbed,
+  __global float4* debt_g, __global float4* phi, __global float4* phi_c, __global float4* dphi, __global float4* absorbed,
   __global float4* escaped, rs_lattice_params lat)
 {
   const int4 dims = lat.dims;
@@ -331,6 +359,8 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
 
   float4 p0 = (float4)(0.0f, 0.0f, 0.0f, 1.0f), p1 = (float4)(1.0f), p2 = (float4)(0.0f);
   float nsrc[6], tsrc[6], town[6];
+  float4 debt[6];    /* owed by hops up an index step (see the steps below) */
+  float4 arrival[6]; /* arriving across block faces, per step */
   int srcKind[6]; /* 0: in block, 1: other block, 2: outside the grid */
   int srcLocal[6];
   if (active)
@@ -362,6 +392,19 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
       srcKind[i] = inBlock ? 0 : 1;
       srcLocal[i] = inBlock ? ls.x + RS_B * (ls.y + RS_B * ls.z) : 0;
     }
+    debt[i] = (float4)(0.0f);
+    arrival[i] = (float4)(0.0f);
+    if (active)
+    {
+      debt[i] = debt_g[(size_t)i * count + id];
+    }
+    if (active && srcKind[i] == 1)
+    {
+      const int4 nbk = bi - c;
+      const int nblock = nbk.x + nb.x * (nbk.y + nb.y * nbk.z);
+      arrival[i] = iface_in[((size_t)nblock * 6 + i) * (RS_B * RS_B) + rs_face_site(i, l)] *
+        (1.0f / RS_STEPS);
+    }
     tsrc[i] = rs_transmit(nsrc[i], p0.w); /* hop src -> r */
     town[i] = (srcKind[i] == 2 && RS_REFLECT) ? 0.0f : rs_transmit(p0.w, nsrc[i]); /* r -> src */
   }
@@ -389,23 +432,27 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
       {
         /* Our own density towards the other block leaves through the face. */
         out[i ^ 1] += town[i] * own;
-        if (step == 0)
-        {
-          /* What the neighbour sent during its last launch arrives now. */
-          const int4 c = rs_dir(i);
-          const int4 nbk = bi - c;
-          const int nblock = nbk.x + nb.x * (nbk.y + nb.y * nbk.z);
-          /* face site coordinates: the two axes other than i / 2 */
-          const int ax = i / 2;
-          const int u = ax == 0 ? l.y : l.x;
-          const int v = ax == 2 ? l.y : l.z;
-          in = iface_in[((size_t)nblock * 6 + i) * (RS_B * RS_B) + u + RS_B * v];
-        }
+        /* What the neighbour sent during its last launch arrives during
+         * this one, an equal share per step (arrival, read before the
+         * steps). Any delay leaves the time-integrated fluence of the linear
+         * lattice unchanged; spreading it keeps the densities as isotropic
+         * as the unblocked lattice's, so that the collision's positivity
+         * limit does not act on a launch's worth of density at once. */
+        in = arrival[i];
       }
-      else
+      if (srcKind[i] != 2)
       {
-        esc += town[i] * own;
+        /* The negative reflected share of a hop up an index step
+         * (town > 1) is owed and paid from what arrives in that direction,
+         * as in rs_lbl_global_step. */
+        debt[i] += fmax(town[i] - 1.0f, 0.0f) * own;
+        const float4 raw = in + (1.0f - fmin(town[i], 1.0f)) * own;
+        const float4 pay = fmin(raw, debt[i]);
+        debt[i] -= pay;
+        fi[i] = raw - pay;
+        continue;
       }
+      esc += town[i] * own;
       fi[i] = in + (1.0f - town[i]) * own;
     }
     barrier(CLK_LOCAL_MEM_FENCE);
@@ -428,6 +475,10 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   {
     f[(size_t)i * count + id] = fl[i * RS_B3 + lid];
   }
+  for (int i = 0; i < 6; ++i)
+  {
+    debt_g[(size_t)i * count + id] = debt[i];
+  }
   /* Outgoing face sums (only face sites have any). */
   for (int j = 0; j < 6; ++j)
   {
@@ -437,10 +488,7 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
       ln.z < RS_B);
     if (crosses)
     {
-      const int ax = j / 2;
-      const int u = ax == 0 ? l.y : l.x;
-      const int v = ax == 2 ? l.y : l.z;
-      iface_out[((size_t)block * 6 + j) * (RS_B * RS_B) + u + RS_B * v] = out[j];
+      iface_out[((size_t)block * 6 + j) * (RS_B * RS_B) + rs_face_site(j, l)] = out[j];
     }
   }
   rs_kahan_add(phi, phi_c, id, ph);

@@ -5,6 +5,7 @@ set(device_tests
   TestGradientIndexPath.cxx
   TestLatticeConservation.cxx
   TestLatticeDiffusion.cxx
+  TestLatticePositivity.cxx
   TestLatticeRefractiveIndex.cxx
   TestLatticeConvergence.cxx
   TestLatticeTwoLayer.cxx
