@@ -17,6 +17,10 @@ target_compile_options(RefractiveScatteringOpenVDBTests PRIVATE ${rs_warning_fla
 # there): inside the plugin build, executables would go to the plugin's folder.
 set_target_properties(RefractiveScatteringOpenVDBTests PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+# One translation unit: each test file instantiates OpenVDB's templates, which
+# dominates the build (about 3 min per file under ASan on 2 cores).
+set_target_properties(RefractiveScatteringOpenVDBTests PROPERTIES
+  UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 # The tests' .vdb files; the pvpython OpenVDB tests (Testing/Python) read the
 # fog sphere from here, so the folder is handed on as a global property.
 set(vdb_temp "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
