@@ -361,6 +361,9 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   float nsrc[6], tsrc[6], town[6];
   float4 debt[6];    /* owed by hops up an index step (see the steps below) */
   float4 arrival[6]; /* arriving across block faces, per step */
+  /* Over-relaxing sites (s > 1) receive what crosses a block face in equal
+   * shares over the launch's steps, the others all at its first step. */
+  const int spread = active && (P0[id].x > 1.0f || P0[id].y > 1.0f || P0[id].z > 1.0f);
   int srcKind[6]; /* 0: in block, 1: other block, 2: outside the grid */
   int srcLocal[6];
   if (active)
@@ -403,7 +406,7 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
       const int4 nbk = bi - c;
       const int nblock = nbk.x + nb.x * (nbk.y + nb.y * nbk.z);
       arrival[i] = iface_in[((size_t)nblock * 6 + i) * (RS_B * RS_B) + rs_face_site(i, l)] *
-        (1.0f / RS_STEPS);
+        (spread ? 1.0f / RS_STEPS : 1.0f);
     }
     tsrc[i] = rs_transmit(nsrc[i], p0.w); /* hop src -> r */
     town[i] = (srcKind[i] == 2 && RS_REFLECT) ? 0.0f : rs_transmit(p0.w, nsrc[i]); /* r -> src */
@@ -432,13 +435,15 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
       {
         /* Our own density towards the other block leaves through the face. */
         out[i ^ 1] += town[i] * own;
-        /* What the neighbour sent during its last launch arrives during
-         * this one, an equal share per step (arrival, read before the
-         * steps). Any delay leaves the time-integrated fluence of the linear
-         * lattice unchanged; spreading it keeps the densities as isotropic
-         * as the unblocked lattice's, so that the collision's positivity
-         * limit does not act on a launch's worth of density at once. */
-        in = arrival[i];
+        /* What the neighbour sent during its last launch arrives now, at an
+         * over-relaxing site during this launch in equal shares per step
+         * (arrival, read before the steps). Any delay leaves the
+         * time-integrated fluence of the linear lattice unchanged; spreading
+         * keeps the densities as isotropic as the unblocked lattice's, so
+         * that the collision's positivity limit does not act on a launch's
+         * worth of density at once. Elsewhere spreading would only slow the
+         * diffusion across block faces (by about 40% more steps). */
+        in = (spread || step == 0) ? arrival[i] : (float4)(0.0f);
       }
       if (srcKind[i] != 2)
       {
