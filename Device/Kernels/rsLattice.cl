@@ -303,10 +303,14 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
       const float t_out = rs_transmit(p0.w, nsrc);
       const float4 raw = rs_transmit(nsrc, p0.w) * f_in[(size_t)i * count + sid] +
         (1.0f - fmin(t_out, 1.0f)) * own;
-      const float4 owed = debt[(size_t)i * count + id] + fmax(t_out - 1.0f, 0.0f) * own;
-      const float4 pay = fmin(raw, owed);
-      fi[i] = raw - pay;
-      debt[(size_t)i * count + id] = owed - pay;
+      fi[i] = raw;
+      if (t_out > 1.0f) /* only hops up a step owe: the debt is read there only */
+      {
+        const float4 owed = debt[(size_t)i * count + id] + (t_out - 1.0f) * own;
+        const float4 pay = fmin(raw, owed);
+        fi[i] = raw - pay;
+        debt[(size_t)i * count + id] = owed - pay;
+      }
     }
     else
     {
@@ -397,10 +401,6 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
     }
     debt[i] = (float4)(0.0f);
     arrival[i] = (float4)(0.0f);
-    if (active)
-    {
-      debt[i] = debt_g[(size_t)i * count + id];
-    }
     if (active && srcKind[i] == 1)
     {
       const int4 nbk = bi - c;
@@ -410,6 +410,10 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
     }
     tsrc[i] = rs_transmit(nsrc[i], p0.w); /* hop src -> r */
     town[i] = (srcKind[i] == 2 && RS_REFLECT) ? 0.0f : rs_transmit(p0.w, nsrc[i]); /* r -> src */
+    if (active && srcKind[i] != 2 && town[i] > 1.0f) /* only hops up a step owe */
+    {
+      debt[i] = debt_g[(size_t)i * count + id];
+    }
   }
   barrier(CLK_LOCAL_MEM_FENCE);
 
@@ -482,7 +486,10 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   }
   for (int i = 0; i < 6; ++i)
   {
-    debt_g[(size_t)i * count + id] = debt[i];
+    if (srcKind[i] != 2 && town[i] > 1.0f)
+    {
+      debt_g[(size_t)i * count + id] = debt[i];
+    }
   }
   /* Outgoing face sums (only face sites have any). */
   for (int j = 0; j < 6; ++j)
