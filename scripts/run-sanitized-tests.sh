@@ -20,6 +20,7 @@ start=$SECONDS
 bash "$root/scripts/install-deps.sh"
 mkdir -p "$build"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRS_SANITIZE=ON \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DRS_VALIDATION_TESTS=OFF \
   > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" --parallel "$(nproc)"
@@ -51,7 +52,7 @@ cd "$build"
 run_instrumented() {
   ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1" \
   LSAN_OPTIONS="suppressions=$root/Testing/Sanitizers/lsan.supp:print_suppressions=0" \
-    ctest --output-on-failure --timeout 600 "$@"
+    ctest --output-on-failure --timeout 600 -j "${RS_CTEST_JOBS:-2}" "$@"
 }
 # LeakSanitizer's own tracer can crash while it stops the process's threads
 # (PoCL's workers among them) for the leak check at exit: "Tracer caught
@@ -86,7 +87,7 @@ fi
 #    tests above check for leaks).
 LD_PRELOAD="$(gcc -print-file-name=libasan.so)" \
 ASAN_OPTIONS="halt_on_error=1:detect_leaks=0" \
-  ctest --output-on-failure --timeout 600 -L "python|gui" -LE validation
+  ctest --output-on-failure --timeout 600 -j "${RS_CTEST_JOBS:-2}" -L "python|gui" -LE validation
 echo "run-sanitized-tests: sanitized tests passed after $((SECONDS - start)) s"
 
 # 3. A short fuzz run of the material-validation harness (libFuzzer, clang),
