@@ -128,15 +128,24 @@ bool vtkRSMaterialArrays::ReadPointArray(vtkImageData* image, const char* name, 
 }
 
 //------------------------------------------------------------------------------
-bool vtkRSMaterialArrays::Read(
-  vtkImageData* image, const char* scattering, const char* absorption, const char* index)
+void vtkRSMaterialArrays::Clear()
+{
+  this->Grid = rs::Grid();
+  for (std::vector<float>& v : this->Values)
+  {
+    v.clear();
+  }
+  for (std::string& name : this->Found)
+  {
+    name.clear();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkRSMaterialArrays::Read(vtkImageData* image, const rs::MaterialArrayNames& names)
 {
   this->LastError.clear();
-  this->HasIndex = false;
-  this->Grid = rs::Grid();
-  this->SigmaS.clear();
-  this->SigmaA.clear();
-  this->Index.clear();
+  this->Clear();
   if (!image)
   {
     this->LastError = "the input must be a vtkImageData";
@@ -149,33 +158,31 @@ bool vtkRSMaterialArrays::Read(
     this->LastError = "the input must be a 3D image with at least 2 points along each axis";
     return false;
   }
-  if (!scattering || !*scattering || !absorption || !*absorption)
+  for (const rs::MaterialFieldInfo& f : rs::MaterialFields)
   {
-    this->LastError = "both the Scattering and the Absorption arrays must be named";
-    return false;
-  }
-  if (!ReadPointArray(
-        image, scattering, "Scattering (sigma_s)", 3, this->SigmaS, this->LastError) ||
-    !ReadPointArray(image, absorption, "Absorption (sigma_a)", 3, this->SigmaA, this->LastError))
-  {
-    this->SigmaS.clear();
-    this->SigmaA.clear();
-    return false;
-  }
-  if (index && *index)
-  {
-    bool missing = false;
-    std::string error;
-    this->HasIndex =
-      ReadPointArray(image, index, "RefractiveIndex (n)", 1, this->Index, error, &missing);
-    if (!this->HasIndex && !missing)
+    const int k = Slot(f.field);
+    const std::string& name = names[k];
+    bool missing = name.empty();
+    if (missing && f.required)
     {
-      this->LastError = error;
-      this->SigmaS.clear();
-      this->SigmaA.clear();
-      this->Index.clear();
-      return false;
+      this->LastError = std::string("the ") + f.role + " array must be named";
     }
+    else if (!missing &&
+      ReadPointArray(
+        image, name.c_str(), f.role, f.components, this->Values[k], this->LastError, &missing))
+    {
+      this->Found[k] = name;
+      continue;
+    }
+    else if (missing && !f.required)
+    {
+      // An optional field without its array: its neutral value applies.
+      this->LastError.clear();
+      this->Values[k].clear();
+      continue;
+    }
+    this->Clear();
+    return false;
   }
   this->Grid = GridOf(image);
   return true;
@@ -186,9 +193,11 @@ rs::MaterialVolume vtkRSMaterialArrays::GetMaterial() const
 {
   rs::MaterialVolume material;
   material.grid = this->Grid;
-  material.sigma_s = this->SigmaS.empty() ? nullptr : this->SigmaS.data();
-  material.sigma_a = this->SigmaA.empty() ? nullptr : this->SigmaA.data();
-  material.n = this->HasIndex ? this->Index.data() : nullptr;
+  for (const rs::MaterialFieldInfo& f : rs::MaterialFields)
+  {
+    const std::vector<float>& v = this->Values[Slot(f.field)];
+    material.*f.values = v.empty() ? nullptr : v.data();
+  }
   return material;
 }
 
@@ -198,6 +207,10 @@ void vtkRSMaterialArrays::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Dimensions: " << this->Grid.dims[0] << " x " << this->Grid.dims[1] << " x "
      << this->Grid.dims[2] << "\n";
-  os << indent << "HasIndex: " << (this->HasIndex ? "yes" : "no") << "\n";
+  for (const rs::MaterialFieldInfo& f : rs::MaterialFields)
+  {
+    const std::string& name = this->Found[Slot(f.field)];
+    os << indent << f.role << ": " << (name.empty() ? "(none)" : "'" + name + "'") << "\n";
+  }
   os << indent << "LastError: " << (this->LastError.empty() ? "(none)" : this->LastError) << "\n";
 }

@@ -3,22 +3,23 @@
  * @brief   Reads the material arrays of a vtkImageData into the core's rs::MaterialVolume.
  *
  * The one reader of material arrays for every filter and mapper of the
- * plugin (as vtkmlib's converters are for the vtkm filters). Read() takes the
- * names of the scattering (sigma_s), absorption (sigma_a) and optional
- * refractive-index (n) arrays and copies them into float vectors owned by
- * this object: sigma_s and sigma_a as 3 floats per point (RGB; a
- * 1-component array fills all three channels), n as 1 float per point.
- * Arrays of any numeric type are accepted; point data is preferred, and a
- * cell array is averaged to the points (each point the mean of the cells
- * that share it, rs::CellsToPoints). GetMaterial() returns the volume: the
- * grid (the image's first point, spacing and dimensions) and pointers into
- * this object's vectors, valid until the next Read().
+ * plugin (as vtkmlib's converters are for the vtkm filters). Read() takes an
+ * array name per material field (rs::MaterialFields: sigma_s, sigma_a, n) and
+ * copies each array into a float vector owned by this object, with the
+ * field's number of floats per point (sigma_s and sigma_a 3, RGB, where a
+ * 1-component array fills all three channels; n 1). Arrays of any numeric
+ * type are accepted; point data is preferred, and a cell array is averaged to
+ * the points (each point the mean of the cells that share it,
+ * rs::CellsToPoints). GetMaterial() returns the volume: the grid (the image's
+ * first point, spacing and dimensions) and pointers into this object's
+ * vectors, valid until the next Read().
  *
- * A refractive-index array that is named but absent means n = 1 everywhere
- * (GetHasIndex() is false); a missing scattering or absorption array, a
- * non-numeric array, a wrong number of components or tuples is an error:
- * Read() returns false and GetLastError() says what is wrong and which
- * arrays the image holds. Read() never modifies the image.
+ * An optional field (n) whose array is unnamed, or named but absent, leaves
+ * its pointer null (n = 1; GetHasField() is false); a required field (sigma_s,
+ * sigma_a) that is unnamed or absent, a non-numeric array, a wrong number of
+ * components or tuples is an error: Read() returns false and GetLastError()
+ * says what is wrong and which arrays the image holds. Read() never modifies
+ * the image.
  *
  * ReadPointArray() is the same reader for one array (the representation
  * reads the Irradiance with it).
@@ -36,6 +37,7 @@
 
 #include "rsScene.h" // for rs::MaterialVolume, rs::Grid
 
+#include <array>  // for std::array
 #include <string> // for std::string
 #include <vector> // for std::vector
 
@@ -49,28 +51,27 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
-   * Reads the arrays `scattering` and `absorption` (required) and `index`
-   * (null or empty: none; absent from the image: n = 1) from `image`.
-   * Returns false, with GetLastError() set and the material cleared, when
-   * the image is not a 3D grid or an array is missing or unsuitable.
+   * Reads the array names[f] of every material field f (rs::MaterialField)
+   * from `image`. Returns false, with GetLastError() set and the material
+   * cleared, when the image is not a 3D grid or a required array is unnamed,
+   * missing or unsuitable (an optional one: when present and unsuitable).
    */
-  bool Read(vtkImageData* image, const char* scattering, const char* absorption, const char* index);
+  bool Read(vtkImageData* image, const rs::MaterialArrayNames& names);
 
   /** Why the last Read() failed; empty after a success. */
   const std::string& GetLastError() const { return this->LastError; }
 
-  /** Whether the last Read() found the refractive-index array. */
-  bool GetHasIndex() const { return this->HasIndex; }
+  /** Whether the last Read() found the array of field `f`. */
+  bool GetHasField(rs::MaterialField f) const { return !this->Found[Slot(f)].empty(); }
+
+  /** The names of the arrays the last Read() found; empty for a field without one. */
+  const rs::MaterialArrayNames& GetFoundNames() const { return this->Found; }
 
   /** The volume read last: its grid and pointers into this object's vectors. */
   rs::MaterialVolume GetMaterial() const;
 
-  ///@{
-  /** The vectors read last (3, 3 and 1 floats per point; Index empty without n). */
-  const std::vector<float>& GetScattering() const { return this->SigmaS; }
-  const std::vector<float>& GetAbsorption() const { return this->SigmaA; }
-  const std::vector<float>& GetIndex() const { return this->Index; }
-  ///@}
+  /** The values of field `f` read last (its components per point; empty without it). */
+  const std::vector<float>& GetValues(rs::MaterialField f) const { return this->Values[Slot(f)]; }
 
   /**
    * Reads the array `name` of `image` (point data, else cell data averaged to
@@ -92,12 +93,13 @@ protected:
   vtkRSMaterialArrays();
   ~vtkRSMaterialArrays() override;
 
-  rs::Grid Grid;             // grid of the last Read()
-  std::vector<float> SigmaS; // 3 floats per point
-  std::vector<float> SigmaA; // 3 floats per point
-  std::vector<float> Index;  // 1 float per point, empty without n
-  bool HasIndex = false;     // the index array was found
-  std::string LastError;     // why the last Read() failed
+  static int Slot(rs::MaterialField f) { return static_cast<int>(f); }
+  void Clear();
+
+  rs::Grid Grid;                                                 // grid of the last Read()
+  std::array<std::vector<float>, rs::MaterialFieldCount> Values; // per field, its floats per point
+  rs::MaterialArrayNames Found; // the array read per field; empty: none
+  std::string LastError;        // why the last Read() failed
 
 private:
   vtkRSMaterialArrays(const vtkRSMaterialArrays&) = delete;

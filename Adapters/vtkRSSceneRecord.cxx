@@ -21,7 +21,7 @@ namespace
 {
 // The record's first bytes; the version follows as a 32-bit integer.
 constexpr char Tag[8] = { 'R', 'S', 'S', 'C', 'E', 'N', 'E', '\0' };
-constexpr std::uint32_t LayoutVersion = 1;
+constexpr std::uint32_t LayoutVersion = 2;
 // Written in the host's byte order; a reader of the other order sees a wrong mark.
 constexpr std::uint32_t ByteOrderMark = 0x01020304u;
 
@@ -175,9 +175,12 @@ void vtkRSSceneRecord::Write(vtkFieldData* fd) const
     w.Put(static_cast<std::int32_t>(s.PlaneMap.nv));
     w.Put(s.PlaneMap.irradiance);
   }
-  w.Put(s.ScatteringArrayName);
-  w.Put(s.AbsorptionArrayName);
-  w.Put(s.IndexArrayName);
+  w.Put(static_cast<std::int32_t>(rs::MaterialFieldCount));
+  for (const rs::MaterialFieldInfo& f : rs::MaterialFields)
+  {
+    w.Put(std::string(f.name));
+    w.Put(s.MaterialArrays[static_cast<int>(f.field)]);
+  }
   w.Put(s.StepSize);
   w.Put(s.GradientSmoothing);
   w.Put(static_cast<std::int32_t>(s.Environment));
@@ -273,9 +276,24 @@ bool vtkRSSceneRecord::Read(vtkFieldData* fd)
       return false;
     }
   }
-  r.Get(s.ScatteringArrayName);
-  r.Get(s.AbsorptionArrayName);
-  r.Get(s.IndexArrayName);
+  // (key, name) pairs: a field the record does not name has no array; a
+  // key this version does not know is skipped.
+  std::int32_t nFields = 0;
+  r.Get(nFields);
+  s.MaterialArrays = rs::MaterialArrayNames();
+  for (std::int32_t i = 0; r.Ok && i < nFields; ++i)
+  {
+    std::string key, name;
+    r.Get(key);
+    r.Get(name);
+    for (const rs::MaterialFieldInfo& f : rs::MaterialFields)
+    {
+      if (key == f.name)
+      {
+        s.MaterialArrays[static_cast<int>(f.field)] = name;
+      }
+    }
+  }
   r.Get(s.StepSize);
   r.Get(s.GradientSmoothing);
   r.Get(environment);
@@ -427,8 +445,12 @@ void vtkRSSceneRecord::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Version: " << GetVersion() << "\n";
   os << indent << "Lights: " << s.Lights.size() << "\n";
   os << indent << "GroundPlane: " << (s.HavePlane ? "yes" : "no") << "\n";
-  os << indent << "MaterialArrays: '" << s.ScatteringArrayName << "', '" << s.AbsorptionArrayName
-     << "', '" << s.IndexArrayName << "'\n";
+  os << indent << "MaterialArrays:";
+  for (const std::string& name : s.MaterialArrays)
+  {
+    os << " '" << name << "'";
+  }
+  os << "\n";
   os << indent << "StepSize: " << s.StepSize << "\n";
   os << indent << "GradientSmoothing: " << s.GradientSmoothing << "\n";
   os << indent << "Environment: "

@@ -4,7 +4,10 @@
  *
  * What a renderer needs to redo the view pass from the filter's port 0
  * alone: the lights (the environment's lights included), the ground plane
- * (origin, normal) and its deposit map, the names of the material arrays,
+ * (origin, normal) and its deposit map, the names of the material arrays
+ * (as pairs of the field's key in rs::MaterialFields and the array's name, so
+ * that a field added later leaves older records readable: a key the record
+ * lacks means no array),
  * the ray-equation settings (StepSize, GradientSmoothing) and the
  * environment map's source. Write() stores it in a field data as ONE array,
  * GetArrayName() ("RefractiveScatteringScene"): unsigned chars holding a tag,
@@ -68,9 +71,8 @@ public:
     bool HavePlane = false;
     rs::GroundPlane Plane;        // origin and normal; the shading is the renderer's
     rs::PlaneIrradiance PlaneMap; // the deposits on the plane
-    std::string ScatteringArrayName = "sigma_s";
-    std::string AbsorptionArrayName = "sigma_a";
-    std::string IndexArrayName; // empty: n = 1
+    // The array read per material field (rs::MaterialFields); empty: none (n = 1).
+    rs::MaterialArrayNames MaterialArrays{ { "sigma_s", "sigma_a", "" } };
     double StepSize = 0.5;
     double GradientSmoothing = 1.0;
     int Environment = NO_ENVIRONMENT;

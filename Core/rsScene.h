@@ -56,6 +56,86 @@ struct MaterialVolume
   const float* n = nullptr;
 };
 
+/**
+ * The material fields, in the order of MaterialFields. Their values are the
+ * index of the array-name slot everywhere names are kept per field (the
+ * filter's SetMaterialArrayName, MaterialArrayNames, the scene record).
+ */
+enum class MaterialField : int
+{
+  SigmaS = 0, //!< scattering coefficient sigma_s
+  SigmaA = 1, //!< absorption coefficient sigma_a
+  N = 2       //!< refractive index n
+};
+constexpr int MaterialFieldCount = 3;
+
+/** How the Init pass hands a material field to the kernels. */
+enum class FieldUpload : int
+{
+  PerVoxelLength, //!< a coefficient per world unit: one float4 per point, times h (per voxel
+                  //!< length)
+  AsIs,           //!< one float4 per point as given (RGB; a 1-component field fills all three)
+  Index //!< the refractive index: its own smoothing and gradient in the Init pass (rsInit.cl)
+};
+
+/** What the adapters and the Init pass need to know of one material field. */
+struct MaterialFieldInfo
+{
+  MaterialField field;
+  const char* name;   //!< default array name; the field's key in the scene record
+  const char* role;   //!< the field in messages, e.g. "Scattering (sigma_s)"
+  int components;     //!< floats per point: 3 (RGB; a 1-component array fills all three) or 1
+  bool required;      //!< absent or unnamed: an error; else the pointer stays null
+  float neutral;      //!< the value where an optional field is absent
+  FieldUpload upload; //!< its buffer on the device (rs::device::PreparedVolume)
+  const float* MaterialVolume::*values; //!< where a volume keeps the field's values
+};
+
+/**
+ * The one list of material fields, iterated by the array reader
+ * (vtkRSMaterialArrays), the scene record and the filter's and representation's
+ * array names, and by the Init pass, which uploads every PerVoxelLength and
+ * AsIs field into a float4 buffer of its own. A new field is a member of
+ * MaterialVolume and a row here; an optional field that is absent leaves its
+ * pointer null, and its buffer holds the field's neutral value.
+ */
+inline constexpr std::array<MaterialFieldInfo, MaterialFieldCount> MaterialFields{ {
+  { MaterialField::SigmaS, "sigma_s", "Scattering (sigma_s)", 3, true, 0.0f,
+    FieldUpload::PerVoxelLength, &MaterialVolume::sigma_s },
+  { MaterialField::SigmaA, "sigma_a", "Absorption (sigma_a)", 3, true, 0.0f,
+    FieldUpload::PerVoxelLength, &MaterialVolume::sigma_a },
+  { MaterialField::N, "n", "RefractiveIndex (n)", 1, false, 1.0f, FieldUpload::Index,
+    &MaterialVolume::n },
+} };
+
+static_assert(
+  []
+  {
+    for (int i = 0; i < MaterialFieldCount; ++i)
+    {
+      if (static_cast<int>(MaterialFields[i].field) != i)
+      {
+        return false;
+      }
+    }
+    return true;
+  }(),
+  "MaterialFields lists the fields in the order of MaterialField");
+
+/** Array names per material field (index: MaterialField); empty: none. */
+using MaterialArrayNames = std::array<std::string, MaterialFieldCount>;
+
+/** The default array name of every field (MaterialFieldInfo::name). */
+inline MaterialArrayNames DefaultMaterialArrayNames()
+{
+  MaterialArrayNames names;
+  for (const MaterialFieldInfo& f : MaterialFields)
+  {
+    names[static_cast<int>(f.field)] = f.name;
+  }
+  return names;
+}
+
 /** A light in physical units. */
 struct Light
 {

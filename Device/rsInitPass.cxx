@@ -96,12 +96,18 @@ rs_volume PreparedVolume::Geometry(double stepSize) const
 std::uint64_t InitPass::Bytes(const Grid& g, int pad)
 {
   const PaddedCounts c(g, pad);
-  // sigma_s, sigma_a, n at the points; the two scratch grids of n, grad n,
-  // the medium and dilated flags at the padded points; cells, bricks; the
-  // marching's two fixed-point accumulators (3 channels per point).
-  return 2 * Payload<cl_float4>(c.n) + Payload<cl_float>(c.n) + 2 * Payload<cl_float>(c.np) +
-    Payload<cl_float4>(c.np) + 2 * Payload<cl_uchar>(c.np) + Payload<cl_uchar>(c.nc) +
-    Payload<cl_uchar>(c.nb) + 2 * Payload<cl_ulong>(3 * c.n);
+  // The float4 fields (sigma_s, sigma_a) and n at the points; the two
+  // scratch grids of n, grad n, the medium and dilated flags at the padded
+  // points; cells, bricks; the marching's two fixed-point accumulators (3
+  // channels per point).
+  std::uint64_t float4Fields = 0;
+  for (const MaterialFieldInfo& f : MaterialFields)
+  {
+    float4Fields += f.upload != FieldUpload::Index ? 1 : 0;
+  }
+  return float4Fields * Payload<cl_float4>(c.n) + Payload<cl_float>(c.n) +
+    2 * Payload<cl_float>(c.np) + Payload<cl_float4>(c.np) + 2 * Payload<cl_uchar>(c.np) +
+    Payload<cl_uchar>(c.nc) + Payload<cl_uchar>(c.nb) + 2 * Payload<cl_ulong>(3 * c.n);
 }
 
 //------------------------------------------------------------------------------
@@ -113,8 +119,11 @@ std::string InitPass::Signature(
   os << deviceKey << '|' << s.materialVersion << '|' << m.grid.dims[0] << ',' << m.grid.dims[1]
      << ',' << m.grid.dims[2] << '|' << m.grid.origin.x << ',' << m.grid.origin.y << ','
      << m.grid.origin.z << '|' << m.grid.spacing.x << ',' << m.grid.spacing.y << ','
-     << m.grid.spacing.z << '|' << s.gradientSmoothing << '|' << static_cast<const void*>(m.sigma_s)
-     << static_cast<const void*>(m.sigma_a) << static_cast<const void*>(m.n);
+     << m.grid.spacing.z << '|' << s.gradientSmoothing << '|';
+  for (const MaterialFieldInfo& f : MaterialFields)
+  {
+    os << static_cast<const void*>(m.*f.values);
+  }
   return os.str();
 }
 
@@ -154,27 +163,36 @@ PreparedVolume InitPass::Run(const MaterialVolume& m, const TransportSettings& s
     throw Failure(os.str());
   }
 
-  // Coefficients per h, as float4 (RGB + pad).
-  std::vector<cl_float4> ss(n), sa(n);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    ss[i] =
-      Float4(m.sigma_s[3 * i] * vol.h, m.sigma_s[3 * i + 1] * vol.h, m.sigma_s[3 * i + 2] * vol.h);
-    sa[i] =
-      Float4(m.sigma_a[3 * i] * vol.h, m.sigma_a[3 * i + 1] * vol.h, m.sigma_a[3 * i + 2] * vol.h);
-  }
-  std::vector<float> nIn(m.n ? std::vector<float>(m.n, m.n + n) : std::vector<float>(n, 1.0f));
-
   cl::CommandQueue& q = ctx.Queue();
-  vol.sigmaS = CLBuffer<cl_float4>(ctx, "sigma_s", n, CL_MEM_READ_ONLY);
-  vol.sigmaA = CLBuffer<cl_float4>(ctx, "sigma_a", n, CL_MEM_READ_ONLY);
+  // Every float4 field as RGB + pad; coefficients per h.
+  std::vector<cl_float4> values(n);
+  for (const MaterialFieldInfo& f : MaterialFields)
+  {
+    if (f.upload == FieldUpload::Index)
+    {
+      continue;
+    }
+    const float* v = m.*f.values;
+    const double scale = f.upload == FieldUpload::PerVoxelLength ? vol.h : 1.0;
+    const int nc = f.components;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      values[i] = v ? Float4(v[nc * i] * scale, v[nc * i + (nc > 1 ? 1 : 0)] * scale,
+                        v[nc * i + (nc > 1 ? 2 : 0)] * scale)
+                    : Float4(f.neutral, f.neutral, f.neutral);
+    }
+    CLBuffer<cl_float4>& buffer = vol.fields[static_cast<int>(f.field)];
+    buffer = CLBuffer<cl_float4>(ctx, f.name, n, CL_MEM_READ_ONLY);
+    buffer.Write(q, values, true); // blocking: `values` is reused for the next field
+  }
+  const float* index = m.*MaterialFields[static_cast<int>(MaterialField::N)].values;
+  std::vector<float> nIn(
+    index ? std::vector<float>(index, index + n) : std::vector<float>(n, 1.0f));
   vol.nRaw = CLBuffer<cl_float>(ctx, "n", n, CL_MEM_READ_ONLY);
   vol.gradN = CLBuffer<cl_float4>(ctx, "grad_n", c.np);
   vol.flag = CLBuffer<cl_uchar>(ctx, "flag", c.np);
   vol.cellOcc = CLBuffer<cl_uchar>(ctx, "cell_occ", c.nc);
   vol.brickOcc = CLBuffer<cl_uchar>(ctx, "brick_occ", c.nb);
-  vol.sigmaS.Write(q, ss);
-  vol.sigmaA.Write(q, sa);
   vol.nRaw.Write(q, nIn);
   this->Launch(vol, GaussianWeights(settings.gradientSmoothing), seconds);
   return vol;
@@ -229,7 +247,8 @@ void InitPass::Launch(PreparedVolume& vol, const std::vector<float>& weights, do
   run(grad, padRange);
 
   cl::Kernel med(program, "rs_medium_points");
-  SetArgs(med, vol.sigmaS, vol.sigmaA, vol.gradN, medium, p);
+  SetArgs(
+    med, vol.Field(MaterialField::SigmaS), vol.Field(MaterialField::SigmaA), vol.gradN, medium, p);
   run(med, padRange);
 
   cl::Kernel dil(program, "rs_dilate");

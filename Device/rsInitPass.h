@@ -17,6 +17,7 @@
 #include "rsScene.h"
 #include "rsSettings.h"
 
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -34,13 +35,19 @@ struct PreparedVolume
   int cd[3] = { 0, 0, 0 }; // padded cells
   int bd[3] = { 0, 0, 0 }; // bricks
   double h = 1.0;
-  glm::dvec3 originPad{ 0.0 };        // world position of padded point (0,0,0)
-  glm::dvec3 spacingK{ 1.0 };         // spacing / h
-  CLBuffer<cl_float4> sigmaS, sigmaA; // per h, at the material points
-  CLBuffer<cl_float> nRaw;            // n at the material points (unsmoothed), for the lattice
-  CLBuffer<cl_float4> gradN;          // grad of the smoothed n at the padded points
+  glm::dvec3 originPad{ 0.0 }; // world position of padded point (0,0,0)
+  glm::dvec3 spacingK{ 1.0 };  // spacing / h
+  // Per material field with a float4 upload (FieldUpload), at the material points.
+  std::array<CLBuffer<cl_float4>, MaterialFieldCount> fields;
+  CLBuffer<cl_float> nRaw;   // n at the material points (unsmoothed), for the lattice
+  CLBuffer<cl_float4> gradN; // grad of the smoothed n at the padded points
   CLBuffer<cl_uchar> flag, cellOcc, brickOcc;
 
+  /** The float4 buffer of field `f` (empty for FieldUpload::Index: see nRaw and gradN). */
+  const CLBuffer<cl_float4>& Field(MaterialField f) const
+  {
+    return this->fields[static_cast<int>(f)];
+  }
   cl_int4 Dims() const;
   cl_float4 Spacing() const;
   /** Ray-equation steps at most: 16 crossings of the padded grid. */

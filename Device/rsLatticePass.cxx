@@ -119,7 +119,7 @@ void LatticePass::Setup(const PreparedVolume& vol, const MaterialVolume& m,
   this->debt = CLBuffer<cl_float4>(ctx, "debt", l.f);
   this->debt.Fill(q, zero);
   this->spill = CLBuffer<cl_float4>(ctx, "spill", l.perPoint);
-  this->sigmaS = vol.sigmaS;
+  this->sigmaS = vol.Field(MaterialField::SigmaS);
   this->phi = CLBuffer<cl_float4>(ctx, "phi", l.perPoint);
   this->phiC = CLBuffer<cl_float4>(ctx, "phi_c", l.perPoint);
   this->dphi = CLBuffer<cl_float4>(ctx, "dphi", l.perPoint);
@@ -132,8 +132,8 @@ void LatticePass::Setup(const PreparedVolume& vol, const MaterialVolume& m,
     b->Fill(q, zero);
   }
   const std::size_t n = this->count;
-  SetArgs(
-    this->kParams, vol.sigmaS, vol.sigmaA, vol.nRaw, this->P0, this->P1, this->P2, this->Params());
+  SetArgs(this->kParams, vol.Field(MaterialField::SigmaS), vol.Field(MaterialField::SigmaA),
+    vol.nRaw, this->P0, this->P1, this->P2, this->Params());
   q.enqueueNDRangeKernel(this->kParams, cl::NullRange, cl::NDRange(RoundUp(n, 64)));
   SetArgs(this->kSpill, this->P0, this->sigmaS, this->spill, this->Params());
   q.enqueueNDRangeKernel(

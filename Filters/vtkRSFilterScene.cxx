@@ -67,7 +67,7 @@ std::array<double, 12> vtkRSFilterScene::LightRow(const rs::Light& l)
 //------------------------------------------------------------------------------
 bool vtkRSFilterScene::Build(vtkRefractiveScatteringFilter* filter,
   const std::vector<std::array<double, 12>>& additionalLights, const rs::MaterialVolume& material,
-  const std::string& indexArrayName, vtkImageData* environmentInput)
+  const rs::MaterialArrayNames& materialArrays, vtkImageData* environmentInput)
 {
   this->Scene = vtkRSSceneRecord::Scene();
   this->Environment = rs::EnvironmentMap();
@@ -87,9 +87,7 @@ bool vtkRSFilterScene::Build(vtkRefractiveScatteringFilter* filter,
   this->BuildSettings(filter);
   this->BuildView(filter);
   vtkRSSceneRecord::Scene& s = this->Scene;
-  s.ScatteringArrayName = filter->GetScatteringArrayName();
-  s.AbsorptionArrayName = filter->GetAbsorptionArrayName();
-  s.IndexArrayName = indexArrayName;
+  s.MaterialArrays = materialArrays;
   s.StepSize = filter->GetStepSize();
   s.GradientSmoothing = filter->GetGradientSmoothing();
   s.EnvironmentUp = this->Environment.up;

@@ -38,15 +38,15 @@ public:
 
   /**
    * Builds the scene of `filter` around `material`: `additionalLights` are
-   * the filter's AddAdditionalLight() rows, `indexArrayName` the index array
-   * read (empty: none), `environmentInput` the image on input port 1 (or
+   * the filter's AddAdditionalLight() rows, `materialArrays` the arrays read
+   * per material field (empty: none), `environmentInput` the image on input port 1 (or
    * null). Returns false with Error set when a light, the plane, the
    * environment or the lights as a whole are invalid. Warnings collects
    * what is valid but probably unintended.
    */
   bool Build(vtkRefractiveScatteringFilter* filter,
     const std::vector<std::array<double, 12>>& additionalLights, const rs::MaterialVolume& material,
-    const std::string& indexArrayName, vtkImageData* environmentInput);
+    const rs::MaterialArrayNames& materialArrays, vtkImageData* environmentInput);
 
   /** A light as the 12 numbers of AddAdditionalLight(). */
   static std::array<double, 12> LightRow(const rs::Light& light);

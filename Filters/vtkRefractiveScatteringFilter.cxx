@@ -41,14 +41,17 @@ struct MaterialKey
 {
   const vtkImageData* Input = nullptr;
   vtkMTimeType InputMTime = 0;
-  std::string Scattering, Absorption, Index;
+  rs::MaterialArrayNames Arrays;
 
   bool operator==(const MaterialKey& o) const
   {
-    return std::tie(this->Input, this->InputMTime, this->Scattering, this->Absorption,
-             this->Index) == std::tie(o.Input, o.InputMTime, o.Scattering, o.Absorption, o.Index);
+    return std::tie(this->Input, this->InputMTime, this->Arrays) ==
+      std::tie(o.Input, o.InputMTime, o.Arrays);
   }
 };
+
+static_assert(vtkRefractiveScatteringFilter::MATERIAL_FIELD_COUNT == rs::MaterialFieldCount,
+  "the filter's MaterialFields name every field of rs::MaterialFields");
 
 /**
  * Everything the light pass's result depends on: the material's version,
@@ -109,6 +112,7 @@ struct vtkRefractiveScatteringFilter::vtkInternals
   // The material of the last execution (kept so that the core can reuse the
   // volume it prepared on the device), what it was read from and its
   // version (TransportSettings::materialVersion). Empty key: none valid.
+  rs::MaterialArrayNames ArrayNames = rs::DefaultMaterialArrayNames();
   std::optional<MaterialKey> MaterialRead;
   std::uint64_t MaterialVersion = 0;
   vtkNew<vtkRSMaterialArrays> Material;
@@ -127,9 +131,6 @@ struct vtkRefractiveScatteringFilter::vtkInternals
 vtkRefractiveScatteringFilter::vtkRefractiveScatteringFilter()
   : Internals(new vtkInternals)
 {
-  this->SetScatteringArrayName("sigma_s");
-  this->SetAbsorptionArrayName("sigma_a");
-  this->SetRefractiveIndexArrayName("n");
   this->SetDevice("auto");
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
@@ -138,11 +139,31 @@ vtkRefractiveScatteringFilter::vtkRefractiveScatteringFilter()
 //------------------------------------------------------------------------------
 vtkRefractiveScatteringFilter::~vtkRefractiveScatteringFilter()
 {
-  this->SetScatteringArrayName(nullptr);
-  this->SetAbsorptionArrayName(nullptr);
-  this->SetRefractiveIndexArrayName(nullptr);
   this->SetDevice(nullptr);
   this->SetEnvironmentFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkRefractiveScatteringFilter::SetMaterialArrayName(int field, const char* name)
+{
+  if (field < 0 || field >= rs::MaterialFieldCount)
+  {
+    return;
+  }
+  std::string& slot = this->Internals->ArrayNames[field];
+  const std::string value = name ? name : "";
+  if (slot != value)
+  {
+    slot = value;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkRefractiveScatteringFilter::GetMaterialArrayName(int field) const
+{
+  return field >= 0 && field < rs::MaterialFieldCount ? this->Internals->ArrayNames[field].c_str()
+                                                      : nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -410,8 +431,8 @@ int vtkRefractiveScatteringFilter::RequestData(
 
   // The scene of the properties, placed around the material.
   vtkRSFilterScene scene;
-  const bool built = scene.Build(this, I.AdditionalLights, material,
-    I.Material->GetHasIndex() ? this->RefractiveIndexArrayName : "", envInput);
+  const bool built =
+    scene.Build(this, I.AdditionalLights, material, I.Material->GetFoundNames(), envInput);
   for (const std::string& warning : scene.Warnings)
   {
     vtkWarningMacro(<< warning);
@@ -475,12 +496,6 @@ bool vtkRefractiveScatteringFilter::ValidateInput(vtkImageData* input)
                   "volume onto an axis-aligned grid first.");
     return false;
   }
-  if (!this->ScatteringArrayName || !*this->ScatteringArrayName || !this->AbsorptionArrayName ||
-    !*this->AbsorptionArrayName)
-  {
-    vtkErrorMacro("Both the Scattering and the Absorption arrays must be named.");
-    return false;
-  }
   return true;
 }
 
@@ -490,17 +505,14 @@ bool vtkRefractiveScatteringFilter::UpdateMaterial(vtkImageData* input)
   // The material arrays are read again only when the input or the array
   // names changed (MaterialKey); a new material invalidates the light pass.
   vtkInternals& I = *this->Internals;
-  const MaterialKey key{ input, input->GetMTime(), this->ScatteringArrayName,
-    this->AbsorptionArrayName,
-    this->RefractiveIndexArrayName ? this->RefractiveIndexArrayName : "" };
+  const MaterialKey key{ input, input->GetMTime(), I.ArrayNames };
   if (I.MaterialRead && *I.MaterialRead == key)
   {
     return true;
   }
   I.MaterialRead.reset();
   I.LightRun.reset();
-  if (!I.Material->Read(input, this->ScatteringArrayName, this->AbsorptionArrayName,
-        this->RefractiveIndexArrayName))
+  if (!I.Material->Read(input, I.ArrayNames))
   {
     vtkErrorMacro("Bad input: " << I.Material->GetLastError() << ".");
     return false;
@@ -582,9 +594,11 @@ void vtkRefractiveScatteringFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   auto str = [](const char* s) { return s ? s : "(none)"; };
-  os << indent << "ScatteringArrayName: " << str(this->ScatteringArrayName) << "\n";
-  os << indent << "AbsorptionArrayName: " << str(this->AbsorptionArrayName) << "\n";
-  os << indent << "RefractiveIndexArrayName: " << str(this->RefractiveIndexArrayName) << "\n";
+  for (const rs::MaterialFieldInfo& f : rs::MaterialFields)
+  {
+    const std::string& name = this->Internals->ArrayNames[static_cast<int>(f.field)];
+    os << indent << f.role << " array: " << (name.empty() ? "(none)" : name) << "\n";
+  }
   os << indent << "Lights: " << this->GetNumberOfLights() << "\n";
   os << indent << "AdditionalLights: " << this->GetNumberOfAdditionalLights() << "\n";
   os << indent << "KeyLight: " << (this->KeyLight ? "On" : "Off") << "\n";

@@ -107,18 +107,45 @@ public:
     SPOT = 2
   };
 
+  /**
+   * The material fields (the values of rs::MaterialField, in the order of
+   * rs::MaterialFields).
+   */
+  enum MaterialFields
+  {
+    SCATTERING = 0,       //!< sigma_s
+    ABSORPTION = 1,       //!< sigma_a
+    REFRACTIVE_INDEX = 2, //!< n
+    MATERIAL_FIELD_COUNT = 3
+  };
+
   ///@{
   /**
-   * Names of the material arrays. Defaults: "sigma_s", "sigma_a" and "n".
-   * A missing scattering or absorption array is an error (no fallback to the
-   * active scalars); a missing or empty refractive-index name means n = 1.
+   * The name of the array read for material field `field` (MaterialFields).
+   * Defaults: each field's default name in rs::MaterialFields ("sigma_s",
+   * "sigma_a", "n"). A missing scattering or absorption array is an error (no
+   * fallback to the active scalars); a missing or empty refractive-index name
+   * means n = 1. A null name is the empty name; a field outside
+   * MaterialFields is ignored (the getter returns null).
    */
-  vtkSetStringMacro(ScatteringArrayName);
-  vtkGetStringMacro(ScatteringArrayName);
-  vtkSetStringMacro(AbsorptionArrayName);
-  vtkGetStringMacro(AbsorptionArrayName);
-  vtkSetStringMacro(RefractiveIndexArrayName);
-  vtkGetStringMacro(RefractiveIndexArrayName);
+  void SetMaterialArrayName(int field, const char* name);
+  const char* GetMaterialArrayName(int field) const;
+  ///@}
+
+  ///@{
+  /** The material arrays by field (SetMaterialArrayName). */
+  void SetScatteringArrayName(const char* name) { this->SetMaterialArrayName(SCATTERING, name); }
+  const char* GetScatteringArrayName() const { return this->GetMaterialArrayName(SCATTERING); }
+  void SetAbsorptionArrayName(const char* name) { this->SetMaterialArrayName(ABSORPTION, name); }
+  const char* GetAbsorptionArrayName() const { return this->GetMaterialArrayName(ABSORPTION); }
+  void SetRefractiveIndexArrayName(const char* name)
+  {
+    this->SetMaterialArrayName(REFRACTIVE_INDEX, name);
+  }
+  const char* GetRefractiveIndexArrayName() const
+  {
+    return this->GetMaterialArrayName(REFRACTIVE_INDEX);
+  }
   ///@}
 
   ///@{
@@ -539,12 +566,9 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  char* ScatteringArrayName = nullptr;      // sigma_s array
-  char* AbsorptionArrayName = nullptr;      // sigma_a array
-  char* RefractiveIndexArrayName = nullptr; // n array
-  bool KeyLight = true;                     // use the Light* key light
-  bool AutoLight = true;                    // place the key light from the bounds
-  int LightType = DIRECTIONAL;              // key light type
+  bool KeyLight = true;        // use the Light* key light
+  bool AutoLight = true;       // place the key light from the bounds
+  int LightType = DIRECTIONAL; // key light type
   double LightPosition[3] = { 0.0, 0.0, 1.0 };
   double LightFocalPoint[3] = { 0.0, 0.0, 0.0 };
   double LightColor[3] = { 1.0, 1.0, 1.0 };

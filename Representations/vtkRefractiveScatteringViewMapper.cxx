@@ -361,8 +361,7 @@ std::string vtkRefractiveScatteringViewMapper::ReadInput(vtkImageData* input)
     return I.Record->GetLastError();
   }
   const vtkRSSceneRecord::Scene& scene = I.Record->GetScene();
-  if (!I.Arrays->Read(input, scene.ScatteringArrayName.c_str(), scene.AbsorptionArrayName.c_str(),
-        scene.IndexArrayName.c_str()))
+  if (!I.Arrays->Read(input, scene.MaterialArrays))
   {
     return I.Arrays->GetLastError();
   }

@@ -69,7 +69,7 @@ int TestRSMaterialArrays(int, char*[])
     AddArray<vtkDoubleArray>(image->GetPointData(), "n", 1, np, 0.0);
     const vtkMTimeType before = image->GetMTime();
     vtkNew<vtkRSMaterialArrays> reader;
-    const bool ok = reader->Read(image, "s", "a", "n");
+    const bool ok = reader->Read(image, { "s", "a", "n" });
     Check(ok && reader->GetLastError().empty(), "any-type point arrays are read");
     Check(image->GetMTime() == before, "the image is not modified");
     const rs::MaterialVolume m = reader->GetMaterial();
@@ -89,7 +89,8 @@ int TestRSMaterialArrays(int, char*[])
     }
     Check(grey, "a 1-component unsigned char array fills the three channels");
     Check(rgb, "a 3-component short array keeps its channels");
-    Check(reader->GetHasIndex() && m.n != nullptr && m.n[3] == 0.0f, "the index array is read");
+    Check(reader->GetHasField(rs::MaterialField::N) && m.n != nullptr && m.n[3] == 0.0f,
+      "the index array is read");
   }
 
   // Cell data is averaged to the points.
@@ -103,9 +104,10 @@ int TestRSMaterialArrays(int, char*[])
     image->GetCellData()->AddArray(s);
     AddArray<vtkDoubleArray>(image->GetPointData(), "sigma_a", 3, image->GetNumberOfPoints(), 1.0);
     vtkNew<vtkRSMaterialArrays> reader;
-    const bool ok = reader->Read(image, "sigma_s", "sigma_a", "n");
+    const bool ok = reader->Read(image, { "sigma_s", "sigma_a", "n" });
     const rs::MaterialVolume m = reader->GetMaterial();
-    Check(ok && !reader->GetHasIndex() && m.n == nullptr, "an absent index array means n = 1");
+    Check(ok && !reader->GetHasField(rs::MaterialField::N) && m.n == nullptr,
+      "an absent index array means n = 1");
     Check(ok && m.sigma_s[0] == 2.0f && m.sigma_s[3 * 1] == 3.0f && m.sigma_s[3 * 2] == 4.0f,
       "cell data averaged to the points (2, mean 3, 4)");
   }
@@ -123,28 +125,28 @@ int TestRSMaterialArrays(int, char*[])
     str->SetNumberOfValues(np);
     image->GetPointData()->AddArray(str);
     vtkNew<vtkRSMaterialArrays> reader;
-    Check(!reader->Read(image, "s", "absent", nullptr) &&
+    Check(!reader->Read(image, { "s", "absent", "" }) &&
         Contains(reader->GetLastError(), "'absent' is not in the input") &&
         Contains(reader->GetLastError(), "'s'") && reader->GetMaterial().sigma_s == nullptr,
       "a missing array is refused, naming the arrays present");
     Check(
-      !reader->Read(image, "s", "text", nullptr) && Contains(reader->GetLastError(), "not numeric"),
+      !reader->Read(image, { "s", "text", "" }) && Contains(reader->GetLastError(), "not numeric"),
       "a string array is refused");
     Check(
-      !reader->Read(image, "two", "s", nullptr) && Contains(reader->GetLastError(), "2 components"),
+      !reader->Read(image, { "two", "s", "" }) && Contains(reader->GetLastError(), "2 components"),
       "a 2-component array is refused");
-    Check(!reader->Read(image, "short", "s", nullptr) && Contains(reader->GetLastError(), "tuples"),
+    Check(!reader->Read(image, { "short", "s", "" }) && Contains(reader->GetLastError(), "tuples"),
       "a wrong number of tuples is refused");
-    Check(!reader->Read(image, "s", "s", "rgb") &&
+    Check(!reader->Read(image, { "s", "s", "rgb" }) &&
         Contains(reader->GetLastError(), "RefractiveIndex (n)"),
       "a 3-component index is refused");
-    Check(!reader->Read(image, "s", "", nullptr) && Contains(reader->GetLastError(), "named"),
+    Check(!reader->Read(image, { "s", "", "" }) && Contains(reader->GetLastError(), "named"),
       "an unnamed absorption array is refused");
     vtkNew<vtkImageData> flat;
     flat->SetDimensions(4, 4, 1);
-    Check(!reader->Read(flat, "s", "s", nullptr) && Contains(reader->GetLastError(), "3D"),
+    Check(!reader->Read(flat, { "s", "s", "" }) && Contains(reader->GetLastError(), "3D"),
       "a 2D image is refused");
-    Check(!reader->Read(nullptr, "s", "s", nullptr), "no image is refused");
+    Check(!reader->Read(nullptr, { "s", "s", "" }), "no image is refused");
     std::string error;
     bool missing = false;
     std::vector<float> out;

@@ -50,9 +50,7 @@ vtkRSSceneRecord::Scene MakeScene()
   s.PlaneMap.nu = 2;
   s.PlaneMap.nv = 3;
   s.PlaneMap.irradiance = { 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18 };
-  s.ScatteringArrayName = "density";
-  s.AbsorptionArrayName = "absorb";
-  s.IndexArrayName = "";
+  s.MaterialArrays = { "density", "absorb", "" };
   s.StepSize = 0.25;
   s.GradientSmoothing = 2.0;
   s.Environment = vtkRSSceneRecord::ENVIRONMENT_FILE;
@@ -77,12 +75,11 @@ bool Same(const vtkRSSceneRecord::Scene& x, const vtkRSSceneRecord::Scene& y)
     x.Plane.normal == y.Plane.normal && x.PlaneMap.origin == y.PlaneMap.origin &&
     x.PlaneMap.texel == y.PlaneMap.texel && x.PlaneMap.nu == y.PlaneMap.nu &&
     x.PlaneMap.nv == y.PlaneMap.nv && x.PlaneMap.irradiance == y.PlaneMap.irradiance &&
-    x.ScatteringArrayName == y.ScatteringArrayName &&
-    x.AbsorptionArrayName == y.AbsorptionArrayName && x.IndexArrayName == y.IndexArrayName &&
-    x.StepSize == y.StepSize && x.GradientSmoothing == y.GradientSmoothing &&
-    x.Environment == y.Environment && x.EnvironmentFileName == y.EnvironmentFileName &&
-    x.EnvironmentHash == y.EnvironmentHash && x.EnvironmentScale == y.EnvironmentScale &&
-    x.EnvironmentUp == y.EnvironmentUp && x.EnvironmentRight == y.EnvironmentRight;
+    x.MaterialArrays == y.MaterialArrays && x.StepSize == y.StepSize &&
+    x.GradientSmoothing == y.GradientSmoothing && x.Environment == y.Environment &&
+    x.EnvironmentFileName == y.EnvironmentFileName && x.EnvironmentHash == y.EnvironmentHash &&
+    x.EnvironmentScale == y.EnvironmentScale && x.EnvironmentUp == y.EnvironmentUp &&
+    x.EnvironmentRight == y.EnvironmentRight;
 }
 
 vtkUnsignedCharArray* RecordArray(vtkFieldData* fd)
@@ -113,10 +110,44 @@ int TestRSSceneRecord(int, char*[])
     const std::uint32_t other = vtkRSSceneRecord::GetVersion() + 1;
     std::memcpy(RecordArray(copy)->GetPointer(8), &other, sizeof(other));
     vtkNew<vtkRSSceneRecord> reader;
-    Check(!reader->Read(copy) && Contains(reader->GetLastError(), "version 2") &&
-        Contains(reader->GetLastError(), "this plugin reads version 1") &&
+    Check(!reader->Read(copy) &&
+        Contains(reader->GetLastError(), ("version " + std::to_string(other)).c_str()) &&
+        Contains(reader->GetLastError(),
+          ("this plugin reads version " + std::to_string(vtkRSSceneRecord::GetVersion()))
+            .c_str()) &&
         reader->GetScene().Lights.empty(),
       "a record of another version is refused with its version number");
+  }
+
+  // The material arrays are (key, name) pairs: a key the reader does not
+  // know is skipped, and a field whose key is missing has no array.
+  {
+    vtkNew<vtkFieldData> withIndex;
+    vtkNew<vtkRSSceneRecord> writer;
+    writer->GetScene() = MakeScene();
+    writer->GetScene().MaterialArrays = { "density", "absorb", "idx" };
+    writer->Write(withIndex);
+    vtkUnsignedCharArray* bytes = RecordArray(withIndex);
+    // The pair ("n", "idx"): 64-bit lengths, then the characters.
+    std::string pair(8 + 1 + 8 + 3, '\0');
+    const std::uint64_t one = 1, three = 3;
+    std::memcpy(&pair[0], &one, 8);
+    pair[8] = 'n';
+    std::memcpy(&pair[9], &three, 8);
+    pair.replace(17, 3, "idx");
+    const std::string record(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+      static_cast<std::size_t>(bytes->GetNumberOfTuples()));
+    const std::size_t at = record.find(pair);
+    Check(at != std::string::npos, "the record holds the pair (n, idx)");
+    if (at != std::string::npos)
+    {
+      bytes->SetValue(static_cast<vtkIdType>(at + 8), 'x'); // the key becomes "x"
+    }
+    vtkNew<vtkRSSceneRecord> reader;
+    const bool ok = reader->Read(withIndex);
+    const rs::MaterialArrayNames expected{ { "density", "absorb", "" } };
+    Check(ok && reader->GetScene().MaterialArrays == expected,
+      "an unknown key is skipped and the field it no longer names has no array");
   }
 
   // A truncated record and a foreign array of the same name are refused.
