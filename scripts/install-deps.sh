@@ -8,7 +8,7 @@ PKGS=(
   cmake ninja-build g++ pkg-config clang-format
   # ParaView 5.11 with its bundled VTK 9.2, and the -dev packages its CMake config asks for
   paraview paraview-dev python3-paraview python3-numpy
-  # plots of the convergence studies (Testing/Validation/make_convergence_plots.py)
+  # plots of the convergence studies (Reference/Testing/Validation/make_convergence_plots.py)
   python3-matplotlib
   qtbase5-dev qttools5-dev qtxmlpatterns5-dev-tools libdouble-conversion-dev liblz4-dev
   libexpat1-dev libpng-dev libjpeg-dev libtiff-dev libxml2-dev libfreetype-dev libglew-dev

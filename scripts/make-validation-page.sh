@@ -5,10 +5,10 @@
 # the paper's Figs. 6 and 7 (make_paper_figures.py) and the convergence studies
 # (make_convergence_plots.py --run: the full sweeps, about 5 minutes on 2 cores).
 # About 8 minutes in all on a 2-core machine; the truth itself is not re-rendered
-# (Testing/Validation/render_mitsuba_truth.sh does that).
+# (Reference/Testing/Validation/render_mitsuba_truth.sh does that).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$(cd "${1:-$root/build}" && pwd)"
-pvpython "$root/Testing/Validation/make_validation_page.py" "$build"
-pvpython "$root/Testing/Validation/make_paper_figures.py" "$build"
-/usr/bin/python3 "$root/Testing/Validation/make_convergence_plots.py" --run "$build"
+pvpython "$root/Reference/Testing/Validation/make_validation_page.py" "$build"
+pvpython "$root/Reference/Testing/Validation/make_paper_figures.py" "$build"
+/usr/bin/python3 "$root/Reference/Testing/Validation/make_convergence_plots.py" --run "$build"

@@ -29,9 +29,9 @@ add_executable(RefractiveScatteringReferenceTests ${reference_test_sources}
 target_link_libraries(RefractiveScatteringReferenceTests PRIVATE RefractiveScatteringReference
   RefractiveScatteringDeviceTesting)
 target_compile_options(RefractiveScatteringReferenceTests PRIVATE ${rs_warning_flags})
-# The scenes and the Mitsuba truth (Testing/Validation) the renderers are compared with.
+# The scenes and the Mitsuba truth (Reference/Testing/Validation) the renderers are compared with.
 target_compile_definitions(RefractiveScatteringReferenceTests PRIVATE
-  RS_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/Testing/Validation")
+  RS_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Validation")
 foreach (test IN LISTS reference_quick_tests reference_validation_tests)
   if (NOT RS_VALIDATION_TESTS AND NOT test IN_LIST reference_quick_tests)
     continue ()
@@ -118,7 +118,7 @@ endforeach ()
 
 # Convergence studies (error against grid size, StepSize, ConvergenceThreshold), the CI
 # subsets; the full sweeps for Documentation/validation.md are
-# Testing/Validation/make_convergence_plots.py --run BUILD_DIR (not tests).
+# Reference/Testing/Validation/make_convergence_plots.py --run BUILD_DIR (not tests).
 foreach (study IN ITEMS resolution stepsize threshold)
   add_test(NAME RefractiveScatteringCore-TestValidationConvergence-${study}
     COMMAND RefractiveScatteringReferenceTests TestValidationConvergence ${study})

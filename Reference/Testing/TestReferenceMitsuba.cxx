@@ -1,6 +1,6 @@
 // The reference renderer against Mitsuba 3's volpath on the index-matched
-// validation scenes (Testing/Validation/scenes.txt; truth images rendered by
-// Testing/Validation/render_mitsuba_truth.py and committed under truth/).
+// validation scenes (Reference/Testing/Validation/scenes.txt; truth images rendered by
+// Reference/Testing/Validation/render_mitsuba_truth.py and committed under truth/).
 //
 // Usage: TestReferenceMitsuba <scene> <samplesPerPixel> [PathTracing|FluenceMarching]
 // Ours is rendered at half the truth's size (64 x 64), the truth box-downsampled
@@ -31,7 +31,7 @@
 #include <vector>
 
 #ifndef RS_VALIDATION_DIR
-#error "RS_VALIDATION_DIR must name Testing/Validation"
+#error "RS_VALIDATION_DIR must name Reference/Testing/Validation"
 #endif
 
 int TestReferenceMitsuba(int argc, char* argv[])

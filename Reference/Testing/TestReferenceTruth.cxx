@@ -1,7 +1,7 @@
 // Regression test of the reference renderer on the refracting validation
 // scenes (Luneburg lens, graded-index scattering sphere) against the truth it
 // rendered itself (RenderReferenceTruth, committed under
-// Testing/Validation/truth/): FluenceMarching at 64 x 64 with other photon
+// Reference/Testing/Validation/truth/): FluenceMarching at 64 x 64 with other photon
 // seeds. Asserted: the grids (sums of sigma_s, sigma_a and n) equal the
 // truth's; chi2 = sum (a - t)^2 / sum (se_a^2 + se_t^2) < 2 over the pixels
 // above 1% of the maximum (se_a covers the pixel jitter only, not our photon
@@ -19,7 +19,7 @@
 #include <vector>
 
 #ifndef RS_VALIDATION_DIR
-#error "RS_VALIDATION_DIR must name Testing/Validation"
+#error "RS_VALIDATION_DIR must name Reference/Testing/Validation"
 #endif
 
 int TestReferenceTruth(int argc, char* argv[])

@@ -2,7 +2,7 @@
 // memory exchanging density through interface buffers, the paper's §III-C)
 // against one global lattice over the volume, "a single light in a
 // homogeneous material", through the whole renderer (light pass, lattice,
-// view pass) on a validation scene of Testing/Validation/scenes.txt.
+// view pass) on a validation scene of Reference/Testing/Validation/scenes.txt.
 //
 // Usage: TestValidationBlocked <scene> <spp> <convergedRmseLimit>
 //          <convergedEnergyLimit> <steps> [<steps> ...]
@@ -25,7 +25,7 @@
 // The marching pass is bit-for-bit repeatable, so the direct irradiance is the
 // same in every run and the images differ only by the lattice.
 //
-// Printed for Documentation/validation.md (Testing/Validation/make_paper_figures.py):
+// Printed for Documentation/validation.md (Reference/Testing/Validation/make_paper_figures.py):
 // FIG6,<scene>,<steps or converged>,<relative RMSE>,<image energy ratio>,
 // <scattered-fluence ratio>,<global steps>,<blocked steps>,<global s>,<blocked s>.
 // With RS_VALIDATION_OUTPUT set, the 64 x 64 float32 RGB images (row 0 at the
@@ -45,7 +45,7 @@
 #include <vector>
 
 #ifndef RS_VALIDATION_DIR
-#error "RS_VALIDATION_DIR must name Testing/Validation"
+#error "RS_VALIDATION_DIR must name Reference/Testing/Validation"
 #endif
 
 namespace

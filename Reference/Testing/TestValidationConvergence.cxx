@@ -26,7 +26,7 @@
 // rsValidationScenes.h). All runs use the same seed, so runs that differ in
 // one setting trace the same rays where the setting allows. With
 // RS_CONVERGENCE_OUTPUT set to a directory, the study writes <dir>/<study>.csv
-// (Testing/Validation/make_convergence_plots.py makes the plots and the
+// (Reference/Testing/Validation/make_convergence_plots.py makes the plots and the
 // section of Documentation/validation.md from them). The full sweeps also give
 // our noise floor (the RMSE between two seeds / sqrt 2); the truth's comes
 // from its standard errors.
@@ -63,7 +63,7 @@
 #include <vector>
 
 #ifndef RS_VALIDATION_DIR
-#error "RS_VALIDATION_DIR must name Testing/Validation"
+#error "RS_VALIDATION_DIR must name Reference/Testing/Validation"
 #endif
 
 namespace

@@ -25,7 +25,7 @@
 #include <vector>
 
 #ifndef RS_VALIDATION_DIR
-#error "RS_VALIDATION_DIR must name Testing/Validation"
+#error "RS_VALIDATION_DIR must name Reference/Testing/Validation"
 #endif
 
 namespace

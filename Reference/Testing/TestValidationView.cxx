@@ -1,5 +1,5 @@
 // Our renderer (light pass + lattice + view pass, rs::LightTransport) against
-// the ground truth of the validation scenes (Testing/Validation): Mitsuba 3's
+// the ground truth of the validation scenes (Reference/Testing/Validation): Mitsuba 3's
 // volpath for the index-matched scenes, the reference renderer's committed
 // truth for the refracting ones (luneburg_lens, graded_sphere).
 //
@@ -28,7 +28,7 @@
 #include <vector>
 
 #ifndef RS_VALIDATION_DIR
-#error "RS_VALIDATION_DIR must name Testing/Validation"
+#error "RS_VALIDATION_DIR must name Reference/Testing/Validation"
 #endif
 
 int TestValidationView(int argc, char* argv[])

@@ -1,9 +1,9 @@
 /**
  * @file rsValidationScenes.h
- * @brief The validation scenes of Testing/Validation/scenes.txt on the C++ side.
+ * @brief The validation scenes of Reference/Testing/Validation/scenes.txt on the C++ side.
  *
  * Test support (header only). Parses the shared scene file and builds the
- * point-sampled grids with the same rules as Testing/Validation/rs_scenes.py
+ * point-sampled grids with the same rules as Reference/Testing/Validation/rs_scenes.py
  * (see the file's comment); reads the Mitsuba truth images and sidecars, and
  * holds the image metrics of the comparisons.
  */
@@ -298,7 +298,7 @@ inline rs::TransportSettings Settings()
 }
 
 /**
- * The scene `name` of Testing/Validation/scenes.txt (RS_VALIDATION_DIR) into
+ * The scene `name` of Reference/Testing/Validation/scenes.txt (RS_VALIDATION_DIR) into
  * `scene`; false, with an "ERROR: " line printed, when there is none.
  */
 inline bool FindScene(const std::string& name, Scene& scene)

@@ -1,4 +1,4 @@
-"""Parser and grid generator of Testing/Validation/scenes.txt (Python side).
+"""Parser and grid generator of Reference/Testing/Validation/scenes.txt (Python side).
 
 The C++ side (Reference/Testing/rsValidationScenes.h) implements the same rules;
 the truth sidecars record sums of the grids so the C++ test can check that

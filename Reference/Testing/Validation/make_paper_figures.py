@@ -1,6 +1,6 @@
 """Reproduces the paper's Figs. 6 and 7 and writes their section of Documentation/validation.md.
 
-    pvpython Testing/Validation/make_paper_figures.py BUILD_DIR
+    pvpython Reference/Testing/Validation/make_paper_figures.py BUILD_DIR
 
 (python3 works too where the vtkmodules of python3-paraview are importable.)
 Runs the tests' binary `BUILD_DIR/bin/RefractiveScatteringReferenceTests` with the cases
@@ -39,8 +39,8 @@ FIG7_SCENES = ("sphere_spot", "sphere_spot_n13")  # shown when they are validati
 SECTION = "## The paper's Figs. 6 and 7"
 
 build = os.path.abspath(sys.argv[1])
-root = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-validation = os.path.join(root, "Testing", "Validation")
+root = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", ".."))
+validation = os.path.join(root, "Reference", "Testing", "Validation")
 images = os.path.join(root, "Documentation", "images", "validation", "paper")
 os.makedirs(images, exist_ok=True)
 out = os.path.join(build, "paper-figures-output")
@@ -150,7 +150,7 @@ L = [SECTION, "",
      "Regenerate (images, tables and this section) with one command after building",
      "(`ninja -C build RefractiveScatteringReferenceTests`):",
      "",
-     "    pvpython Testing/Validation/make_paper_figures.py build",
+     "    pvpython Reference/Testing/Validation/make_paper_figures.py build",
      "",
      "It runs the tests `RefractiveScatteringCore-TestValidationBlocked-<scene>`",
      "(`Reference/Testing/TestValidationBlocked.cxx`) and `RefractiveScatteringCore-TestValidationView-<scene>`",
@@ -162,7 +162,7 @@ L = [SECTION, "",
      "The paper compares LBL run inside %s-voxel blocks that exchange density through interface" % "4³",
      "buffers (its §III-C) with LBL run globally, for a single light in a homogeneous material at",
      "two albedos. Here: the spheres `sphere_a0500` (albedo 0.5, σt R = 4) and `sphere_a0999`",
-     "(albedo 0.999, σt R = 10) of `Testing/Validation/scenes.txt`, 64³ points, sun light, through",
+     "(albedo 0.999, σt R = 10) of `Reference/Testing/Validation/scenes.txt`, 64³ points, sun light, through",
      "the whole renderer (RaysPerVoxel 16, view pass 64 x 64 at 16 spp; BlockSize 4, StepsPerLaunch",
      "8), global and blocked lattice with the same (bit-for-bit repeatable) marching pass, so the",
      "images differ only by the lattice.",
@@ -214,7 +214,7 @@ L += ["",
       "### Fig. 7: ours against ground truth, a spot-lit homogeneous sphere",
       "",
       "The paper's truth was volumetric photon mapping; ours is Mitsuba 3 `volpath` for the",
-      "index-matched sphere (see `Testing/Validation/README.md`) and the reference renderer",
+      "index-matched sphere (see `Reference/Testing/Validation/README.md`) and the reference renderer",
       "(FluenceMarching) where the sphere refracts. `sphere_spot`: a sphere of radius 0.7, albedo",
       "0.95, σt R = 5, lit by a spot light whose 7° cone lights a patch of its near side;",
       "`sphere_spot_n13`: the same sphere with n = 1.3 inside (its truth rendered by",
@@ -253,7 +253,7 @@ L += ["",
       "The tests `RefractiveScatteringCore-TestValidationView-<scene>` assert the limits in the",
       "last two columns (validation targets: relative RMSE <= 0.10, energy within 5%). The Mitsuba",
       "truth of `sphere_spot` is cross-checked by the reference renderer's PathTracing",
-      "(`TestReferenceMitsuba-sphere_spot-PathTracing`, see `Testing/Validation/README.md`).",
+      "(`TestReferenceMitsuba-sphere_spot-PathTracing`, see `Reference/Testing/Validation/README.md`).",
       ""]
 for r in fig7:
     if abs(r[3] - 1.0) > 0.05 or r[1] > 0.10:
