@@ -122,6 +122,37 @@ static_assert(
   }(),
   "MaterialFields lists the fields in the order of MaterialField");
 
+/**
+ * The plane of field `f` in the device's buffer of material fields: its
+ * index among the fields with a float4 upload (PerVoxelLength, AsIs), in
+ * table order; -1 for FieldUpload::Index. The kernels see the same numbers
+ * as RS_FIELD_<NAME> (rs::device::CLContext generates them from this table).
+ */
+constexpr int MaterialFieldPlane(MaterialField f)
+{
+  int plane = 0;
+  for (const MaterialFieldInfo& info : MaterialFields)
+  {
+    if (info.field == f)
+    {
+      return info.upload == FieldUpload::Index ? -1 : plane;
+    }
+    plane += info.upload == FieldUpload::Index ? 0 : 1;
+  }
+  return -1;
+}
+
+/** The number of planes in the device's buffer of material fields. */
+constexpr int MaterialFieldPlanes()
+{
+  int planes = 0;
+  for (const MaterialFieldInfo& info : MaterialFields)
+  {
+    planes += info.upload == FieldUpload::Index ? 0 : 1;
+  }
+  return planes;
+}
+
 /** Array names per material field (index: MaterialField); empty: none. */
 using MaterialArrayNames = std::array<std::string, MaterialFieldCount>;
 

@@ -3,8 +3,10 @@
 #include "rsCommonKernel.h"
 #include "rsDeviceTypesKernel.h"
 #include "rsLightTransport.h"
+#include "rsScene.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -17,6 +19,31 @@ namespace device
 
 namespace
 {
+/**
+ * RS_FIELD_<NAME> (the field's name in upper case) for every plane of the
+ * buffer of material fields, from rs::MaterialFields: the kernels read a
+ * field with rs_field(fields, RS_FIELD_<NAME>, dims).
+ */
+std::string MaterialFieldDefines()
+{
+  std::string source;
+  for (const MaterialFieldInfo& f : MaterialFields)
+  {
+    const int plane = MaterialFieldPlane(f.field);
+    if (plane < 0)
+    {
+      continue;
+    }
+    std::string name = f.name;
+    for (char& c : name)
+    {
+      c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    }
+    source += "#define RS_FIELD_" + name + " " + std::to_string(plane) + "\n";
+  }
+  return source;
+}
+
 std::string ClErrorName(cl_int code)
 {
   switch (code)
@@ -254,6 +281,13 @@ std::string CLContext::BuildOptions(const Defines& defines) const
 }
 
 //------------------------------------------------------------------------------
+std::string CLContext::ProgramSource(const char* source)
+{
+  return std::string(rsDeviceTypesKernel) + "\n" + MaterialFieldDefines() + rsCommonKernel + "\n" +
+    source;
+}
+
+//------------------------------------------------------------------------------
 cl::Program& CLContext::Program(const char* name, const char* source, const Defines& defines)
 {
   const std::string options = this->BuildOptions(defines);
@@ -263,9 +297,7 @@ cl::Program& CLContext::Program(const char* name, const char* source, const Defi
   {
     return it->second;
   }
-  // The shared types and the prelude, then the pass.
-  cl::Program program(
-    this->Ctx, std::string(rsDeviceTypesKernel) + "\n" + rsCommonKernel + "\n" + source);
+  cl::Program program(this->Ctx, ProgramSource(source));
   try
   {
     program.build({ this->Dev }, options.c_str());

@@ -55,6 +55,13 @@ public:
    */
   cl::Program& Program(const char* name, const char* source, const Defines& defines);
 
+  /**
+   * The whole source of a program of pass file `source`: the shared types
+   * (rsDeviceTypes.h), the material fields' planes (RS_FIELD_<NAME>, from
+   * rs::MaterialFields), the common prelude (rsCommon.cl), then the pass.
+   */
+  static std::string ProgramSource(const char* source);
+
   /** Device memory this context may use (the device's, or the test cap). */
   std::uint64_t MemoryLimit() const;
 

@@ -100,12 +100,7 @@ std::uint64_t InitPass::Bytes(const Grid& g, int pad)
   // scratch grids of n, grad n, the medium and dilated flags at the padded
   // points; cells, bricks; the marching's two fixed-point accumulators (3
   // channels per point).
-  std::uint64_t float4Fields = 0;
-  for (const MaterialFieldInfo& f : MaterialFields)
-  {
-    float4Fields += f.upload != FieldUpload::Index ? 1 : 0;
-  }
-  return float4Fields * Payload<cl_float4>(c.n) + Payload<cl_float>(c.n) +
+  return MaterialFieldPlanes() * Payload<cl_float4>(c.n) + Payload<cl_float>(c.n) +
     2 * Payload<cl_float>(c.np) + Payload<cl_float4>(c.np) + 2 * Payload<cl_uchar>(c.np) +
     Payload<cl_uchar>(c.nc) + Payload<cl_uchar>(c.nb) + 2 * Payload<cl_ulong>(3 * c.n);
 }
@@ -164,8 +159,8 @@ PreparedVolume InitPass::Run(const MaterialVolume& m, const TransportSettings& s
   }
 
   cl::CommandQueue& q = ctx.Queue();
-  // Every float4 field as RGB + pad; coefficients per h.
-  std::vector<cl_float4> values(n);
+  // Every float4 field as RGB + pad, a plane each; coefficients per h.
+  std::vector<cl_float4> values(static_cast<std::size_t>(MaterialFieldPlanes()) * n);
   for (const MaterialFieldInfo& f : MaterialFields)
   {
     if (f.upload == FieldUpload::Index)
@@ -175,16 +170,16 @@ PreparedVolume InitPass::Run(const MaterialVolume& m, const TransportSettings& s
     const float* v = m.*f.values;
     const double scale = f.upload == FieldUpload::PerVoxelLength ? vol.h : 1.0;
     const int nc = f.components;
+    cl_float4* plane = values.data() + static_cast<std::size_t>(MaterialFieldPlane(f.field)) * n;
     for (std::size_t i = 0; i < n; ++i)
     {
-      values[i] = v ? Float4(v[nc * i] * scale, v[nc * i + (nc > 1 ? 1 : 0)] * scale,
-                        v[nc * i + (nc > 1 ? 2 : 0)] * scale)
-                    : Float4(f.neutral, f.neutral, f.neutral);
+      plane[i] = v ? Float4(v[nc * i] * scale, v[nc * i + (nc > 1 ? 1 : 0)] * scale,
+                       v[nc * i + (nc > 1 ? 2 : 0)] * scale)
+                   : Float4(f.neutral, f.neutral, f.neutral);
     }
-    CLBuffer<cl_float4>& buffer = vol.fields[static_cast<int>(f.field)];
-    buffer = CLBuffer<cl_float4>(ctx, f.name, n, CL_MEM_READ_ONLY);
-    buffer.Write(q, values, true); // blocking: `values` is reused for the next field
   }
+  vol.fields = CLBuffer<cl_float4>(ctx, "material_fields", values.size(), CL_MEM_READ_ONLY);
+  vol.fields.Write(q, values, true); // blocking: `values` ends with this function
   const float* index = m.*MaterialFields[static_cast<int>(MaterialField::N)].values;
   std::vector<float> nIn(
     index ? std::vector<float>(index, index + n) : std::vector<float>(n, 1.0f));
@@ -247,8 +242,7 @@ void InitPass::Launch(PreparedVolume& vol, const std::vector<float>& weights, do
   run(grad, padRange);
 
   cl::Kernel med(program, "rs_medium_points");
-  SetArgs(
-    med, vol.Field(MaterialField::SigmaS), vol.Field(MaterialField::SigmaA), vol.gradN, medium, p);
+  SetArgs(med, vol.fields, vol.gradN, medium, p);
   run(med, padRange);
 
   cl::Kernel dil(program, "rs_dilate");

@@ -37,17 +37,13 @@ struct PreparedVolume
   double h = 1.0;
   glm::dvec3 originPad{ 0.0 }; // world position of padded point (0,0,0)
   glm::dvec3 spacingK{ 1.0 };  // spacing / h
-  // Per material field with a float4 upload (FieldUpload), at the material points.
-  std::array<CLBuffer<cl_float4>, MaterialFieldCount> fields;
+  // The material fields with a float4 upload (FieldUpload), one plane of
+  // float4 per material point each, in the order of MaterialFieldPlane().
+  CLBuffer<cl_float4> fields;
   CLBuffer<cl_float> nRaw;   // n at the material points (unsmoothed), for the lattice
   CLBuffer<cl_float4> gradN; // grad of the smoothed n at the padded points
   CLBuffer<cl_uchar> flag, cellOcc, brickOcc;
 
-  /** The float4 buffer of field `f` (empty for FieldUpload::Index: see nRaw and gradN). */
-  const CLBuffer<cl_float4>& Field(MaterialField f) const
-  {
-    return this->fields[static_cast<int>(f)];
-  }
   cl_int4 Dims() const;
   cl_float4 Spacing() const;
   /** Ray-equation steps at most: 16 crossings of the padded grid. */

@@ -119,7 +119,7 @@ void LatticePass::Setup(const PreparedVolume& vol, const MaterialVolume& m,
   this->debt = CLBuffer<cl_float4>(ctx, "debt", l.f);
   this->debt.Fill(q, zero);
   this->spill = CLBuffer<cl_float4>(ctx, "spill", l.perPoint);
-  this->sigmaS = vol.Field(MaterialField::SigmaS);
+  this->fields = vol.fields;
   this->phi = CLBuffer<cl_float4>(ctx, "phi", l.perPoint);
   this->phiC = CLBuffer<cl_float4>(ctx, "phi_c", l.perPoint);
   this->dphi = CLBuffer<cl_float4>(ctx, "dphi", l.perPoint);
@@ -132,10 +132,9 @@ void LatticePass::Setup(const PreparedVolume& vol, const MaterialVolume& m,
     b->Fill(q, zero);
   }
   const std::size_t n = this->count;
-  SetArgs(this->kParams, vol.Field(MaterialField::SigmaS), vol.Field(MaterialField::SigmaA),
-    vol.nRaw, this->P0, this->P1, this->P2, this->Params());
+  SetArgs(this->kParams, vol.fields, vol.nRaw, this->P0, this->P1, this->P2, this->Params());
   q.enqueueNDRangeKernel(this->kParams, cl::NullRange, cl::NDRange(RoundUp(n, 64)));
-  SetArgs(this->kSpill, this->P0, this->sigmaS, this->spill, this->Params());
+  SetArgs(this->kSpill, this->P0, this->fields, this->spill, this->Params());
   q.enqueueNDRangeKernel(
     this->kSpill, cl::NullRange, Range3(this->dims[0], this->dims[1], this->dims[2]));
   this->SetupMonitor(m);
@@ -266,7 +265,7 @@ cl::Event LatticePass::Inject(CLBuffer<cl_ulong>& source, std::vector<cl::Event>
   cl::CommandQueue& q = this->Context.DiffusionQueue();
   const rs_lattice_params params = this->Params();
   SetArgs(
-    this->kInject, source, this->f, this->injected, this->P0, this->sigmaS, this->spill, params);
+    this->kInject, source, this->f, this->injected, this->P0, this->fields, this->spill, params);
   cl::Event e, c;
   q.enqueueNDRangeKernel(this->kInject, cl::NullRange,
     Range3(this->dims[0], this->dims[1], this->dims[2]), cl::NullRange,

@@ -103,7 +103,7 @@ private:
   std::uint64_t steps = 0;
   CLBuffer<cl_ulong> stage[2];
   CLBuffer<cl_float4> P0, P1, P2, f, fAlt, iface[2], debt, phi, phiC, dphi, absorbed, escaped,
-    injected, spill, sigmaS, sums;
+    injected, spill, fields, sums; // fields: the material fields (PreparedVolume)
   CLBuffer<cl_int> sites;
   cl::Kernel kParams, kSpill, kInject, kClear, kBlock, kGlobal, kMonitor;
   cl::Event injectDone[2];

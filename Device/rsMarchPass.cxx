@@ -163,9 +163,8 @@ void MarchPass::Run(const PreparedVolume& vol, const RaySet& rays, double powerN
     params.plane.scale = static_cast<cl_float>(FixedScale);
   }
   // The buffers after the rays' state and tallies.
-  SetArgsFrom(b.march, RS_MARCH_ARG_HISTORY, b.hist, b.count, vol.Field(MaterialField::SigmaS),
-    vol.Field(MaterialField::SigmaA), vol.gradN, vol.flag, vol.cellOcc, vol.brickOcc, b.alive,
-    b.path, plane ? plane->acc : b.dummyAcc);
+  SetArgsFrom(b.march, RS_MARCH_ARG_HISTORY, b.hist, b.count, vol.fields, vol.gradN, vol.flag,
+    vol.cellOcc, vol.brickOcc, b.alive, b.path, plane ? plane->acc : b.dummyAcc);
 
   const std::size_t total = rays.size();
   const std::size_t nBatches = (total + b.capacity - 1) / b.capacity;

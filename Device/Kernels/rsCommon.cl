@@ -58,6 +58,15 @@ inline int rs_lin3(int3 i, int4 d)
 }
 
 /* Trilinear interpolation of a float4 point field at index coordinates u. */
+/* The plane of a material field in the buffer of material fields: one
+ * float4 per material point (dims) per field, planes in the order of the
+ * RS_FIELD_<NAME> defines (rs::MaterialFieldPlane, generated from
+ * rs::MaterialFields by the program cache). */
+inline __global const float4* rs_field(__global const float4* fields, int plane, int4 dims)
+{
+  return fields + (size_t)plane * (size_t)dims.x * (size_t)dims.y * (size_t)dims.z;
+}
+
 inline float4 rs_trilinear(__global const float4* f, float3 u, int4 d)
 {
   const float3 hi = (float3)((float)(d.x - 1), (float)(d.y - 1), (float)(d.z - 1));

@@ -164,7 +164,7 @@ typedef struct
 enum rs_kernel_arg
 {
   RS_MARCH_ARG_HISTORY = 9,   /* rs_march: history, after the rays' state and tallies */
-  RS_MARCH_ARG_PARAMS = 20,   /* rs_march: rs_march_params */
+  RS_MARCH_ARG_PARAMS = 19,   /* rs_march: rs_march_params */
   RS_TRANSFER_ARG_ACC_SC = 3, /* rs_transfer: the scattered power's accumulator */
   RS_VIEW_ARG_IMAGE = 14      /* rs_view: rs_view_image */
 };

@@ -111,11 +111,13 @@ __kernel void rs_gradient(__global const float* n_s, __global float4* grad_n, rs
 
 /* A padded point is "medium" when light can interact with it: it extinguishes
  * (sigma_t > 0 in some channel) or refracts (n != 1 or grad n != 0). */
-__kernel void rs_medium_points(__global const float4* sigma_s, __global const float4* sigma_a,
-  __global const float4* grad_n, __global uchar* medium, rs_init_params p)
+__kernel void rs_medium_points(__global const float4* fields, __global const float4* grad_n,
+  __global uchar* medium, rs_init_params p)
 {
   const int i = get_global_id(0), j = get_global_id(1), k = get_global_id(2);
   const int4 dims = p.volume.dims;
+  __global const float4* sigma_s = rs_field(fields, RS_FIELD_SIGMA_S, dims);
+  __global const float4* sigma_a = rs_field(fields, RS_FIELD_SIGMA_A, dims);
   const int pad = p.volume.pad;
   const float eps = p.eps;
   const int4 pd = rs_padded_dims(dims, pad);

@@ -99,15 +99,16 @@ inline float rs_transmit(float n0, float n1)
 }
 
 /* Per-site lattice parameters from sigma (per h) and n. */
-__kernel void rs_lbl_params(__global const float4* sigma_s, __global const float4* sigma_a,
-  __global const float* n, __global float4* P0, __global float4* P1, __global float4* P2,
-  rs_lattice_params lat)
+__kernel void rs_lbl_params(__global const float4* fields, __global const float* n,
+  __global float4* P0, __global float4* P1, __global float4* P2, rs_lattice_params lat)
 {
   const int id = get_global_id(0);
   if (id >= lat.count)
   {
     return;
   }
+  __global const float4* sigma_s = rs_field(fields, RS_FIELD_SIGMA_S, lat.dims);
+  __global const float4* sigma_a = rs_field(fields, RS_FIELD_SIGMA_A, lat.dims);
   const float3 ss = sigma_s[id].xyz, sa = sigma_a[id].xyz;
   const float3 tau = ss + sa;
   const float3 s = 2.0f * tau / (2.0f + tau);
@@ -136,10 +137,11 @@ inline float3 rs_staged(__global const ulong* stage, int id, float inv_scale)
  * spill[v] = sum of sigma_s over those neighbours (per channel). Every corner
  * of a cell that overlaps v's voxel is one of these neighbours, so the sum is
  * positive wherever power was deposited. */
-__kernel void rs_lbl_spill_weights(__global const float4* P0, __global const float4* sigma_s,
+__kernel void rs_lbl_spill_weights(__global const float4* P0, __global const float4* fields,
   __global float4* spill, rs_lattice_params lat)
 {
   const int4 dims = lat.dims;
+  __global const float4* sigma_s = rs_field(fields, RS_FIELD_SIGMA_S, dims);
   const int4 r = (int4)(get_global_id(0), get_global_id(1), get_global_id(2), 0);
   if (!rs_inside(r, dims))
   {
@@ -173,10 +175,11 @@ __kernel void rs_lbl_spill_weights(__global const float4* P0, __global const flo
  * to it (see rs_lbl_spill_weights), and to the running total. rs_lbl_clear
  * clears the stage afterwards (neighbours read it here). */
 __kernel void rs_lbl_inject(__global const ulong* stage, __global float4* f,
-  __global float4* injected, __global const float4* P0, __global const float4* sigma_s,
+  __global float4* injected, __global const float4* P0, __global const float4* fields,
   __global const float4* spill, rs_lattice_params lat)
 {
   const int4 dims = lat.dims;
+  __global const float4* sigma_s = rs_field(fields, RS_FIELD_SIGMA_S, dims);
   const float inv_scale = lat.inv_scale;
   const int4 r = (int4)(get_global_id(0), get_global_id(1), get_global_id(2), 0);
   if (!rs_inside(r, dims))

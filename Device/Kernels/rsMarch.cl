@@ -248,8 +248,8 @@ inline void rs_roulette(float3* P, float P0, uint* rng, float3* roulette, uint4*
 __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global float4* ray_P,
   __global uint4* ray_meta, __global float4* tally_absorbed, __global float4* tally_scattered,
   __global float4* tally_escaped, __global float4* tally_entered, __global float4* tally_roulette,
-  __global float4* history, __global int* hist_count, __global const float4* sigma_s,
-  __global const float4* sigma_a, __global const float4* grad_n, __global const uchar* flag,
+  __global float4* history, __global int* hist_count, __global const float4* fields,
+  __global const float4* grad_n, __global const uchar* flag,
   __global const uchar* cell_occ, __global const uchar* brick_occ, __global int* alive_count,
   __global float4* path_out, __global ulong* plane_acc, rs_march_params params)
 {
@@ -259,6 +259,8 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
     return;
   }
   const int4 dims = params.volume.dims;
+  __global const float4* sigma_s = rs_field(fields, RS_FIELD_SIGMA_S, dims);
+  __global const float4* sigma_a = rs_field(fields, RS_FIELD_SIGMA_A, dims);
   const int pad = params.volume.pad;
   const float4 spacing = params.volume.spacing;
   const int max_steps = params.volume.max_steps;

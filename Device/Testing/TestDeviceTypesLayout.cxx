@@ -4,9 +4,7 @@
 // by value back, so a struct kernel argument arrives intact; and the
 // argument indices of enum rs_kernel_arg name the arguments they mean.
 #include "rsCLContext.h"
-#include "rsCommonKernel.h"
 #include "rsDeviceTypes.h"
-#include "rsDeviceTypesKernel.h"
 #include "rsMarchKernel.h"
 #include "rsViewKernel.h"
 
@@ -136,8 +134,7 @@ int ArgName(cl::Program& program, const char* kernel, cl_uint index, const char*
 /** Builds a pass's program as CLContext does, with kernel argument information. */
 cl::Program ArgInfoProgram(rs::device::CLContext& ctx, const char* source)
 {
-  cl::Program program(
-    ctx.Context(), std::string(rsDeviceTypesKernel) + "\n" + rsCommonKernel + "\n" + source);
+  cl::Program program(ctx.Context(), rs::device::CLContext::ProgramSource(source));
   program.build({ ctx.Device() }, "-cl-std=CL1.2 -cl-kernel-arg-info");
   return program;
 }
