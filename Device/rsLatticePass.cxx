@@ -123,11 +123,11 @@ void LatticePass::Setup(const PreparedVolume& vol, const MaterialVolume& m,
   this->phi = CLBuffer<cl_float4>(ctx, "phi", l.perPoint);
   this->phiC = CLBuffer<cl_float4>(ctx, "phi_c", l.perPoint);
   this->dphi = CLBuffer<cl_float4>(ctx, "dphi", l.perPoint);
-  this->absorbed = CLBuffer<cl_float4>(ctx, "absorbed", l.perPoint);
   this->escaped = CLBuffer<cl_float4>(ctx, "escaped", l.perPoint);
+  this->escapedC = CLBuffer<cl_float4>(ctx, "escaped_c", l.perPoint);
   this->injected = CLBuffer<cl_float4>(ctx, "injected", l.perPoint);
-  for (CLBuffer<cl_float4>* b : { &this->f, &this->phi, &this->phiC, &this->dphi, &this->absorbed,
-         &this->escaped, &this->injected })
+  for (CLBuffer<cl_float4>* b : { &this->f, &this->phi, &this->phiC, &this->dphi, &this->escaped,
+         &this->escapedC, &this->injected })
   {
     b->Fill(q, zero);
   }
@@ -287,8 +287,8 @@ void LatticePass::Launch()
   if (this->blocked)
   {
     SetArgs(this->kBlock, this->f, this->P0, this->P1, this->P2, this->iface[this->parity],
-      this->iface[1 - this->parity], this->debt, this->phi, this->phiC, this->dphi, this->absorbed,
-      this->escaped, params);
+      this->iface[1 - this->parity], this->debt, this->phi, this->phiC, this->dphi, this->escaped,
+      this->escapedC, params);
     const std::size_t b3 =
       static_cast<std::size_t>(this->blockEdge) * this->blockEdge * this->blockEdge;
     q.enqueueNDRangeKernel(
@@ -302,7 +302,7 @@ void LatticePass::Launch()
     for (int s = 0; s < this->stepsPerLaunch; ++s)
     {
       SetArgs(this->kGlobal, this->f, this->fAlt, this->P0, this->P1, this->P2, this->debt,
-        this->phi, this->phiC, this->dphi, this->absorbed, this->escaped, params);
+        this->phi, this->phiC, this->dphi, this->escaped, this->escapedC, params);
       q.enqueueNDRangeKernel(this->kGlobal, cl::NullRange,
         Range3(this->dims[0], this->dims[1], this->dims[2]), cl::NullRange, nullptr, &e);
       this->events.push_back(e);
@@ -416,11 +416,12 @@ void LatticePass::Finish(const Grid& g, double powerNorm, TransportResult& resul
   {
     result.lattice.seconds += EventSeconds(e);
   }
-  std::vector<cl_float4> phiH(n), absH(n), escH(n), injH(n), fH(6 * n);
+  std::vector<cl_float4> phiH(n), aH(n), wH(n), escH(n), injH(n), fH(6 * n);
   const std::size_t nIface = this->nBlocks * 6 * this->blockEdge * this->blockEdge;
   std::vector<cl_float4> ifH(nIface), debtH(6 * n);
   this->phi.Read(q, phiH.data(), n, false);
-  this->absorbed.Read(q, absH.data(), n, false);
+  this->P1.Read(q, aH.data(), n, false);
+  this->P2.Read(q, wH.data(), n, false);
   this->escaped.Read(q, escH.data(), n, false);
   this->injected.Read(q, injH.data(), n, false);
   this->f.Read(q, fH.data(), 6 * n, false);
@@ -443,7 +444,14 @@ void LatticePass::Finish(const Grid& g, double powerNorm, TransportResult& resul
       for (int x = 0; x < g.dims[0]; ++x, ++i)
       {
         const double volume = DualCellVolume(g, x, y, z);
-        b.latticeAbsorbed += powerNorm * Vec3(absH[i]);
+        // Each step's density sum F adds w F to the path and (1 - a) F to
+        // the absorbed power: absorbed = path (1 - a) / w = sigma_a phi V.
+        for (int c = 0; c < 3; ++c)
+        {
+          const double w = wH[i].s[c];
+          b.latticeAbsorbed[c] +=
+            w > 0.0 ? powerNorm * phiH[i].s[c] * (1.0 - double(aH[i].s[c])) / w : 0.0;
+        }
         b.latticeEscaped += powerNorm * Vec3(escH[i]);
         b.latticeInjected += powerNorm * Vec3(injH[i]);
         glm::dvec3 density(0.0);

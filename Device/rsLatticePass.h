@@ -73,7 +73,7 @@ private:
   struct Layout
   {
     std::size_t stage = 0;    // each of the two stages, ulong (3 per point)
-    std::size_t perPoint = 0; // each of P0-P2, phi, phiC, dphi, absorbed, escaped, injected, spill
+    std::size_t perPoint = 0; // each of P0-P2, phi, phiC, dphi, escaped, escapedC, injected, spill
     std::size_t f = 0;        // f and, for the global lattice, its double buffer; float4
     std::size_t fBuffers = 0;
     std::size_t iface = 0; // each of the two interface halves, float4
@@ -102,7 +102,7 @@ private:
   int parity = 0; // interface half that the next launch reads
   std::uint64_t steps = 0;
   CLBuffer<cl_ulong> stage[2];
-  CLBuffer<cl_float4> P0, P1, P2, f, fAlt, iface[2], debt, phi, phiC, dphi, absorbed, escaped,
+  CLBuffer<cl_float4> P0, P1, P2, f, fAlt, iface[2], debt, phi, phiC, dphi, escaped, escapedC,
     injected, spill, fields, sums; // fields: the material fields (PreparedVolume)
   CLBuffer<cl_int> sites;
   cl::Kernel kParams, kSpill, kInject, kClear, kBlock, kGlobal, kMonitor;

@@ -26,7 +26,10 @@
  * Fluence: the density present at a site during a step travels one hop h,
  * decaying by a, so it adds the path w sum_i f_i with w = (1 - a) / sigma_a
  * (-> h as sigma_a -> 0) and is absorbed by (1 - a) sum_i f_i = sigma_a w
- * sum_i f_i: the absorbed tally equals sum(sigma_a phi V) by construction.
+ * sum_i f_i: the absorbed power is sum(sigma_a phi V), which the host forms
+ * from the compensated fluence sums (LatticePass::Finish), so the budget
+ * injected = absorbed + escaped + remaining holds to float rounding of the
+ * final sums, however many steps ran (escaped is a compensated sum too).
  *
  * Per-site parameters (rs_lbl_params): P0 = (s_r, s_g, s_b, n; 0 for vacuum),
  * P1 = (a_r, a_g, a_b, 0), P2 = (w_r, w_g, w_b, 0) with w in h units.
@@ -248,7 +251,7 @@ inline void rs_kahan_add(__global float4* sum, __global float4* c, int id, float
  * largest value that keeps every density non-negative,
  * s <= f_max / (f_max - F / 6). The collision conserves sum_i f_i for any s;
  * the limit only acts on strongly directional densities. */
-inline void rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi, float4* absorbed)
+inline void rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi)
 {
   const float4 sum = fi[0] + fi[1] + fi[2] + fi[3] + fi[4] + fi[5];
   const float4 fmaxi = fmax(fmax(fmax(fi[0], fi[1]), fmax(fi[2], fi[3])), fmax(fi[4], fi[5]));
@@ -257,7 +260,6 @@ inline void rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi,
   s = select(s, fmin(s, fmaxi / excess), (s > 1.0f) & (excess > 0.0f));
   const float4 a = (float4)(p1.xyz, 0.0f);
   *phi += (float4)(p2.xyz, 0.0f) * sum;
-  *absorbed += ((float4)(1.0f) - a) * sum;
   const float4 iso = s * sum * (1.0f / 6.0f);
   for (int i = 0; i < 6; ++i)
   {
@@ -270,7 +272,7 @@ inline void rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi,
 __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f_out,
   __global const float4* P0, __global const float4* P1, __global const float4* P2,
   __global float4* debt, __global float4* phi, __global float4* phi_c, __global float4* dphi,
-  __global float4* absorbed, __global float4* escaped, rs_lattice_params lat)
+  __global float4* escaped, __global float4* escaped_c, rs_lattice_params lat)
 {
   const int4 dims = lat.dims;
   const int4 r = (int4)(get_global_id(0), get_global_id(1), get_global_id(2), 0);
@@ -322,16 +324,18 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
       esc += t * own;
     }
   }
-  float4 ph = (float4)(0.0f), ab = (float4)(0.0f);
-  rs_collide(fi, p0, P1[id], P2[id], &ph, &ab);
+  float4 ph = (float4)(0.0f);
+  rs_collide(fi, p0, P1[id], P2[id], &ph);
   for (int i = 0; i < 6; ++i)
   {
     f_out[(size_t)i * count + id] = fi[i];
   }
   rs_kahan_add(phi, phi_c, id, ph);
   dphi[id] += ph; /* this launch's increment, for the convergence test */
-  absorbed[id] += ab;
-  escaped[id] += esc;
+  if (any(esc != (float4)(0.0f))) /* only sites next to vacuum lose density */
+  {
+    rs_kahan_add(escaped, escaped_c, id, esc);
+  }
 }
 
 /*
@@ -349,8 +353,8 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
 __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   __global float4* f, __global const float4* P0, __global const float4* P1,
   __global const float4* P2, __global const float4* iface_in, __global float4* iface_out,
-  __global float4* debt_g, __global float4* phi, __global float4* phi_c, __global float4* dphi, __global float4* absorbed,
-  __global float4* escaped, rs_lattice_params lat)
+  __global float4* debt_g, __global float4* phi, __global float4* phi_c, __global float4* dphi,
+  __global float4* escaped, __global float4* escaped_c, rs_lattice_params lat)
 {
   const int4 dims = lat.dims;
   const int4 nb = lat.blocks;
@@ -420,7 +424,7 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   }
   barrier(CLK_LOCAL_MEM_FENCE);
 
-  float4 ph = (float4)(0.0f), ab = (float4)(0.0f), esc = (float4)(0.0f);
+  float4 ph = (float4)(0.0f), esc = (float4)(0.0f);
   float4 out[6];
   for (int i = 0; i < 6; ++i)
   {
@@ -470,7 +474,7 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
     barrier(CLK_LOCAL_MEM_FENCE);
     if (active)
     {
-      rs_collide(fi, p0, p1, p2, &ph, &ab);
+      rs_collide(fi, p0, p1, p2, &ph);
     }
     for (int i = 0; i < 6; ++i)
     {
@@ -508,8 +512,10 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   }
   rs_kahan_add(phi, phi_c, id, ph);
   dphi[id] = ph; /* this launch's increment, for the convergence test */
-  absorbed[id] += ab;
-  escaped[id] += esc;
+  if (any(esc != (float4)(0.0f))) /* only sites next to vacuum lose density */
+  {
+    rs_kahan_add(escaped, escaped_c, id, esc);
+  }
 }
 
 /* Sums, per channel, the accumulated fluence (sums[2 g]) and the last
