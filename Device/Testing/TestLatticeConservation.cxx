@@ -4,9 +4,9 @@
 //    1e-4 (float32) over 1000 steps.
 // b) A reflecting box with a uniform source S per voxel in a homogeneous
 //    absorber reaches phi = S / (sigma_a V) within 1% at every voxel.
-// c) With vacuum walls, injected = absorbed + escaped + remaining within 1%
-//    at albedo 0.5, 0.9, 0.99 and 0.999, and the absorbed tally equals
-//    sum(sigma_a phi V) within 1%. Each for both lattices.
+// c) With vacuum walls at albedo 0.5, 0.9, 0.99 and 0.999, bookkeeping
+//    guards (1e-5): injected = absorbed + escaped + remaining, and the
+//    absorbed tally equals sum(sigma_a phi V). Each for both lattices.
 #include "rsDeviceTesting.h"
 #include "rsLatticeTestUtilities.h"
 
@@ -100,8 +100,8 @@ int TestLatticeConservation(int, char*[])
       const rs::EnergyBudget& b = r.budget;
       std::snprintf(
         what, sizeof(what), "%s albedo %.3f: injected = absorbed+escaped+remaining", name, albedo);
-      ok &= rslt::Check(what, b.latticeAbsorbed.x + b.latticeEscaped.x + b.latticeRemaining.x,
-        b.latticeInjected.x, 0.01);
+      ok &= rslt::Bookkeeping(
+        what, b.latticeAbsorbed.x + b.latticeEscaped.x + b.latticeRemaining.x, b.latticeInjected.x);
       double tally = 0.0;
       for (int z = 0; z < 20; ++z)
         for (int y = 0; y < 20; ++y)
@@ -113,7 +113,7 @@ int TestLatticeConservation(int, char*[])
           }
       std::snprintf(
         what, sizeof(what), "%s albedo %.3f: absorbed = sum(sigma_a phi V)", name, albedo);
-      ok &= rslt::Check(what, b.latticeAbsorbed.x, tally, 0.01);
+      ok &= rslt::Bookkeeping(what, b.latticeAbsorbed.x, tally);
       std::printf("      (%llu steps, remaining fraction %.2e, converged %d)\n",
         static_cast<unsigned long long>(r.lattice.iterations), r.lattice.remainingFraction,
         r.lattice.converged ? 1 : 0);

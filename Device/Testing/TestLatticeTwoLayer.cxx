@@ -73,8 +73,8 @@ int TestLatticeTwoLayer(int, char*[])
   }
   bool ok = true;
   const rs::EnergyBudget& b = r.budget;
-  ok &= rslt::Check("energy: injected = absorbed + escaped + remaining",
-    b.latticeAbsorbed.x + b.latticeEscaped.x + b.latticeRemaining.x, b.latticeInjected.x, 0.01);
+  ok &= rslt::Bookkeeping("injected = absorbed + escaped + remaining",
+    b.latticeAbsorbed.x + b.latticeEscaped.x + b.latticeRemaining.x, b.latticeInjected.x);
   std::printf("      %llu steps, converged %d\n",
     static_cast<unsigned long long>(r.lattice.iterations), r.lattice.converged ? 1 : 0);
 

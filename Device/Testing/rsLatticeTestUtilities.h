@@ -111,6 +111,18 @@ inline bool Check(const char* what, double measured, double expected, double tol
   return ok;
 }
 
+/**
+ * A bookkeeping guard, not a physics check: two sums of the same tallies
+ * that agree by construction (injected = absorbed + escaped + remaining,
+ * absorbed = sum sigma_a phi V) must agree within 1e-5 relative.
+ */
+inline bool Bookkeeping(const char* what, double measured, double expected)
+{
+  char label[192];
+  std::snprintf(label, sizeof(label), "bookkeeping: %s", what);
+  return Check(label, measured, expected, 1e-5);
+}
+
 inline double Sum(const glm::dvec3& v, int c)
 {
   return v[c];

@@ -180,9 +180,10 @@ int TestValidationBlocked(int argc, char* argv[])
     Write(name, "blocked." + what, b.image);
     for (const Rendered* r : { &g, &b })
     {
-      if (!(r->balance <= 1e-3))
+      // A bookkeeping guard (the lattice's tallies add up), not physics.
+      if (!(r->balance <= 1e-5))
       {
-        std::printf("ERROR: %s %s: lattice budget off by %.2e of the injected power\n",
+        std::printf("ERROR: %s %s: bookkeeping: lattice budget off by %.2e of the injected power\n",
           name.c_str(), what.c_str(), r->balance);
         ok = false;
       }

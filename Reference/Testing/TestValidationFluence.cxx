@@ -9,10 +9,10 @@
 // (the core) and over radius / 2 < r < radius (the shell). Asserted:
 // |absorbed ratio - 1| <= absorbedLimit and |core ratio - 1| <= coreLimit,
 // limits set from the measured values in Reference/Testing/CMakeLists.txt.
-// graded_sphere is the scene that showed the lattice's old index rule
-// (T = q^2 down a step, 1 up) holding diffuse light back where n is high
-// (core ratio 1.20, absorbed 0.401 W against 0.361 W); see
-// Documentation/lattice-boltzmann.md.
+// graded_sphere is the scene most sensitive to the lattice's index-step
+// transmissions (Documentation/lattice-boltzmann.md): n rises towards its
+// core, and a rule that lets too little diffuse light up the steps holds it
+// there, raising the core ratio.
 #include "rsLightTransport.h"
 #include "rsReferenceRenderer.h"
 #include "rsValidationScenes.h"

@@ -1,13 +1,14 @@
 // Energy that can fail. A homogeneous sphere of radius R under a directional
 // light of irradiance E removes from the beam
 //   P = pi R^2 E [1 - (1 - (1 + 2 sigma_t R) exp(-2 sigma_t R)) / (2 sigma_t^2 R^2)]
-// (within 2%: the sphere is point-sampled and trilinearly interpolated); the
-// absorbed tally equals sum(sigma_a * DirectIrradiance * voxel volume) within
-// 0.5%; and entered = scattered + absorbed + escaped + in flight within 0.1%.
-// The tally check is sensitive to sigma_t h at the sphere's boundary voxels,
-// where sigma_a is interpolated but the fluence is a voxel average (measured
-// 0.7% at sigma_t h = 0.2 with R = 20 voxels); here R = 32 voxels and
-// sigma_t h <= 0.125.
+// (within 2%: the sphere is point-sampled and trilinearly interpolated); and
+// the absorbed tally equals sum(sigma_a * DirectIrradiance * voxel volume)
+// within 0.5%. That is a comparison of two estimators, not an identity: the
+// tally integrates sigma_a along each ray piece, the sum multiplies point
+// values of sigma_a by voxel-averaged fluence, and the two differ at the
+// sphere's boundary voxels by O(sigma_t h) (0.7% at sigma_t h = 0.2 with R =
+// 20 voxels); here R = 32 voxels and sigma_t h <= 0.125. Bookkeeping guard
+// (1e-5, not physics): entered = scattered + absorbed + escaped + in flight.
 // Then determinism: two runs give bit-identical irradiance (fixed-point
 // integer accumulation does not depend on the order of the work items).
 #include "rsAnalytic.h"
@@ -88,7 +89,7 @@ int TestRefractiveScatteringEnergy(int, char*[])
     std::snprintf(what, sizeof(what), "absorbed tally vs sum(sigma_a phi V), channel %d", c);
     ok &= rstest::Near(what, absorbed, fromVolume, 0.005);
     std::snprintf(what, sizeof(what), "entered vs scattered+absorbed+escaped+in flight, ch. %d", c);
-    ok &= rstest::Near(what, entered, scattered + absorbed + escaped + inFlight, 0.001);
+    ok &= rstest::Bookkeeping(what, entered, scattered + absorbed + escaped + inFlight);
     // The beam entering the sphere's bounding box: E times the box's
     // projected area is an upper bound of what enters the points' bounds.
     if (!(entered > 0.0))

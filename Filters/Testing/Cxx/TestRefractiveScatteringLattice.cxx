@@ -1,10 +1,12 @@
 // Multiple scattering through the whole filter, and its energy budget.
 // The lattice is linear and time-invariant, so once converged
 // (threshold 1e-6) Blocked and Global agree within 1e-4, and so do Concurrent
-// and Sequential, at albedo 0.5 and 0.99. The budget closes: the marching's
-// entered power = absorbed + escaped + in flight + scattered, and the
-// scattered power handed to the lattice = absorbed + escaped + remaining in
-// the lattice, within 1%. Irradiance = DirectIrradiance + ScatteredIrradiance.
+// and Sequential, at albedo 0.5 and 0.99, and after convergence less than
+// 1e-3 of the injected power is left in the lattice. Bookkeeping guards
+// (1e-5, not physics): the marching's entered power = absorbed + escaped +
+// in flight + scattered; the lattice receives the scattered power; it equals
+// absorbed + escaped + remaining in the lattice; Irradiance =
+// DirectIrradiance + ScatteredIrradiance.
 #include "rsTestUtilities.h"
 #include "vtkRefractiveScatteringFilter.h"
 
@@ -113,12 +115,12 @@ int TestRefractiveScatteringLattice(int, char*[])
       const double lattice = rstest::Field(out, "PowerLatticeAbsorbed", c) +
         rstest::Field(out, "PowerLatticeEscaped", c) + rstest::Field(out, "PowerInLattice", c);
       std::snprintf(what, sizeof(what), "albedo %.2f ch %d: marching budget closes", albedo, c);
-      ok &= rstest::Near(what, march, entered, 0.01);
+      ok &= rstest::Bookkeeping(what, march, entered);
       std::snprintf(
         what, sizeof(what), "albedo %.2f ch %d: lattice gets what was scattered", albedo, c);
-      ok &= rstest::Near(what, injected, scattered, 0.01);
+      ok &= rstest::Bookkeeping(what, injected, scattered);
       std::snprintf(what, sizeof(what), "albedo %.2f ch %d: lattice budget closes", albedo, c);
-      ok &= rstest::Near(what, lattice, injected, 0.01);
+      ok &= rstest::Bookkeeping(what, lattice, injected);
       // Converged to 1e-6: (almost) nothing may be left in the lattice, e.g.
       // stranded next to the medium where the lattice does not diffuse.
       const double left = rstest::Field(out, "PowerInLattice", c) / injected;
@@ -136,7 +138,7 @@ int TestRefractiveScatteringLattice(int, char*[])
     }
     std::snprintf(
       what, sizeof(what), "albedo %.2f: Irradiance = Direct + Scattered (abs. error)", albedo);
-    ok &= rstest::Near(what, 1.0 + worst, 1.0, 1e-5);
+    ok &= rstest::Bookkeeping(what, 1.0 + worst, 1.0);
   }
   {
     // Hitting MaxIterations: a warning with the missing fraction, output kept.

@@ -160,6 +160,19 @@ inline bool Near(const char* what, double measured, double expected, double tol)
   return ok;
 }
 
+/**
+ * A bookkeeping guard, not a physics check: two sums of the same tallies
+ * that agree by construction (a budget's terms and its total, a field and
+ * its parts) must agree within 1e-5 relative, which catches a term lost or
+ * counted twice but says nothing about the physics.
+ */
+inline bool Bookkeeping(const char* what, double measured, double expected)
+{
+  char label[192];
+  std::snprintf(label, sizeof(label), "bookkeeping: %s", what);
+  return Near(label, measured, expected, 1e-5);
+}
+
 }
 
 #endif
