@@ -566,6 +566,29 @@ bool LightSample(
   return true;
 }
 
+/** Distance along (x, d) to the front side of the ground plane, or Inf (none, or not towards it).
+ */
+double FloorHit(const GroundPlane* floor, const glm::dvec3& x, const glm::dvec3& d)
+{
+  if (!floor)
+  {
+    return Inf;
+  }
+  const glm::dvec3 N = floor->unitNormal();
+  const double height = glm::dot(x - floor->origin, N), dn = glm::dot(d, N);
+  return height > 0.0 && dn < 0.0 ? -height / dn : Inf;
+}
+
+/** A direction about the unit normal N with pdf cos(theta) / pi. */
+glm::dvec3 CosineDirection(const glm::dvec3& N, Random& rng)
+{
+  glm::dvec3 u, w;
+  Basis(N, u, w);
+  const double r2 = rng.uniform(), phi = 2.0 * Pi * rng.uniform();
+  const double r = std::sqrt(r2);
+  return glm::normalize(r * std::cos(phi) * u + r * std::sin(phi) * w + std::sqrt(1.0 - r2) * N);
+}
+
 /** Ratio-tracking transmittance of channel c along a straight segment from x. */
 double RatioTrack(
   const Medium& med, const glm::dvec3& x, const glm::dvec3& d, double dist, int c, Random& rng)
@@ -600,12 +623,12 @@ double RatioTrack(
 
 /** One camera path of channel c (or RGB when grey): path tracing with NEE. */
 glm::dvec3 TracePath(const Medium& med, const std::vector<Light>& lights, const EnvironmentMap* env,
-  const ReferenceSettings& s, glm::dvec3 o, glm::dvec3 d, int c, const glm::dvec3& mask,
-  Random& rng)
+  const GroundPlane* floor, const ReferenceSettings& s, glm::dvec3 o, glm::dvec3 d, int c,
+  glm::dvec3 mask, Random& rng)
 {
   glm::dvec3 L(0.0);
   double t0, t1;
-  if (!med.box.intersect(o, d, t0, t1) || t1 <= 0.0)
+  if ((!med.box.intersect(o, d, t0, t1) || t1 <= 0.0) && FloorHit(floor, o, d) == Inf)
   {
     if (env)
     {
@@ -613,25 +636,24 @@ glm::dvec3 TracePath(const Medium& med, const std::vector<Light>& lights, const 
     }
     return L;
   }
-  glm::dvec3 x = o + std::max(t0, 0.0) * d;
+  glm::dvec3 x = o;
   const double maj = med.majorant[c];
   double beta = 1.0;
   int order = 0;
   while (true)
   {
-    // Delta tracking to the next real collision or the exit.
-    if (!med.box.intersect(x, d, t0, t1))
-    {
-      t1 = 0.0;
-    }
-    double t = 0.0;
+    // Delta tracking to the next real collision, the floor or the exit.
+    const bool box = med.box.intersect(x, d, t0, t1) && t1 > 0.0;
+    const double tFloor = FloorHit(floor, x, d);
+    double t = box ? std::max(t0, 0.0) : 0.0;
+    const double tEnd = box ? std::min(t1, tFloor) : 0.0;
     bool collided = false;
-    if (maj > 0.0)
+    if (box && maj > 0.0)
     {
       while (true)
       {
         t -= std::log(1.0 - rng.uniform()) / maj;
-        if (t >= t1)
+        if (t >= tEnd)
         {
           break;
         }
@@ -641,6 +663,32 @@ glm::dvec3 TracePath(const Medium& med, const std::vector<Light>& lights, const 
           break;
         }
       }
+    }
+    if (!collided && tFloor < Inf)
+    {
+      // The floor: Lambertian, radiance albedo / pi times its irradiance.
+      x += tFloor * d;
+      const glm::dvec3 N = floor->unitNormal();
+      mask *= floor->albedo;
+      ++order;
+      for (const Light& l : lights)
+      {
+        glm::dvec3 wl, incident;
+        double dist;
+        const double cosine = LightSample(l, x, wl, dist, incident) ? glm::dot(wl, N) : 0.0;
+        if (cosine > 0.0)
+        {
+          L += beta * RatioTrack(med, x, wl, dist, c, rng) * cosine / Pi * mask * incident;
+        }
+      }
+      // No roulette here: a path returns to the floor only after scattering
+      // in the medium, where the roulette acts.
+      if (s.maxScatteringOrder >= 0 && order >= s.maxScatteringOrder)
+      {
+        return L;
+      }
+      d = CosineDirection(N, rng);
+      continue;
     }
     if (!collided)
     {
@@ -663,7 +711,7 @@ glm::dvec3 TracePath(const Medium& med, const std::vector<Light>& lights, const 
     {
       glm::dvec3 wl, incident;
       double dist;
-      if (!LightSample(l, x, wl, dist, incident))
+      if (!LightSample(l, x, wl, dist, incident) || FloorHit(floor, x, wl) < dist)
       {
         continue;
       }
@@ -1097,6 +1145,12 @@ ReferenceResult RenderReference(const MaterialVolume& material, const std::vecto
     return result;
   }
   const EnvironmentMap* env = (environment && !environment->empty()) ? environment : nullptr;
+  if (s.plane.enabled && (!tracing || s.plane.checkerboard))
+  {
+    result.error = "the reference's ground plane needs PathTracing and no checkerboard";
+    return result;
+  }
+  const GroundPlane* floor = s.plane.enabled ? &s.plane : nullptr;
   if (!tracing && s.fluence)
   {
     if (s.fluence->size() != 3 * material.grid.numberOfPoints())
@@ -1143,7 +1197,7 @@ ReferenceResult RenderReference(const MaterialVolume& material, const std::vecto
             }
             else if (med.grey)
             {
-              L = TracePath(med, lights, env, s, o, d, 0, glm::dvec3(1.0), rng);
+              L = TracePath(med, lights, env, floor, s, o, d, 0, glm::dvec3(1.0), rng);
             }
             else
             {
@@ -1151,7 +1205,7 @@ ReferenceResult RenderReference(const MaterialVolume& material, const std::vecto
               {
                 glm::dvec3 mask(0.0);
                 mask[c] = 1.0;
-                L += TracePath(med, lights, env, s, o, d, c, mask, rng);
+                L += TracePath(med, lights, env, floor, s, o, d, c, mask, rng);
               }
             }
             sum += L;

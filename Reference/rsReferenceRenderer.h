@@ -12,6 +12,13 @@
  * intensity I in W/sr; spot: a point light inside a hard cone of half-angle
  * coneAngle). Scattering is isotropic. The environment is seen by camera rays
  * that leave the medium (attenuated by it) but does not light the medium.
+ * PathTracing may add a ground plane (ReferenceSettings::plane: the view
+ * pass's GroundPlane, one-sided, infinite, Lambertian with its albedo, no
+ * checkerboard): camera paths that reach its front side take the light of
+ * every light above it (shadow rays through the medium) and continue in a
+ * cosine-distributed direction, so it is lit by the medium's scattered light
+ * and lights the medium in turn, to every order; it blocks the shadow rays and
+ * paths that reach its front side.
  *
  * Two independent methods:
  *
@@ -97,6 +104,8 @@ struct ReferenceSettings
    * of one photon pass. Not owned.
    */
   const std::vector<float>* fluence = nullptr;
+  /** PathTracing: the ground plane when enabled (no checkerboard). */
+  GroundPlane plane;
 };
 
 /** What the reference renderer produces. */

@@ -16,6 +16,7 @@ if (RS_VALIDATION_TESTS)
     TestValidationFluence.cxx
     TestValidationConvergence.cxx
     TestValidationBlocked.cxx
+    TestValidationFloor.cxx
     RenderReferenceTruth.cxx
     TestReferenceMitsuba.cxx
     TestReferenceTruth.cxx)
@@ -146,3 +147,8 @@ foreach (case IN ITEMS sphere_a0500:16:2e-4:2e-4:16,32,64 sphere_a0999:16:2e-4:2
   set_tests_properties(RefractiveScatteringCore-TestValidationBlocked-${scene} PROPERTIES
     FAIL_REGULAR_EXPRESSION "ERROR: ")
 endforeach ()
+
+# The ground plane against the reference renderer's floor and a closed form
+# (Reference/Testing/TestValidationFloor.cxx).
+add_test(NAME RefractiveScatteringCore-TestValidationFloor-absorber
+  COMMAND RefractiveScatteringReferenceTests TestValidationFloor absorber)
