@@ -178,10 +178,14 @@ bool vtkRSFilterScene::BuildPlane(
   {
     rs::AutoGroundPlane(plane, this->Bounds, margin);
   }
-  else if (rs::GroundPlaneClearance(plane, this->Bounds, margin) < 0.0)
+  else if (filter->GetMultipleScattering() &&
+    rs::GroundPlaneClearance(plane, this->Bounds, glm::dvec3(0.0)) < 0.0)
   {
-    this->Warnings.emplace_back("The ground plane cuts the volume's bounds (grown by the "
-                                "index-smoothing margin): inside them it is neither seen nor lit.");
+    // Light and camera rays stop on a plane that cuts the volume; the
+    // lattice's diffusion does not see it.
+    this->Warnings.emplace_back("The ground plane cuts the volume's bounds: light and camera "
+                                "rays stop on it, but the multiple-scattering lattice does not "
+                                "(its diffuse light spreads into the medium behind the plane).");
   }
   return true;
 }

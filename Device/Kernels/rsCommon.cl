@@ -151,6 +151,24 @@ inline int rs_slab_range(
 }
 
 /* Clips the segment a + t (b - a), t in [0, 1], to the box [lo, hi]. */
+/* Whether the segment a -> b crosses a ground plane (origin o, o.w > 0: on;
+ * normal n) from its front side to its back, and where (*t in (0, 1]). The
+ * plane is opaque: a ray that reaches it inside the padded box stops there. */
+inline int rs_plane_cut(float3 a, float3 b, float4 o, float3 n, float* t)
+{
+  if (o.w <= 0.0f)
+  {
+    return 0;
+  }
+  const float ha = dot(a - o.xyz, n), hb = dot(b - o.xyz, n);
+  if (!(ha > 0.0f && hb <= 0.0f))
+  {
+    return 0;
+  }
+  *t = ha / (ha - hb);
+  return 1;
+}
+
 inline int rs_clip(float3 a, float3 b, float3 lo, float3 hi, float* t0, float* t1)
 {
   return rs_slab_range(a, b - a, lo, hi, 0.0f, 1.0f, t0, t1);

@@ -303,6 +303,17 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
     /* |v| = n at the start (the light may sit inside a refractive medium). */
     v = normalize(v) * rs_trilinear(grad_n, x * inv_s, pd).w;
     meta.w &= ~RS_FLAG_INIT_V;
+    /* A ray launched on the padded box behind a ground plane that cuts the
+     * box, heading away from its front, came through the plane: it ended on
+     * the plane outside the box, where the view pass adds the lights'
+     * unobstructed irradiance (rs_plane_direct), so it is dropped here. */
+    const float3 d0 = normalize(v);
+    if (plane.origin.w > 0.0f && dot(x - plane.origin.xyz, plane.normal.xyz) <= 0.0f &&
+      dot(d0, plane.normal.xyz) < 0.0f)
+    {
+      P = (float3)(0.0f);
+      meta.y = RS_ESCAPED;
+    }
   }
 
   rs_entry e;
@@ -346,17 +357,36 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
       meta.z += 1u;
     }
 
+    /* A ground plane inside the padded box ends the segment where it
+     * crosses the plane's front side. */
+    float tcut = 1.0f;
+    const int cut = rs_plane_cut(x, x1, plane.origin, plane.normal.xyz, &tcut);
+
     /* Deposit along the straight segment x -> x1 inside the material box. */
     float t0, t1;
-    if (rs_clip(x, x1, mat_lo, mat_hi, &t0, &t1))
+    if (rs_clip(x, x1, mat_lo, mat_hi, &t0, &t1) && t0 < tcut)
     {
       if (!(meta.w & RS_FLAG_ENTERED))
       {
         meta.w |= RS_FLAG_ENTERED;
         entered += P;
       }
-      rs_deposit_pieces(x, x1, t0, t1, inv_s, pad, dims, pd, sigma_s, sigma_a, flag, &P, &absorbed,
-        &scattered, &e, hist, &nent);
+      rs_deposit_pieces(x, x1, t0, fmin(t1, tcut), inv_s, pad, dims, pd, sigma_s, sigma_a, flag,
+        &P, &absorbed, &scattered, &e, hist, &nent);
+    }
+    if (cut)
+    {
+      /* The rest lands on the plane, as for a ray that leaves the box. */
+      if (meta.w & RS_FLAG_ENTERED)
+      {
+        escaped += P;
+      }
+      rs_plane_deposit(x, normalize(x1 - x), P, plane_acc, plane.origin, plane.normal, plane.u,
+        plane.v, plane.map, plane.dims, plane.scale);
+      P = (float3)(0.0f);
+      meta.y = RS_ESCAPED;
+      x = x + tcut * (x1 - x);
+      break;
     }
 
     if (bend)

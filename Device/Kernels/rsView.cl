@@ -307,6 +307,7 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
     int front = 0;
     float tp = rs_plane_hit(o, d, view, &front);
     float tb0, tb1;
+    int on_plane = 0; /* the ray ended on the plane inside the padded box */
     if (rs_slab(o, d, (float3)(0.0f), pad_hi, &tb0, &tb1) && tb1 > 0.0f &&
       (tp < 0.0f || tp > fmax(tb0, 0.0f)))
     {
@@ -335,9 +336,13 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
           x1 = rs_ray_step(x, &v, grad_n, inv_s, pd); /* as for the light rays */
           ++nsteps;
         }
+        /* A ground plane inside the padded box: the ray ends on it. */
+        float tcut = 1.0f;
+        const int cut = rs_plane_cut(x, x1, view->plane_o, view->plane_n.xyz, &tcut);
         float t0, t1;
-        if (rs_clip(x, x1, mat_lo, mat_hi, &t0, &t1))
+        if (rs_clip(x, x1, mat_lo, mat_hi, &t0, &t1) && t0 < tcut)
         {
+          t1 = fmin(t1, tcut);
           /* Pieces between the grid planes, where the trilinear fields are
            * smooth, so that the midpoint samples do not straddle a kink. */
           const float L = length(x1 - x);
@@ -360,6 +365,15 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
             t = tn;
           }
         }
+        if (cut)
+        {
+          on_plane = 1;
+          d = normalize(x1 - x);
+          tp = tcut * length(x1 - x);
+          front = 1;
+          o = x;
+          break;
+        }
         x = x1;
         if (fmax(T.x, fmax(T.y, T.z)) < 1e-7f)
         {
@@ -367,9 +381,12 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
           break;
         }
       }
-      o = x;
-      d = normalize(v);
-      tp = rs_plane_hit(o, d, view, &front);
+      if (!on_plane)
+      {
+        o = x;
+        d = normalize(v);
+        tp = rs_plane_hit(o, d, view, &front);
+      }
     }
     rs_shade_exit(o, d, tp, front, T, &Lb, view, lights, plane_E, counts, pad_hi, env, env_dims);
     L_sum += n_cam2 * Lb;

@@ -150,5 +150,7 @@ endforeach ()
 
 # The ground plane against the reference renderer's floor and a closed form
 # (Reference/Testing/TestValidationFloor.cxx).
-add_test(NAME RefractiveScatteringCore-TestValidationFloor-absorber
-  COMMAND RefractiveScatteringReferenceTests TestValidationFloor absorber)
+foreach (case IN ITEMS absorber cut)
+  add_test(NAME RefractiveScatteringCore-TestValidationFloor-${case}
+    COMMAND RefractiveScatteringReferenceTests TestValidationFloor ${case})
+endforeach ()

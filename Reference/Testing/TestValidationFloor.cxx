@@ -3,18 +3,24 @@
 // medium, rsReferenceRenderer.h), which shares no estimator with the light
 // pass's plane deposits and the view pass's floor shading.
 //
-// Usage: TestValidationFloor <case>. Case "absorber": a homogeneous cube of
-// side a = 1 (sigma_a = 2, sigma_s = 0; sigma_t h = 1/16) half a side above
-// a floor of albedo 0.8, under a sun of irradiance E = 1 at 30 degrees from
-// the vertical. Without scattering the floor's radiance has a closed form:
-//   L = albedo / pi * E cos(30 deg) * exp(-sigma_a a / cos(30 deg))
-// where the sun's rays cross the cube from its top to its bottom face (the
-// shadow's core; the exponential is 0.0993), and without the exponential
-// outside the shadow.
+// Usage: TestValidationFloor <case>. A homogeneous cube [-0.5, 0.5]^3
+// (sigma_a = 2, sigma_s = 0; sigma_t h = 1/16) and a floor of albedo 0.8,
+// under a sun of irradiance E = 1 at 30 degrees from the vertical. Without
+// scattering the floor's radiance has a closed form, L = albedo / pi * E
+// cos(30 deg) outside the shadow, times the transmittance of the sun's and
+// the camera's paths through the cube elsewhere:
+//  - "absorber": the floor at z = -1, half a side below the cube. The sun's
+//    rays that cross the cube from its top to its bottom face (the shadow's
+//    core) carry exp(-sigma_a / cos(30 deg)) = 0.0993; the camera looks
+//    at the core from above, beside the cube.
+//  - "cut": the floor at z = -0.25 cuts the cube (and the padded box): light
+//    and camera rays end on it, so nothing reaches the medium below it. The
+//    camera looks down through the cube at floor points that the sun reaches
+//    through the top face: exp(-sigma_a 0.75 / cos(30 deg)) exp(-sigma_a 0.75).
 // Asserted:
 //  1. the reference's floor against the closed form, seen from above at a
 //     lit point (exact: no medium on the paths) and at the shadow's core
-//     (within 4 standard errors of its ratio tracking, + 1e-6);
+//     (within 4 standard errors, + 1e-6);
 //  2. our image (light pass + view pass) against the reference's, 64 x 48
 //     pixels of the cube, its shadow and the lit floor: relative RMSE <= 5%
 //     and image energy within 2% (the accuracy targets of the index-matched
@@ -37,15 +43,13 @@ const double Albedo = 0.8;
 
 /**
  * A camera looking straight down at the floor (parallel projection) over
- * x in [x0 - 0.1, x0 + 0.1], y in [-0.3, 0.3], 8 x 24 pixels: inside the
- * shadow's core for x0 = 0.65, and beside the cube (x > 0.5), so that its
- * rays do not cross it.
+ * x in [x0 - 0.1, x0 + 0.1], y in [-0.3, 0.3], 8 x 24 pixels.
  */
 rs::Camera Down(double x0, int spp)
 {
   rs::Camera c;
   c.position = { x0, 0.0, 0.9 };
-  c.focalPoint = { x0, 0.0, -1.0 };
+  c.focalPoint = { x0, 0.0, -2.0 };
   c.viewUp = { 0.0, 1.0, 0.0 };
   c.parallelProjection = true;
   c.parallelScale = 0.3;
@@ -73,7 +77,7 @@ void Stats(const std::vector<float>& radiance, double& mean, double& relStd)
 int TestValidationFloor(int argc, char* argv[])
 {
   const std::string name = argc > 1 ? argv[1] : "absorber";
-  if (name != "absorber")
+  if (name != "absorber" && name != "cut")
   {
     std::printf("ERROR: unknown case '%s'\n", name.c_str());
     return 1;
@@ -99,15 +103,21 @@ int TestValidationFloor(int argc, char* argv[])
 
   rs::GroundPlane floor;
   floor.enabled = true;
-  floor.origin = { 0.0, 0.0, -1.0 };
+  const bool cut = name == "cut";
+  const double floorZ = cut ? -0.25 : -1.0;
+  floor.origin = { 0.0, 0.0, floorZ };
   floor.normal = { 0.0, 0.0, 1.0 };
   floor.albedo = glm::dvec3(Albedo);
 
   const double lit = Albedo / Pi * std::cos(Theta);
-  const double core = lit * std::exp(-SigmaA / std::cos(Theta));
-  // The sun's rays from the cube's top face to its bottom face reach the
-  // floor (z = -1) within x in [0.366, 0.789], y in [-0.5, 0.5].
-  const double xCore = 0.65;
+  const double depth = 0.5 - std::max(floorZ, -0.5); // the cube above the floor
+  const double core =
+    lit * std::exp(-SigmaA * depth / std::cos(Theta)) * (cut ? std::exp(-SigmaA * depth) : 1.0);
+  // absorber: the sun's rays from the cube's top face to its bottom face
+  // reach the floor (z = -1) within x in [0.366, 0.789], y in [-0.5, 0.5];
+  // cut: the floor points under the cube that the sun reaches through its
+  // top face, x in [-0.067, 0.5] (the camera's x in [0, 0.2]).
+  const double xCore = cut ? 0.1 : 0.65;
 
   bool ok = true;
   rs::ReferenceSettings rsSettings;
@@ -118,7 +128,7 @@ int TestValidationFloor(int argc, char* argv[])
     const rs::ReferenceResult a =
       rs::RenderReference(m, lights, Down(-0.8, 4), nullptr, rsSettings);
     const rs::ReferenceResult b =
-      rs::RenderReference(m, lights, Down(xCore, 1024), nullptr, rsSettings);
+      rs::RenderReference(m, lights, Down(xCore, 8192), nullptr, rsSettings);
     if (!a.ok || !b.ok)
     {
       std::printf("ERROR: reference failed: %s%s\n", a.error.c_str(), b.error.c_str());
