@@ -196,6 +196,105 @@ int vtkOpticalMaterialFilter::GetNumberOfIndexPoints() const
 }
 
 //------------------------------------------------------------------------------
+vtkDataArray* vtkOpticalMaterialFilter::SelectScalars(vtkImageData* input)
+{
+  // The selected array; with no name selected (ParaView's empty choice), the
+  // active point scalars, else the first 1-component numeric point array.
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* scalars = nullptr;
+  vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
+  const char* name = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
+    ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  if (name && *name)
+  {
+    scalars = this->GetInputArrayToProcess(0, input, association);
+    if (!scalars)
+    {
+      vtkErrorMacro("The input has no numeric array named '"
+        << name << "' (it has " << input->GetPointData()->GetNumberOfArrays() << " point arrays).");
+      return nullptr;
+    }
+  }
+  else
+  {
+    scalars = input->GetPointData()->GetScalars();
+    for (int i = 0; !scalars && i < input->GetPointData()->GetNumberOfArrays(); ++i)
+    {
+      vtkDataArray* candidate = input->GetPointData()->GetArray(i);
+      if (candidate && candidate->GetNumberOfComponents() == 1)
+      {
+        scalars = candidate;
+      }
+    }
+    if (!scalars)
+    {
+      vtkErrorMacro("The input has no scalar point array to map (it has "
+        << input->GetPointData()->GetNumberOfArrays() << " point arrays).");
+      return nullptr;
+    }
+  }
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    vtkErrorMacro("The array '" << (scalars->GetName() ? scalars->GetName() : "(unnamed)")
+                                << "' is not a point array; Optical Material maps point data.");
+    return nullptr;
+  }
+  if (scalars->GetNumberOfComponents() != 1 ||
+    scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    vtkErrorMacro("The array '" << (scalars->GetName() ? scalars->GetName() : "(unnamed)")
+                                << "' has " << scalars->GetNumberOfComponents()
+                                << " components; Optical Material needs 1 value per point.");
+    return nullptr;
+  }
+  return scalars;
+}
+
+//------------------------------------------------------------------------------
+bool vtkOpticalMaterialFilter::CheckMaps()
+{
+  for (const std::string& error : { CheckPoints(this->ExtinctionPoints, 1, 0.0, 1.0e30,
+                                      "extinction", "extinction must be non-negative"),
+         CheckPoints(this->AlbedoPoints, 3, 0.0, 1.0, "albedo", "albedo must be in [0, 1]"),
+         CheckPoints(
+           this->IndexPoints, 1, 1.0, 10.0, "refractive index", "the index must be in [1, 10]") })
+  {
+    if (!error.empty())
+    {
+      vtkErrorMacro("Optical Material: " << error << ".");
+      return false;
+    }
+  }
+  vtkPiecewiseFunction* function = this->ExtinctionFunction;
+  if (this->UseExtinctionFunction)
+  {
+    if (!function || function->GetSize() < 1)
+    {
+      vtkErrorMacro("UseExtinctionFunction is on but the extinction function has no point.");
+      return false;
+    }
+    for (int i = 0; i < function->GetSize(); ++i)
+    {
+      double node[4];
+      function->GetNodeValue(i, node);
+      if (!std::isfinite(node[0]) || !std::isfinite(node[1]) || node[1] < 0.0)
+      {
+        vtkErrorMacro("The extinction function has the value "
+          << node[1] << " at s = " << node[0] << "; it must be finite and non-negative.");
+        return false;
+      }
+    }
+  }
+  if (!std::isfinite(this->Density))
+  {
+    vtkErrorMacro("Density must be finite.");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 int vtkOpticalMaterialFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -222,93 +321,12 @@ int vtkOpticalMaterialFilter::RequestData(
       << dims[0] << " x " << dims[1] << " x " << dims[2] << ").");
     return 1;
   }
-  // The selected array; with no name selected (ParaView's empty choice), the
-  // active point scalars, else the first 1-component numeric point array.
-  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* scalars = nullptr;
-  vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
-  const char* name = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
-    ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
-    : nullptr;
-  if (name && *name)
+  vtkDataArray* scalars = this->SelectScalars(input);
+  if (!scalars || !this->CheckMaps())
   {
-    scalars = this->GetInputArrayToProcess(0, input, association);
-    if (!scalars)
-    {
-      vtkErrorMacro("The input has no numeric array named '"
-        << name << "' (it has " << input->GetPointData()->GetNumberOfArrays() << " point arrays).");
-      return 1;
-    }
-  }
-  else
-  {
-    scalars = input->GetPointData()->GetScalars();
-    for (int i = 0; !scalars && i < input->GetPointData()->GetNumberOfArrays(); ++i)
-    {
-      vtkDataArray* candidate = input->GetPointData()->GetArray(i);
-      if (candidate && candidate->GetNumberOfComponents() == 1)
-      {
-        scalars = candidate;
-      }
-    }
-    if (!scalars)
-    {
-      vtkErrorMacro("The input has no scalar point array to map (it has "
-        << input->GetPointData()->GetNumberOfArrays() << " point arrays).");
-      return 1;
-    }
-  }
-  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-  {
-    vtkErrorMacro("The array '" << (scalars->GetName() ? scalars->GetName() : "(unnamed)")
-                                << "' is not a point array; Optical Material maps point data.");
     return 1;
-  }
-  if (scalars->GetNumberOfComponents() != 1 ||
-    scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    vtkErrorMacro("The array '" << (scalars->GetName() ? scalars->GetName() : "(unnamed)")
-                                << "' has " << scalars->GetNumberOfComponents()
-                                << " components; Optical Material needs 1 value per point.");
-    return 1;
-  }
-  for (const std::string& error : { CheckPoints(this->ExtinctionPoints, 1, 0.0, 1.0e30,
-                                      "extinction", "extinction must be non-negative"),
-         CheckPoints(this->AlbedoPoints, 3, 0.0, 1.0, "albedo", "albedo must be in [0, 1]"),
-         CheckPoints(
-           this->IndexPoints, 1, 1.0, 10.0, "refractive index", "the index must be in [1, 10]") })
-  {
-    if (!error.empty())
-    {
-      vtkErrorMacro("Optical Material: " << error << ".");
-      return 1;
-    }
   }
   vtkPiecewiseFunction* function = this->UseExtinctionFunction ? this->ExtinctionFunction : nullptr;
-  if (this->UseExtinctionFunction)
-  {
-    if (!function || function->GetSize() < 1)
-    {
-      vtkErrorMacro("UseExtinctionFunction is on but the extinction function has no point.");
-      return 1;
-    }
-    for (int i = 0; i < function->GetSize(); ++i)
-    {
-      double node[4];
-      function->GetNodeValue(i, node);
-      if (!std::isfinite(node[0]) || !std::isfinite(node[1]) || node[1] < 0.0)
-      {
-        vtkErrorMacro("The extinction function has the value "
-          << node[1] << " at s = " << node[0] << "; it must be finite and non-negative.");
-        return 1;
-      }
-    }
-  }
-  if (!std::isfinite(this->Density))
-  {
-    vtkErrorMacro("Density must be finite.");
-    return 1;
-  }
 
   const PiecewiseLinear extinction(this->ExtinctionPoints, 1);
   const PiecewiseLinear albedo(this->AlbedoPoints, 3);

@@ -42,6 +42,8 @@
 
 #include <vector> // for std::vector
 
+class vtkDataArray;
+class vtkImageData;
 class vtkPiecewiseFunction;
 
 class VTKREFRACTIVESCATTERINGFILTERS_EXPORT vtkOpticalMaterialFilter : public vtkImageAlgorithm
@@ -111,6 +113,15 @@ protected:
   ~vtkOpticalMaterialFilter() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /**
+   * The array to map (the selected one; with no name selected, the active
+   * point scalars, else the first 1-component point array), or null after
+   * an error: absent, not point data, not 1 value per point.
+   */
+  vtkDataArray* SelectScalars(vtkImageData* input);
+  /** Whether the transfer-function points, the function and Density are valid (else an error). */
+  bool CheckMaps();
 
   double Density;                           // extinction scale
   bool UseScalarRange;                      // normalised control points

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -165,6 +166,200 @@ int vtkVoxelizeMaterialsFilter::RequestUpdateExtent(
   return 1;
 }
 
+namespace
+{
+/**
+ * Mesh `i` of the inputs as triangles with its material: cleaned (coincident
+ * points merged), triangulated, checked closed; grows `ub` by its bounds.
+ * Returns the error, empty on success.
+ */
+std::string MeshOf(vtkPolyData* input, int i, rs::VoxelMesh& mesh, double ub[6])
+{
+  const std::string which = "Input mesh " + std::to_string(i);
+  if (!input || input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  {
+    return which + " has no polygons: each input must be a closed surface.";
+  }
+  std::string error;
+  if (!ReadMaterial(input->GetFieldData(), mesh.Material, error))
+  {
+    return which + ": " + error + ".";
+  }
+  vtkNew<vtkPolyData> copy;
+  copy->ShallowCopy(input);
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputData(copy);
+  clean->ToleranceIsAbsoluteOn();
+  clean->SetAbsoluteTolerance(1e-6 * input->GetLength());
+  clean->ConvertPolysToLinesOn();
+  clean->ConvertStripsToPolysOn();
+  clean->PointMergingOn();
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputConnection(clean->GetOutputPort());
+  triangulate->PassVertsOff();
+  triangulate->PassLinesOff();
+  triangulate->Update();
+  vtkPolyData* tri = triangulate->GetOutput();
+  const vtkIdType np = tri->GetNumberOfPoints();
+  mesh.Points.resize(3 * static_cast<std::size_t>(np));
+  for (vtkIdType p = 0; p < np; ++p)
+  {
+    tri->GetPoint(p, &mesh.Points[3 * p]);
+  }
+  vtkCellArray* polys = tri->GetPolys();
+  mesh.Triangles.reserve(3 * static_cast<std::size_t>(polys->GetNumberOfCells()));
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+  {
+    if (npts != 3)
+    {
+      continue; // the triangle filter leaves none
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      mesh.Triangles.push_back(ids[c]);
+    }
+  }
+  const std::string defect = rs::CheckClosedMesh(mesh);
+  if (!defect.empty())
+  {
+    return which + " is not a closed surface: " + defect +
+      ". Voxelize Materials needs closed, consistently oriented 2-manifold meshes (every edge "
+      "shared by two triangles).";
+  }
+  double b[6];
+  tri->GetBounds(b);
+  for (int a = 0; a < 3; ++a)
+  {
+    ub[2 * a] = std::min(ub[2 * a], b[2 * a]);
+    ub[2 * a + 1] = std::max(ub[2 * a + 1], b[2 * a + 1]);
+  }
+  return std::string();
+}
+
+/**
+ * The output grid: `dims` points over the bounds `b`, or, when `b` is empty
+ * (min > max on an axis), over the meshes' bounds `ub` grown by `margin`
+ * times their largest extent. Returns the error, empty on success.
+ */
+std::string GridOf(
+  const double b[6], double margin, const int dims[3], const double ub[6], rs::VoxelGrid& grid)
+{
+  double bounds[6];
+  const bool automatic = !(b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5]);
+  if (automatic)
+  {
+    const double extent = std::max({ ub[1] - ub[0], ub[3] - ub[2], ub[5] - ub[4] });
+    if (!(extent > 0.0) || !std::isfinite(extent))
+    {
+      return "The input meshes have empty or non-finite bounds.";
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      bounds[2 * a] = ub[2 * a] - margin * extent;
+      bounds[2 * a + 1] = ub[2 * a + 1] + margin * extent;
+    }
+  }
+  else
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      if (!(b[2 * a] < b[2 * a + 1]) || !std::isfinite(b[2 * a]) || !std::isfinite(b[2 * a + 1]))
+      {
+        std::ostringstream os;
+        os << "Bounds must be finite with min < max on every axis (got (" << b[0] << ", " << b[1]
+           << ", " << b[2] << ", " << b[3] << ", " << b[4] << ", " << b[5]
+           << ")); set min > max on an axis for automatic bounds.";
+        return os.str();
+      }
+      bounds[2 * a] = b[2 * a];
+      bounds[2 * a + 1] = b[2 * a + 1];
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    grid.Dimensions[a] = dims[a];
+    grid.Origin[a] = bounds[2 * a];
+    grid.Spacing[a] = (bounds[2 * a + 1] - bounds[2 * a]) / (dims[a] - 1);
+  }
+  return std::string();
+}
+
+/**
+ * The volumetric texture from `image`'s array `name` (null or empty: the
+ * active scalars, else the first array). Returns the error, empty on success.
+ */
+std::string TextureOf(vtkImageData* image, const char* name, rs::VoxelTexture& texture)
+{
+  if (!image || image->GetNumberOfPoints() < 1)
+  {
+    return "The texture input is not a non-empty vtkImageData.";
+  }
+  if (!image->GetDirectionMatrix()->IsIdentity())
+  {
+    return "The texture has a non-identity direction matrix, which is not supported.";
+  }
+  const bool named = name && *name;
+  vtkDataArray* array = named ? image->GetPointData()->GetArray(name) : nullptr;
+  if (!named)
+  {
+    array = image->GetPointData()->GetScalars();
+    if (!array && image->GetPointData()->GetNumberOfArrays() > 0)
+    {
+      array = image->GetPointData()->GetArray(0);
+    }
+  }
+  if (!array || array->GetNumberOfTuples() != image->GetNumberOfPoints())
+  {
+    return std::string("The texture has no numeric point array '") +
+      (named ? name : "(active scalars)") + "'.";
+  }
+  int ext[6];
+  image->GetExtent(ext);
+  double origin[3], spacing[3];
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  for (int a = 0; a < 3; ++a)
+  {
+    texture.Dimensions[a] = ext[2 * a + 1] - ext[2 * a] + 1;
+    texture.Spacing[a] = std::abs(spacing[a]) > 0.0 ? spacing[a] : 1.0;
+    texture.Origin[a] = origin[a] + ext[2 * a] * spacing[a];
+  }
+  const vtkIdType n = array->GetNumberOfTuples();
+  texture.Values.resize(static_cast<std::size_t>(n));
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    texture.Values[p] = static_cast<float>(array->GetComponent(p, 0));
+  }
+  return std::string();
+}
+
+/** The voxelized volume on `grid` as `output`'s point arrays. */
+void WriteVolume(const rs::VoxelGrid& grid, const rs::VoxelVolume& volume, vtkImageData* output)
+{
+  output->SetExtent(
+    0, grid.Dimensions[0] - 1, 0, grid.Dimensions[1] - 1, 0, grid.Dimensions[2] - 1);
+  output->SetOrigin(grid.Origin);
+  output->SetSpacing(grid.Spacing);
+  const vtkIdType np = output->GetNumberOfPoints();
+  auto addArray = [&](const char* name, int comps, const std::vector<float>& values)
+  {
+    vtkNew<vtkFloatArray> array;
+    array->SetName(name);
+    array->SetNumberOfComponents(comps);
+    array->SetNumberOfTuples(np);
+    std::copy(values.begin(), values.end(), array->GetPointer(0));
+    output->GetPointData()->AddArray(array);
+  };
+  addArray("occupancy", 1, volume.Occupancy);
+  addArray("sigma_s", 3, volume.Scattering);
+  addArray("sigma_a", 3, volume.Absorption);
+  addArray("n", 1, volume.Index);
+  output->GetPointData()->SetActiveScalars("occupancy");
+}
+}
+
 //------------------------------------------------------------------------------
 int vtkVoxelizeMaterialsFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -196,178 +391,33 @@ int vtkVoxelizeMaterialsFilter::RequestData(
     }
   }
 
-  // Meshes: clean (merge coincident points), triangulate, read the material.
+  // Meshes (triangulated, with their materials), the grid, the texture.
   std::vector<rs::VoxelMesh> meshes(nInputs);
   double ub[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
     -VTK_DOUBLE_MAX };
-  for (int i = 0; i < nInputs; ++i)
+  std::string error;
+  for (int i = 0; i < nInputs && error.empty(); ++i)
   {
-    vtkPolyData* input = vtkPolyData::GetData(inputVector[0], i);
-    if (!input || input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
-    {
-      vtkErrorMacro("Input mesh " << i << " has no polygons: each input must be a closed surface.");
-      return 1;
-    }
-    std::string error;
-    if (!ReadMaterial(input->GetFieldData(), meshes[i].Material, error))
-    {
-      vtkErrorMacro("Input mesh " << i << ": " << error << ".");
-      return 1;
-    }
-    vtkNew<vtkPolyData> copy;
-    copy->ShallowCopy(input);
-    vtkNew<vtkCleanPolyData> clean;
-    clean->SetInputData(copy);
-    clean->ToleranceIsAbsoluteOn();
-    clean->SetAbsoluteTolerance(1e-6 * input->GetLength());
-    clean->ConvertPolysToLinesOn();
-    clean->ConvertStripsToPolysOn();
-    clean->PointMergingOn();
-    vtkNew<vtkTriangleFilter> triangulate;
-    triangulate->SetInputConnection(clean->GetOutputPort());
-    triangulate->PassVertsOff();
-    triangulate->PassLinesOff();
-    triangulate->Update();
-    vtkPolyData* tri = triangulate->GetOutput();
-    rs::VoxelMesh& mesh = meshes[i];
-    const vtkIdType np = tri->GetNumberOfPoints();
-    mesh.Points.resize(3 * static_cast<std::size_t>(np));
-    for (vtkIdType p = 0; p < np; ++p)
-    {
-      tri->GetPoint(p, &mesh.Points[3 * p]);
-    }
-    vtkCellArray* polys = tri->GetPolys();
-    mesh.Triangles.reserve(3 * static_cast<std::size_t>(polys->GetNumberOfCells()));
-    vtkIdType npts;
-    const vtkIdType* ids;
-    for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
-    {
-      if (npts != 3)
-      {
-        continue; // the triangle filter leaves none
-      }
-      for (int c = 0; c < 3; ++c)
-      {
-        mesh.Triangles.push_back(ids[c]);
-      }
-    }
-    const std::string defect = rs::CheckClosedMesh(mesh);
-    if (!defect.empty())
-    {
-      vtkErrorMacro("Input mesh " << i << " is not a closed surface: " << defect
-                                  << ". Voxelize Materials needs closed, consistently oriented "
-                                     "2-manifold meshes (every edge shared by two triangles).");
-      return 1;
-    }
-    double b[6];
-    tri->GetBounds(b);
-    for (int a = 0; a < 3; ++a)
-    {
-      ub[2 * a] = std::min(ub[2 * a], b[2 * a]);
-      ub[2 * a + 1] = std::max(ub[2 * a + 1], b[2 * a + 1]);
-    }
-  }
-
-  // Bounds: as set, or the inputs' grown by the margin.
-  double bounds[6];
-  const double* b = this->Bounds;
-  const bool automatic = !(b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5]);
-  if (automatic)
-  {
-    const double extent = std::max({ ub[1] - ub[0], ub[3] - ub[2], ub[5] - ub[4] });
-    if (!(extent > 0.0) || !std::isfinite(extent))
-    {
-      vtkErrorMacro("The input meshes have empty or non-finite bounds.");
-      return 1;
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      bounds[2 * a] = ub[2 * a] - this->Margin * extent;
-      bounds[2 * a + 1] = ub[2 * a + 1] + this->Margin * extent;
-    }
-  }
-  else
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      if (!(b[2 * a] < b[2 * a + 1]) || !std::isfinite(b[2 * a]) || !std::isfinite(b[2 * a + 1]))
-      {
-        vtkErrorMacro("Bounds must be finite with min < max on every axis (got ("
-          << b[0] << ", " << b[1] << ", " << b[2] << ", " << b[3] << ", " << b[4] << ", " << b[5]
-          << ")); set min > max on an axis for automatic bounds.");
-        return 1;
-      }
-      bounds[2 * a] = b[2 * a];
-      bounds[2 * a + 1] = b[2 * a + 1];
-    }
+    error = MeshOf(vtkPolyData::GetData(inputVector[0], i), i, meshes[i], ub);
   }
   rs::VoxelGrid grid;
-  for (int a = 0; a < 3; ++a)
+  if (error.empty())
   {
-    grid.Dimensions[a] = this->Dimensions[a];
-    grid.Origin[a] = bounds[2 * a];
-    grid.Spacing[a] = (bounds[2 * a + 1] - bounds[2 * a]) / (this->Dimensions[a] - 1);
+    error = GridOf(this->Bounds, this->Margin, this->Dimensions, ub, grid);
   }
-
-  // The volumetric texture (port 1), when connected.
   rs::VoxelTexture texture;
-  bool haveTexture = false;
-  if (inputVector[1]->GetNumberOfInformationObjects() > 0)
+  const bool haveTexture = inputVector[1]->GetNumberOfInformationObjects() > 0;
+  if (error.empty() && haveTexture)
   {
-    vtkImageData* image = vtkImageData::GetData(inputVector[1], 0);
-    if (!image || image->GetNumberOfPoints() < 1)
-    {
-      vtkErrorMacro("The texture input is not a non-empty vtkImageData.");
-      return 1;
-    }
-    if (!image->GetDirectionMatrix()->IsIdentity())
-    {
-      vtkErrorMacro("The texture has a non-identity direction matrix, which is not supported.");
-      return 1;
-    }
-    vtkDataArray* array = nullptr;
-    if (this->TextureArrayName && *this->TextureArrayName)
-    {
-      array = image->GetPointData()->GetArray(this->TextureArrayName);
-    }
-    else
-    {
-      array = image->GetPointData()->GetScalars();
-      if (!array && image->GetPointData()->GetNumberOfArrays() > 0)
-      {
-        array = image->GetPointData()->GetArray(0);
-      }
-    }
-    if (!array || array->GetNumberOfTuples() != image->GetNumberOfPoints())
-    {
-      vtkErrorMacro("The texture has no numeric point array '"
-        << (this->TextureArrayName && *this->TextureArrayName ? this->TextureArrayName
-                                                              : "(active scalars)")
-        << "'.");
-      return 1;
-    }
-    int ext[6];
-    image->GetExtent(ext);
-    double origin[3], spacing[3];
-    image->GetOrigin(origin);
-    image->GetSpacing(spacing);
-    for (int a = 0; a < 3; ++a)
-    {
-      texture.Dimensions[a] = ext[2 * a + 1] - ext[2 * a] + 1;
-      texture.Spacing[a] = std::abs(spacing[a]) > 0.0 ? spacing[a] : 1.0;
-      texture.Origin[a] = origin[a] + ext[2 * a] * spacing[a];
-    }
-    const vtkIdType n = array->GetNumberOfTuples();
-    texture.Values.resize(static_cast<std::size_t>(n));
-    for (vtkIdType p = 0; p < n; ++p)
-    {
-      texture.Values[p] = static_cast<float>(array->GetComponent(p, 0));
-    }
-    haveTexture = true;
+    error = TextureOf(vtkImageData::GetData(inputVector[1], 0), this->TextureArrayName, texture);
+  }
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return 1;
   }
 
   rs::VoxelVolume volume;
-  std::string error;
   const bool ok = rs::VoxelizeMeshes(meshes, grid, haveTexture ? &texture : nullptr,
     this->SamplesPerAxis, volume, error,
     [this](double fraction)
@@ -383,26 +433,7 @@ int vtkVoxelizeMaterialsFilter::RequestData(
     }
     return 1;
   }
-
-  output->SetExtent(
-    0, grid.Dimensions[0] - 1, 0, grid.Dimensions[1] - 1, 0, grid.Dimensions[2] - 1);
-  output->SetOrigin(grid.Origin);
-  output->SetSpacing(grid.Spacing);
-  const vtkIdType np = output->GetNumberOfPoints();
-  auto addArray = [&](const char* name, int comps, const std::vector<float>& values)
-  {
-    vtkNew<vtkFloatArray> array;
-    array->SetName(name);
-    array->SetNumberOfComponents(comps);
-    array->SetNumberOfTuples(np);
-    std::copy(values.begin(), values.end(), array->GetPointer(0));
-    output->GetPointData()->AddArray(array);
-  };
-  addArray("occupancy", 1, volume.Occupancy);
-  addArray("sigma_s", 3, volume.Scattering);
-  addArray("sigma_a", 3, volume.Absorption);
-  addArray("n", 1, volume.Index);
-  output->GetPointData()->SetActiveScalars("occupancy");
+  WriteVolume(grid, volume, output);
   return 1;
 }
 

@@ -350,6 +350,26 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
  * converged result equals the global lattice's.
  * Interface layout: [block][face i = direction leaving][b^2 face sites].
  */
+/* Whether the local coordinates q lie inside a block of RS_B^3 sites. */
+inline int rs_in_block(int4 q)
+{
+  return q.x >= 0 && q.y >= 0 && q.z >= 0 && q.x < RS_B && q.y < RS_B && q.z < RS_B;
+}
+
+/* The density that block site l sent across the block's faces during the
+ * launch (out, per direction; only face sites have any), into the
+ * interface buffer. */
+inline void rs_store_face_sums(__global float4* iface_out, int block, int4 l, const float4* out)
+{
+  for (int j = 0; j < 6; ++j)
+  {
+    if (!rs_in_block(l + rs_dir(j)))
+    {
+      iface_out[((size_t)block * 6 + j) * (RS_B * RS_B) + rs_face_site(j, l)] = out[j];
+    }
+  }
+}
+
 __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   __global float4* f, __global const float4* P0, __global const float4* P1,
   __global const float4* P2, __global const float4* iface_in, __global float4* iface_out,
@@ -401,8 +421,7 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
     }
     else
     {
-      const int inBlock = ls.x >= 0 && ls.y >= 0 && ls.z >= 0 && ls.x < RS_B && ls.y < RS_B &&
-        ls.z < RS_B;
+      const int inBlock = rs_in_block(ls);
       srcKind[i] = inBlock ? 0 : 1;
       srcLocal[i] = inBlock ? ls.x + RS_B * (ls.y + RS_B * ls.z) : 0;
     }
@@ -498,18 +517,7 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
       debt_g[(size_t)i * count + id] = debt[i];
     }
   }
-  /* Outgoing face sums (only face sites have any). */
-  for (int j = 0; j < 6; ++j)
-  {
-    const int4 c = rs_dir(j);
-    const int4 ln = l + c;
-    const int crosses = !(ln.x >= 0 && ln.y >= 0 && ln.z >= 0 && ln.x < RS_B && ln.y < RS_B &&
-      ln.z < RS_B);
-    if (crosses)
-    {
-      iface_out[((size_t)block * 6 + j) * (RS_B * RS_B) + rs_face_site(j, l)] = out[j];
-    }
-  }
+  rs_store_face_sums(iface_out, block, l, out);
   rs_kahan_add(phi, phi_c, id, ph);
   dphi[id] = ph; /* this launch's increment, for the convergence test */
   if (any(esc != (float4)(0.0f))) /* only sites next to vacuum lose density */

@@ -223,6 +223,24 @@ inline void rs_deposit_pieces(float3 x, float3 x1, float t0, float t1, float3 in
   }
 }
 
+/* A new ray: |v| = n at the start (the light may sit inside a refractive
+ * medium). A ray launched on the padded box behind a ground plane that cuts
+ * the box, heading away from its front, came through the plane: it ended on
+ * the plane outside the box, where the view pass adds the lights'
+ * unobstructed irradiance (rs_plane_direct), so it is dropped here. */
+inline void rs_start_ray(float3 x, float3* v, float3* P, uint4* meta, rs_plane_map plane,
+  __global const float4* grad_n, float3 inv_s, int4 pd)
+{
+  *v = normalize(*v) * rs_trilinear(grad_n, x * inv_s, pd).w;
+  meta->w &= ~RS_FLAG_INIT_V;
+  if (plane.origin.w > 0.0f && dot(x - plane.origin.xyz, plane.normal.xyz) <= 0.0f &&
+    dot(normalize(*v), plane.normal.xyz) < 0.0f)
+  {
+    *P = (float3)(0.0f);
+    meta->y = RS_ESCAPED;
+  }
+}
+
 /* Russian roulette on a weak ray: below RS_ROULETTE of its initial power P0
  * it survives with probability q, its power divided by q, or ends (killed). */
 inline void rs_roulette(float3* P, float P0, uint* rng, float3* roulette, uint4* meta)
@@ -300,20 +318,7 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
 
   if (meta.w & RS_FLAG_INIT_V)
   {
-    /* |v| = n at the start (the light may sit inside a refractive medium). */
-    v = normalize(v) * rs_trilinear(grad_n, x * inv_s, pd).w;
-    meta.w &= ~RS_FLAG_INIT_V;
-    /* A ray launched on the padded box behind a ground plane that cuts the
-     * box, heading away from its front, came through the plane: it ended on
-     * the plane outside the box, where the view pass adds the lights'
-     * unobstructed irradiance (rs_plane_direct), so it is dropped here. */
-    const float3 d0 = normalize(v);
-    if (plane.origin.w > 0.0f && dot(x - plane.origin.xyz, plane.normal.xyz) <= 0.0f &&
-      dot(d0, plane.normal.xyz) < 0.0f)
-    {
-      P = (float3)(0.0f);
-      meta.y = RS_ESCAPED;
-    }
+    rs_start_ray(x, &v, &P, &meta, plane, grad_n, inv_s, pd);
   }
 
   rs_entry e;
@@ -377,10 +382,7 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
     if (cut)
     {
       /* The rest lands on the plane, as for a ray that leaves the box. */
-      if (meta.w & RS_FLAG_ENTERED)
-      {
-        escaped += P;
-      }
+      escaped += (meta.w & RS_FLAG_ENTERED) ? P : (float3)(0.0f);
       rs_plane_deposit(x, normalize(x1 - x), P, plane_acc, plane.origin, plane.normal, plane.u,
         plane.v, plane.map, plane.dims, plane.scale);
       P = (float3)(0.0f);

@@ -238,6 +238,35 @@ inline void rs_shade_exit(float3 o, float3 d, float tp, int front, float3 T, flo
   }
 }
 
+/* Camera ray of sample k of pixel (i, j): through the pixel's centre with one
+ * sample, else at an R2 sequence offset rotated per pixel by (r1, r2). */
+inline void rs_camera_ray(__global const rs_view_params* view, int4 image, int i, int j, int k,
+  float r1, float r2, float3* o, float3* d)
+{
+  const float4 cp = view->cam_pos, cf = view->cam_fwd;
+  const float4 cr = view->cam_right, cu = view->cam_up;
+  float ox = 0.5f, oy = 0.5f;
+  if (image.z > 1)
+  {
+    ox = r1 + 0.7548776662f * (float)k;
+    oy = r2 + 0.5698402910f * (float)k;
+    ox -= floor(ox);
+    oy -= floor(oy);
+  }
+  const float sx = (2.0f * ((float)i + ox) / (float)image.x - 1.0f) * cu.w;
+  const float sy = 2.0f * ((float)j + oy) / (float)image.y - 1.0f;
+  if (cp.w > 0.0f)
+  {
+    *o = cp.xyz + cr.w * (sx * cr.xyz + sy * cu.xyz);
+    *d = cf.xyz;
+  }
+  else
+  {
+    *o = cp.xyz;
+    *d = normalize(cf.xyz + cf.w * (sx * cr.xyz + sy * cu.xyz));
+  }
+}
+
 __kernel void rs_view(__global const float4* grad_n, __global const float4* sigma_t,
   __global const float4* source, __global const uchar* cell_occ, __global const uchar* brick_occ,
   __global const float4* plane_E, __global const float4* env, __global const rs_view_params* view,
@@ -266,8 +295,6 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
   const float3 mat_hi = (convert_float3(dims.xyz) + (float)(pad - 1)) * s;
   const int max_steps = vol.max_steps;
 
-  const float4 cp = view->cam_pos, cf = view->cam_fwd;
-  const float4 cr = view->cam_right, cu = view->cam_up;
   const int spp = image.z;
   const uint pixel = (uint)i + (uint)image.x * (uint)j;
   const uint h0 = rs_hash(pixel ^ rs_hash((uint)image.w));
@@ -278,28 +305,8 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
   uint nsteps = 0;
   for (int k = 0; k < spp; ++k)
   {
-    /* Sample offset in the pixel: its centre, or an R2 sequence rotated per pixel. */
-    float ox = 0.5f, oy = 0.5f;
-    if (spp > 1)
-    {
-      ox = r1 + 0.7548776662f * (float)k;
-      oy = r2 + 0.5698402910f * (float)k;
-      ox -= floor(ox);
-      oy -= floor(oy);
-    }
-    const float sx = (2.0f * ((float)i + ox) / (float)image.x - 1.0f) * cu.w;
-    const float sy = 2.0f * ((float)j + oy) / (float)image.y - 1.0f;
     float3 o, d;
-    if (cp.w > 0.0f)
-    {
-      o = cp.xyz + cr.w * (sx * cr.xyz + sy * cu.xyz);
-      d = cf.xyz;
-    }
-    else
-    {
-      o = cp.xyz;
-      d = normalize(cf.xyz + cf.w * (sx * cr.xyz + sy * cu.xyz));
-    }
+    rs_camera_ray(view, image, i, j, k, r1, r2, &o, &d);
 
     float3 Lb = (float3)(0.0f); /* basic radiance L / n^2 gathered so far */
     float3 T = (float3)(1.0f);
