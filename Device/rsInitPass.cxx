@@ -180,9 +180,7 @@ PreparedVolume InitPass::Run(const MaterialVolume& m, const TransportSettings& s
   }
   vol.fields = CLBuffer<cl_float4>(ctx, "material_fields", values.size(), CL_MEM_READ_ONLY);
   vol.fields.Write(q, values, true); // blocking: `values` ends with this function
-  const float* index = m.*MaterialFields[static_cast<int>(MaterialField::N)].values;
-  std::vector<float> nIn(
-    index ? std::vector<float>(index, index + n) : std::vector<float>(n, 1.0f));
+  std::vector<float> nIn(m.n ? std::vector<float>(m.n, m.n + n) : std::vector<float>(n, 1.0f));
   vol.nRaw = CLBuffer<cl_float>(ctx, "n", n, CL_MEM_READ_ONLY);
   vol.gradN = CLBuffer<cl_float4>(ctx, "grad_n", c.np);
   vol.flag = CLBuffer<cl_uchar>(ctx, "flag", c.np);
