@@ -17,13 +17,13 @@ else ()
   message(STATUS "pvpython or xvfb-run not found: RefractiveScattering-Python-Representation is not added.")
 endif ()
 
-# The representation in the GUI's render view against a baseline screenshot.
+# The representation in the GUI's render view against the filter's own view pass.
 if (RS_XVFB_RUN AND RS_PARAVIEW_GUI)
   add_test(NAME RefractiveScattering-GUI-Representation
     COMMAND "${RS_XVFB_RUN_TEST}" "${RS_PARAVIEW_GUI}"
       "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestRepresentationGUI.py" --exit)
   set_tests_properties(RefractiveScattering-GUI-Representation PROPERTIES
-    ENVIRONMENT "RS_PLUGIN=$<TARGET_FILE:RefractiveScattering>;${RS_TEST_PYTHON_ENVIRONMENT};RS_BASELINES=${PROJECT_SOURCE_DIR}/Testing/Baselines;RS_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/GUI"
+    ENVIRONMENT "RS_PLUGIN=$<TARGET_FILE:RefractiveScattering>;${RS_TEST_PYTHON_ENVIRONMENT};RS_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/GUI"
     PASS_REGULAR_EXPRESSION "GUI-REPRESENTATION-OK"
     FAIL_REGULAR_EXPRESSION "FAILED|Traceback"
     TIMEOUT 300)

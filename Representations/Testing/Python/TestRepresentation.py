@@ -42,6 +42,8 @@ from paraview.simple import (CreateView, Delete, LoadPlugin, Render, SaveScreens
 LoadPlugin(sys.argv[1], remote=False, ns=globals())
 sys.path.insert(0, os.environ["RS_EXAMPLE_SCENES_DIR"])
 import rs_scenes  # noqa: E402
+sys.path.insert(0, os.environ["RS_TEST_PYTHON_DIR"])
+from rs_image_compare import view_pass_match  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402
 
@@ -107,22 +109,12 @@ def reference(**extra):
 
 
 def compare(what, **extra):
-    """The screenshot against the filter's image at the same camera. The
-    image is drawn in the render view's opaque pass, where the GL pipeline
-    may resample it by a fraction of a pixel: a pixel may then take a value
-    between those of its neighbours at sharp edges. So: at most 2% of the
-    pixels differ by more than 2 of 255, and every pixel lies within its 3 x 3
-    neighbourhood's range in the reference (grown by 2): no wrong radiance."""
+    """The screenshot against the filter's image at the same camera, up to
+    the GL resampling of sharp edges (rs_image_compare.view_pass_match)."""
     shot, ref = screenshot(), reference(**extra)
     check(ref.max() > 50, what + ": a lit picture (brightest %d)" % ref.max())
-    off = np.abs(shot - ref).max(axis=2) > 2
-    pad = np.pad(ref, ((1, 1), (1, 1), (0, 0)), mode="edge")
-    stack = np.stack([pad[dy:dy + H, dx:dx + W] for dy in range(3) for dx in range(3)])
-    inside = (shot >= stack.min(axis=0) - 2) & (shot <= stack.max(axis=0) + 2)
-    check(off.mean() <= 0.02 and inside.all(),
-          what + ": screenshot = filter's view pass (%.2f%% of the pixels off by > 2 of 255, "
-          "max %d; outside their 3 x 3 range: %d)" % (100 * off.mean(), np.abs(shot - ref).max(),
-                                                     (~inside.all(axis=2)).sum()))
+    ok, how = view_pass_match(shot, ref)
+    check(ok, what + ": screenshot = filter's view pass (" + how + ")")
     return shot
 
 

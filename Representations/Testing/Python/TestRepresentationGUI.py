@@ -7,10 +7,12 @@ representation "Refractive Scattering" (checkerboard floor), then:
 
 * checks that the representation type is offered for port 0 and that the
   filter's key-light group uses ParaView's interactive light widget;
-* saves a 200 x 150 screenshot of the view and compares it with
-  Testing/Baselines/gui_representation.png by VTK's vtkImageDifference
-  (per-pixel threshold 16 on the summed RGB difference, as
-  TestImageBaselines.py; fails when the thresholded error exceeds 1);
+* fixes the exposure (the filter's automatic one for this camera), saves a
+  200 x 150 screenshot of the view and compares it with the filter's own
+  view pass (output port 1) run with the view's camera, size and floor: a
+  reference that does not come through the representation's Render path
+  (rs_image_compare.view_pass_match: equal up to the GL resampling of sharp
+  edges);
 * drags the mouse through the GUI's interactor (QVTKInteractor, ParaView's
   interactor style): the camera turns, frames are a quarter of the view's
   size while the button is down and full size after the release, and the
@@ -20,14 +22,13 @@ representation "Refractive Scattering" (checkerboard floor), then:
 
 Environment: RS_PLUGIN (the plugin .so), RS_EXAMPLE_SCENES_DIR (the folder of
 rs_scenes.py, Examples/pvpython), RS_TEST_PYTHON_DIR (the folder of
-rs_image_compare.py, Testing/Python), RS_BASELINES (the baseline folder),
-RS_OUTPUT (where the screenshots go), RS_UPDATE_BASELINES=1 rewrites the
-baseline. Prints GUI-REPRESENTATION-OK on success.
+rs_image_compare.py, Testing/Python), RS_OUTPUT (where the screenshots go).
+Prints GUI-REPRESENTATION-OK on success.
 """
 import os
 import sys
 
-from paraview.simple import (GetActiveViewOrCreate, LoadPlugin, Render, SaveScreenshot, Show,
+from paraview.simple import (Delete, GetActiveViewOrCreate, GetLayout, LoadPlugin, Render, SaveScreenshot, Show,
                              servermanager)
 
 # (paraview --script runs the file without __file__: the helpers' folders come
@@ -36,7 +37,9 @@ sys.path.insert(0, os.environ["RS_EXAMPLE_SCENES_DIR"])
 LoadPlugin(os.environ["RS_PLUGIN"], remote=False, ns=globals())
 import rs_scenes  # noqa: E402
 sys.path.insert(0, os.environ["RS_TEST_PYTHON_DIR"])
-from rs_image_compare import png_difference  # noqa: E402
+from rs_image_compare import png_difference, view_pass_match  # noqa: E402
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402
 
 failures = []
 
@@ -49,7 +52,6 @@ def check(ok, what):
 
 outdir = os.environ.get("RS_OUTPUT", ".")
 os.makedirs(outdir, exist_ok=True)
-baseline = os.path.join(os.environ["RS_BASELINES"], "gui_representation.png")
 
 source = rs_scenes.producer(rs_scenes.sphere_with_lens(32))
 light = RefractiveScattering(Input=source, RenderImage=0, GroundPlane=1, RaysPerVoxel=2)
@@ -57,6 +59,9 @@ groups = [light.SMProxy.GetPropertyGroup(i) for i in range(light.SMProxy.GetNumb
 check(any(g.GetPanelWidget() == "InteractiveLight" for g in groups),
       "a property group uses the InteractiveLight panel widget")
 view = GetActiveViewOrCreate("RenderView")
+# The view at the screenshot's size (the layout's preview size), so that the
+# screenshot is the representation's frame as drawn, not a resampled copy.
+GetLayout(view).SetSize(200, 150)
 view.OrientationAxesVisibility = 0
 display = Show(light, view)
 check(display.Representation == "Refractive Scattering",
@@ -73,9 +78,12 @@ view.CameraViewAngle = 30.0
 Render(view)
 
 
+W, H = 200, 150
+
+
 def screenshot(name):
     path = os.path.join(outdir, name)
-    SaveScreenshot(path, view, ImageResolution=[200, 150])
+    SaveScreenshot(path, view, ImageResolution=[W, H])
     return path
 
 
@@ -84,16 +92,52 @@ def difference(a, b):
     return diff.GetThresholdedError()
 
 
+def shot_pixels(path):
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    png = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+    return png.reshape(H, W, -1)[:, :, :3].astype(int)
+
+
+def reference(auto_exposure, checkerboard):
+    """The filter's own view pass (port 1, not the representation's Render
+    path) with the view's camera, size and floor: its Color and Exposure."""
+    camera = view.GetActiveCamera()
+    g = RefractiveScattering(Input=source, GroundPlane=1, RaysPerVoxel=2, AutoCamera=0,
+                             ImageSize=[W, H], Checkerboard=checkerboard, CheckerSize=0.5,
+                             AutoExposure=auto_exposure, Exposure=EXPOSURE[0],
+                             CameraPosition=list(camera.GetPosition()),
+                             CameraFocalPoint=list(camera.GetFocalPoint()),
+                             CameraViewUp=list(camera.GetViewUp()),
+                             CameraViewAngle=camera.GetViewAngle())
+    g.UpdatePipeline()
+    image = servermanager.Fetch(g, idx=1)
+    color = vtk_to_numpy(image.GetPointData().GetArray("Color")).reshape(H, W, 3).astype(int)
+    exposure = image.GetFieldData().GetArray("Exposure").GetValue(0)
+    Delete(g)
+    return color, exposure
+
+
+# The exposure: the filter's automatic one for this view, then fixed in both.
+EXPOSURE = [1.0]
+EXPOSURE[0] = reference(1, 1)[1]
+display.RefractiveAutoExposure = 0
+display.RefractiveExposure = EXPOSURE[0]
+display.RefractiveCheckerboard = 0
+Render(view)
+ref = reference(0, 0)[0]
+check(ref.max() > 50, "a lit picture (brightest %d, exposure %.4g)" % (ref.max(), EXPOSURE[0]))
+ok, how = view_pass_match(shot_pixels(screenshot("gui_representation_plain.png")), ref)
+check(ok, "screenshot = the filter's own view pass at the view's camera (" + how + ")")
+# The checkerboard's sharp edges cover about a quarter of this picture; at
+# them the GL resampling moves values by up to a pixel, so only the 3 x 3
+# range is asserted here.
+display.RefractiveCheckerboard = 1
+Render(view)
 first = screenshot("gui_representation.png")
-if os.environ.get("RS_UPDATE_BASELINES") == "1":
-    import shutil
-    shutil.copyfile(first, baseline)
-    print("baseline rewritten: %s" % baseline)
-if os.path.exists(baseline):
-    error = difference(first, baseline)
-    check(error <= 1.0, "screenshot against the baseline: thresholded error %.4f" % error)
-else:
-    check(False, "no baseline %s" % baseline)
+ok, how = view_pass_match(shot_pixels(first), reference(0, 1)[0], max_off=1.0)
+check(ok, "with the checkerboard: within the filter's 3 x 3 ranges (" + how + ")")
 
 output0 = light.GetClientSideObject().GetOutputDataObject(0)
 mtime = output0.GetMTime()
