@@ -99,20 +99,24 @@ foreach (case IN ITEMS slab:16:0.01:0.005 sphere_a0500:16:0.045:0.025 sphere_a09
 endforeach ()
 
 # Our fluence rate against the reference renderer's photon fluence:
-# scene:photons per light:radius:absorbed-power limit:core-fluence limit,
+# scene:photons per light:radius:absorbed-power limit:core-fluence limit:shell-fluence limit,
 # limits the measured deviation plus about a third (Documentation/validation.md;
-# the reference's photon noise on these sums is about 1% at 2^18 photons).
-foreach (case IN ITEMS sphere_a0950:4194304:0.7:0.01:0.05 luneburg_lens:1048576:0.75:0.03:0.10
-                       graded_sphere:1048576:0.7:0.075:0.17)
+# the reference's photon noise on these sums is about 1% at 2^18 photons). The
+# shell limits: the measured deviation (1.0010, 1.0090, 1.0267) plus four noise
+# standard deviations of the shell mean, 1% x sqrt(2^18 / photons), rounded up.
+foreach (case IN ITEMS sphere_a0950:4194304:0.7:0.01:0.05:0.012
+                       luneburg_lens:1048576:0.75:0.03:0.10:0.03
+                       graded_sphere:1048576:0.7:0.075:0.17:0.05)
   string(REPLACE ":" ";" fields "${case}")
   list(GET fields 0 scene)
   list(GET fields 1 photons)
   list(GET fields 2 radius)
   list(GET fields 3 absorbed)
   list(GET fields 4 core)
+  list(GET fields 5 shell)
   add_test(NAME RefractiveScatteringCore-TestValidationFluence-${scene}
     COMMAND RefractiveScatteringReferenceTests TestValidationFluence ${scene} ${photons} ${radius}
-            ${absorbed} ${core})
+            ${absorbed} ${core} ${shell})
   set_tests_properties(RefractiveScatteringCore-TestValidationFluence-${scene} PROPERTIES
     FAIL_REGULAR_EXPRESSION "ERROR: ")
 endforeach ()

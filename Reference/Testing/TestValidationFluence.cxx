@@ -4,11 +4,13 @@
 // check of the multiple-scattering model itself, without the view pass.
 //
 // Usage: TestValidationFluence <scene> <photonsPerLight> <radius> <absorbedLimit> <coreLimit>
+//        <shellLimit>
 // Reported: the absorbed power sum(sigma_a phi V) of both (channel 0), and
 // the ratio of the mean phi over the points within radius / 2 of the origin
 // (the core) and over radius / 2 < r < radius (the shell). Asserted:
-// |absorbed ratio - 1| <= absorbedLimit and |core ratio - 1| <= coreLimit,
-// limits set from the measured values in Reference/Testing/CMakeLists.txt.
+// |absorbed ratio - 1| <= absorbedLimit, |core ratio - 1| <= coreLimit and
+// |shell ratio - 1| <= shellLimit, regression limits set from the measured
+// values in Reference/Testing/CMakeLists.txt.
 // graded_sphere is the scene most sensitive to the lattice's index-step
 // transmissions (Documentation/lattice-boltzmann.md): n rises towards its
 // core, and a rule that lets too little diffuse light up the steps holds it
@@ -68,15 +70,16 @@ Tally Measure(const rs::MaterialVolume& m, const std::vector<float>& phi, double
 
 int TestValidationFluence(int argc, char* argv[])
 {
-  if (argc < 6)
+  if (argc < 7)
   {
     std::printf("ERROR: usage: TestValidationFluence <scene> <photonsPerLight> <radius> "
-                "<absorbedLimit> <coreLimit>\n");
+                "<absorbedLimit> <coreLimit> <shellLimit>\n");
     return 1;
   }
   const std::string name = argv[1];
   const double radius = std::atof(argv[3]);
   const double absorbedLimit = std::atof(argv[4]), coreLimit = std::atof(argv[5]);
+  const double shellLimit = std::atof(argv[6]);
   rs::validation::Scene scene;
   if (!rs::validation::FindScene(name, scene))
   {
@@ -148,6 +151,11 @@ int TestValidationFluence(int argc, char* argv[])
   if (!(std::abs(coreRatio - 1.0) <= coreLimit))
   {
     std::printf("ERROR: core fluence ratio %.4f off by more than %.4f\n", coreRatio, coreLimit);
+    ok = false;
+  }
+  if (!(std::abs(shellRatio - 1.0) <= shellLimit))
+  {
+    std::printf("ERROR: shell fluence ratio %.4f off by more than %.4f\n", shellRatio, shellLimit);
     ok = false;
   }
   return ok ? 0 : 1;

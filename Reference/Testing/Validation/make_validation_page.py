@@ -49,14 +49,14 @@ fluence_cases = re.search(r"foreach \(case IN ITEMS ([^)]*)\)\n  string\(REPLACE
                           r"  list\(GET fields 0 scene\)\n  list\(GET fields 1 photons\)", cmake)
 fluence_rows = []
 for case in (fluence_cases.group(1).split() if fluence_cases else []):
-    scene, photons, radius, absorbed_limit, core_limit = case.split(":")
+    scene, photons, radius, absorbed_limit, core_limit, shell_limit = case.split(":")
     run = subprocess.run([exe, "TestValidationFluence", scene, photons, radius, absorbed_limit,
-                          core_limit], capture_output=True, text=True)
+                          core_limit, shell_limit], capture_output=True, text=True)
     for line in run.stdout.splitlines():
         if line.startswith("VALIDATION-FLUENCE,"):
             f = line.split(",")
             fluence_rows.append((f[1], int(photons), float(f[2]), float(f[3]), float(f[4]),
-                                 float(absorbed_limit), float(core_limit)))
+                                 float(absorbed_limit), float(core_limit), float(shell_limit)))
     sys.stdout.write(run.stdout)
 
 
@@ -109,11 +109,11 @@ lines += [
     "sum(sigma_a phi V) and the mean phi within half the sphere's radius (core) and outside it",
     "(shell), ours / reference. `sphere_a0950` (n = 1) is the control.",
     "",
-    "| scene | photons | absorbed ratio | core phi ratio | shell phi ratio | absorbed limit | core limit |",
-    "|---|---|---|---|---|---|---|",
+    "| scene | photons | absorbed ratio | core phi ratio | shell phi ratio | absorbed limit | core limit | shell limit |",
+    "|---|---|---|---|---|---|---|---|",
 ]
 for r in fluence_rows:
-    lines.append("| `%s` | %d | %.4f | %.4f | %.4f | %.3f | %.3f |" % r)
+    lines.append("| `%s` | %d | %.4f | %.4f | %.4f | %.3f | %.3f | %.3f |" % r)
 lines += [
     "",
     "`graded_sphere` first failed the energy target (image 7.4% too bright, absorbed power",
