@@ -3,6 +3,8 @@
 # no VTK, no OpenCL and no MPI header (checked by the test
 # RefractiveScatteringCore-NoVTK); the device layer is Device/.
 add_library(RefractiveScatteringCore STATIC
+  rsEscapeRays.cxx
+  rsEscapeRays.h
   rsGroundPlaneMap.cxx
   rsGroundPlaneMap.h
   rsLightRays.cxx

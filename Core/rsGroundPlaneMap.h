@@ -24,6 +24,32 @@ namespace rs
 PlaneIrradiance PlaneMapGeometry(
   const GroundPlane& plane, const std::vector<Light>& lights, const Box& box, double h);
 
+/**
+ * Irradiance of the plane at its point p from the lights whose straight path
+ * to p misses `box` (W / world unit^2): what reaches the floor unobstructed.
+ */
+glm::dvec3 UnobstructedIrradiance(
+  const GroundPlane& plane, const std::vector<Light>& lights, const Box& box, const glm::dvec3& p);
+
+/**
+ * The light the floor reflects back towards the medium: from each texel of
+ * `map` with irradiance E (`irradiance`, 3 per texel, W / unit^2), the power
+ * albedo E texel^2 (the plane's uniform albedo; the checkerboard is a view
+ * setting), as `raysPerTexel` rays from jittered points of the texel with a
+ * cosine (Lambertian) distribution about the normal. Only rays that hit `box`
+ * are kept, each starting where it enters the box. Deterministic for a seed.
+ */
+RaySet GenerateFloorRays(const GroundPlane& plane, const PlaneIrradiance& map,
+  const std::vector<double>& irradiance, const Box& box, int raysPerTexel, std::uint64_t seed);
+
+/**
+ * GenerateFloorRays for the floor around `map`, out to three box diagonals
+ * beyond it, where only the unobstructed light arrives: texels of 4 map
+ * texels, each lit by UnobstructedIrradiance at its centre.
+ */
+RaySet GenerateOuterFloorRays(const GroundPlane& plane, const std::vector<Light>& lights,
+  const Box& box, const PlaneIrradiance& map, int raysPerTexel, std::uint64_t seed);
+
 }
 
 #endif

@@ -22,7 +22,7 @@ struct EnergyBudget
 {
   glm::dvec3 entered{ 0.0 };         //!< carried by the rays into the medium's bounds
   glm::dvec3 scattered{ 0.0 };       //!< removed from the rays by scattering (the diffusion source)
-  glm::dvec3 absorbed{ 0.0 };        //!< absorbed along the rays
+  glm::dvec3 absorbed{ 0.0 };        //!< absorbed along the light rays
   glm::dvec3 escaped{ 0.0 };         //!< carried out of the volume by the rays
   glm::dvec3 inFlight{ 0.0 };        //!< still carried by rays that hit the step limit
   glm::dvec3 rouletteNet{ 0.0 };     //!< gained (+) or lost (-) by Russian roulette
@@ -30,6 +30,14 @@ struct EnergyBudget
   glm::dvec3 latticeAbsorbed{ 0.0 }; //!< absorbed in the lattice
   glm::dvec3 latticeEscaped{ 0.0 };  //!< escaped from the lattice through the boundary
   glm::dvec3 latticeRemaining{ 0.0 }; //!< still in the lattice and its interface buffers
+  // The diffuse light carried on (TransportSettings::diffuseBounces): escape
+  // rays re-emit part of latticeEscaped, floor rays what the ground plane
+  // reflects; both add to scattered, escaped, inFlight and rouletteNet, and
+  // the rays' budget reads entered + reemitted + floorReflected + rouletteNet
+  // = absorbed + diffuseAbsorbed + scattered + escaped + inFlight.
+  glm::dvec3 reemitted{ 0.0 };       //!< of latticeEscaped, carried on by escape rays
+  glm::dvec3 floorReflected{ 0.0 };  //!< reflected by the ground plane into the medium's bounds
+  glm::dvec3 diffuseAbsorbed{ 0.0 }; //!< absorbed along the escape and floor rays
 };
 
 /** Convergence record of the lattice. */
@@ -43,6 +51,7 @@ struct LatticeStats
   std::vector<double> history;    //!< remainingFraction after each check (after marching)
   std::vector<double> increments; //!< monitored fluence added by each launch (all channels)
   double minDensity = 0.0;        //!< smallest directional density in the lattice at the end (>= 0)
+  int bounces = 0;                //!< re-emissions of the escaped diffuse light (diffuseBounces)
 };
 
 /** What a run produces. Arrays hold 3 floats (RGB) per material point. */

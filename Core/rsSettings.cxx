@@ -60,6 +60,10 @@ std::string ValidateSettings(const TransportSettings& s)
   {
     return "MaxIterations must be at least 1";
   }
+  if (s.diffuseBounces < 0 || s.diffuseBounces > 64)
+  {
+    return "DiffuseBounces must lie in [0, 64]";
+  }
   return std::string();
 }
 

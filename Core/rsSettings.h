@@ -46,6 +46,15 @@ struct TransportSettings
   int stepsPerLaunch = 8;             //!< LBL steps per launch
   double convergenceThreshold = 1e-3; //!< estimated remaining / accumulated fluence
   int maxIterations = 10000;          //!< LBL steps at most
+  /**
+   * Diffuse light that leaves the medium (the lattice's escaped power) is
+   * re-emitted from the surface as cosine-distributed rays and marched like
+   * light rays, to the ground plane, other objects and back into concave
+   * parts; what they scatter is diffused again, and its escape re-emitted, up
+   * to this many times (0: it is lost). It stops earlier once a bounce puts
+   * back into the medium less than convergenceThreshold of the light's power.
+   */
+  int diffuseBounces = 4;
 
   /**
    * Ground plane (geometry only: enabled, origin, normal): light rays leaving

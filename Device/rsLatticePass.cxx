@@ -406,6 +406,27 @@ void LatticePass::Converge(const TransportSettings& settings, const glm::dvec3& 
 }
 
 //------------------------------------------------------------------------------
+std::vector<double> LatticePass::TakeEscaped(double powerNorm)
+{
+  const std::size_t n = this->count;
+  std::vector<cl_float4> esc(n);
+  this->escaped.Read(this->Context.DiffusionQueue(), esc.data(), n, true);
+  this->escapedTaken.resize(3 * n, 0.0);
+  std::vector<double> out(3 * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double total = esc[i].s[c];
+      const double fresh = total - this->escapedTaken[3 * i + c];
+      this->escapedTaken[3 * i + c] = total;
+      out[3 * i + c] = fresh > 0.0 ? fresh * powerNorm : 0.0;
+    }
+  }
+  return out;
+}
+
+//------------------------------------------------------------------------------
 void LatticePass::Finish(const Grid& g, double powerNorm, TransportResult& result)
 {
   cl::CommandQueue& q = this->Context.DiffusionQueue();

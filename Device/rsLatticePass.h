@@ -67,6 +67,12 @@ public:
     const ProgressCallback& progress);
   /** Reads back the fluence and the budget. */
   void Finish(const Grid& g, double powerNorm, TransportResult& result);
+  /**
+   * The power that escaped from each site through the medium's boundary since
+   * the last call (W per channel, 3 per point; powerNorm scales the lattice's
+   * normalised units): what GenerateEscapeRays re-emits.
+   */
+  std::vector<double> TakeEscaped(double powerNorm);
 
 private:
   /** Element counts of every buffer, for Bytes() and Setup(). */
@@ -89,7 +95,8 @@ private:
   void Monitor(glm::dvec3& total, glm::dvec3& increment);
 
   CLContext& Context;
-  bool active = false; // false: only the stage buffers (multiple scattering off)
+  std::vector<double> escapedTaken; // escaped per site and channel handed on so far (normalised)
+  bool active = false;              // false: only the stage buffers (multiple scattering off)
   bool blocked = true;
   bool concurrent = true;
   int fixedSteps = 0;

@@ -1,6 +1,7 @@
 #include "rsLightTransport.h"
 
 #include "rsDeviceCommon.h"
+#include "rsEscapeRays.h"
 #include "rsGroundPlaneMap.h"
 #include "rsLatticePass.h"
 #include "rsLightRays.h"
@@ -102,6 +103,152 @@ void LightTransport::Internals::Check(
 }
 
 //------------------------------------------------------------------------------
+/**
+ * The diffuse light that left the medium, carried on (TransportSettings::
+ * diffuseBounces). Each bounce re-emits the lattice's escaped power since the
+ * last bounce as cosine-distributed rays from the surface (GenerateEscapeRays)
+ * and, with a ground plane of non-zero albedo, the light the plane reflected
+ * since the last bounce (its deposits, and on the first bounce also the
+ * lights' unobstructed irradiance) as cosine-distributed rays from the plane
+ * towards the launch box (GenerateFloorRays); marches them like light rays
+ * (to the plane, other objects, concave parts; what they scatter is staged for
+ * the lattice) and diffuses again. Their fluence (multiply scattered light) is
+ * returned per point; their ray terms are added to the budget, with what they
+ * carried as `reemitted` and `floorReflected`. Stops after a bounce whose rays
+ * put back into the medium (absorbed + scattered) less than
+ * ConvergenceThreshold of the power the light rays brought in (the lattice's
+ * own accuracy: what a further bounce could add is below it).
+ */
+namespace
+{
+std::vector<float> CarryDiffuseLight(device::CLContext& ctx, const device::PreparedVolume& vol,
+  const MaterialVolume& material, const std::vector<Light>& lights, const Box& box,
+  double powerNorm, const TransportSettings& settings, std::uint64_t memoryLeft,
+  device::LatticePass& lattice, const device::PlaneDeposits* plane, TransportResult& result)
+{
+  const Grid& g = material.grid;
+  const std::size_t n = g.numberOfPoints();
+  std::vector<float> fluence;
+  if (settings.diffuseBounces <= 0)
+  {
+    return fluence;
+  }
+  device::CLBuffer<cl_ulong> acc(ctx, "diffuse fluence", 3 * n);
+  acc.Fill(ctx.Queue(), cl_ulong(0));
+  const glm::dvec3 input = result.budget.entered;
+  const double inputSum = input.x + input.y + input.z;
+  const int raysPerSite = std::max(16, static_cast<int>(std::lround(4.0 * settings.raysPerVoxel)));
+  const int raysPerTexel = std::max(4, static_cast<int>(std::lround(settings.raysPerVoxel)));
+  const GroundPlane& gp = settings.plane;
+  const bool floor = plane && gp.enabled && glm::length(gp.albedo) > 0.0;
+  std::vector<double> floorTaken; // plane irradiance already reflected, per texel
+  for (int bounce = 0; bounce < settings.diffuseBounces; ++bounce)
+  {
+    const std::uint64_t seed = settings.seed + 7919u * (bounce + 1);
+    const std::vector<double> escaped = lattice.TakeEscaped(powerNorm);
+    const RaySet fromMedium = GenerateEscapeRays(
+      material, escaped, raysPerSite, std::ceil(3.0 * settings.gradientSmoothing), box, seed);
+    RaySet fromFloor;
+    if (floor)
+    {
+      PlaneIrradiance now = result.plane;
+      now.deposited = now.missed = glm::dvec3(0.0);
+      plane->Read(ctx.Queue(), powerNorm, now);
+      const std::size_t texels = now.irradiance.size() / 3;
+      floorTaken.resize(3 * texels, 0.0);
+      std::vector<double> fresh(3 * texels);
+      const glm::dvec3 U = gp.axisU(), V = gp.axisV();
+      for (std::size_t t = 0; t < texels; ++t)
+      {
+        glm::dvec3 direct(0.0);
+        if (bounce == 0)
+        {
+          const double a = static_cast<double>(t % now.nu) + 0.5;
+          const double b = static_cast<double>(t / now.nu) + 0.5;
+          direct = UnobstructedIrradiance(
+            gp, lights, box, now.origin + a * now.texel * U + b * now.texel * V);
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+          const double E = now.irradiance[3 * t + c];
+          fresh[3 * t + c] = std::max(0.0, E - floorTaken[3 * t + c]) + direct[c];
+          floorTaken[3 * t + c] = std::max(floorTaken[3 * t + c], E);
+        }
+      }
+      fromFloor = GenerateFloorRays(gp, now, fresh, box, raysPerTexel, seed ^ 0xF1u);
+      if (bounce == 0)
+      {
+        // The floor beyond the map, lit by the unobstructed light only: coarse
+        // texels out to three box diagonals around the map.
+        fromFloor.append(GenerateOuterFloorRays(gp, lights, box, now, raysPerTexel, seed ^ 0xF2u));
+      }
+    }
+    if (fromMedium.size() == 0 && fromFloor.size() == 0)
+    {
+      break;
+    }
+    glm::dvec3 back(0.0);
+    for (int kind = 0; kind < 2; ++kind)
+    {
+      const RaySet& rays = kind == 0 ? fromMedium : fromFloor;
+      if (rays.size() == 0)
+      {
+        continue;
+      }
+      TransportResult part;
+      device::MarchTargets targets;
+      targets.fluence = &acc;
+      targets.lattice = &lattice;
+      targets.plane = plane;
+      TransportSettings marchSettings = settings;
+      marchSettings.seed = settings.seed + 104729u * (2 * bounce + kind + 1);
+      device::MarchPass(ctx).Run(
+        vol, rays, powerNorm, marchSettings, memoryLeft, targets, part, nullptr, nullptr);
+      EnergyBudget& b = result.budget;
+      glm::dvec3 launched(0.0);
+      for (const auto& P : rays.powers)
+      {
+        launched += P;
+      }
+      if (kind == 0)
+      {
+        // All of it left the lattice; what never entered the medium's bounds escaped.
+        b.reemitted += launched;
+        b.escaped += launched - part.budget.entered;
+      }
+      else
+      {
+        b.floorReflected += part.budget.entered; // what the floor sent into the medium's bounds
+      }
+      b.diffuseAbsorbed += part.budget.absorbed;
+      b.scattered += part.budget.scattered;
+      b.escaped += part.budget.escaped;
+      b.inFlight += part.budget.inFlight;
+      b.rouletteNet += part.budget.rouletteNet;
+      result.raysTraced += part.raysTraced;
+      result.steps += part.steps;
+      result.chunks += part.chunks;
+      result.marchSeconds += part.marchSeconds;
+      result.transferSeconds += part.transferSeconds;
+      back += part.budget.absorbed + part.budget.scattered;
+    }
+    ++result.lattice.bounces;
+    lattice.InjectStage(0);
+    lattice.InjectStage(1);
+    lattice.Converge(settings, result.budget.scattered, result.lattice, nullptr);
+    if (!(back.x + back.y + back.z >= settings.convergenceThreshold * inputSum))
+    {
+      break;
+    }
+  }
+  std::vector<cl_ulong> fixed(3 * n);
+  acc.Read(ctx.Queue(), fixed.data(), fixed.size());
+  fluence = DirectIrradiance(fixed, g, powerNorm);
+  return fluence;
+}
+}
+
+//------------------------------------------------------------------------------
 LightTransport::LightTransport()
   : Impl(new Internals)
 {
@@ -199,24 +346,31 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
       targets.plane = plane.get();
       device::MarchPass(ctx).Run(
         vol, rays, powerNorm, settings, left, targets, result, marchProgress, chunk);
-      if (plane)
-      {
-        plane->Read(ctx.Queue(), powerNorm, result.plane);
-      }
       std::vector<cl_ulong> phi(3 * n);
       accPhi.Read(ctx.Queue(), phi.data(), phi.size());
 
+      std::vector<float> escapeFluence;
       if (lattice.Active())
       {
         // Whatever is still staged (all of it when Sequential), then diffuse to convergence.
         lattice.InjectStage(0);
         lattice.InjectStage(1);
         lattice.Converge(settings, result.budget.scattered, result.lattice, progress);
+        escapeFluence = CarryDiffuseLight(
+          ctx, vol, material, lights, box, powerNorm, settings, left, lattice, plane.get(), result);
         lattice.Finish(g, powerNorm, result);
+        for (std::size_t i = 0; i < escapeFluence.size(); ++i)
+        {
+          result.scatteredIrradiance[i] += escapeFluence[i];
+        }
       }
       else
       {
         result.scatteredIrradiance.assign(3 * n, 0.0f);
+      }
+      if (plane)
+      {
+        plane->Read(ctx.Queue(), powerNorm, result.plane);
       }
       if (settings.materialVersion != 0)
       {

@@ -66,10 +66,14 @@ void AddStatistics(vtkFieldData* fd, const rs::TransportResult& result)
   fd->AddArray(FieldArray("PowerLatticeAbsorbed", result.budget.latticeAbsorbed));
   fd->AddArray(FieldArray("PowerLatticeEscaped", result.budget.latticeEscaped));
   fd->AddArray(FieldArray("PowerInLattice", result.budget.latticeRemaining));
+  fd->AddArray(FieldArray("PowerReemitted", result.budget.reemitted));
+  fd->AddArray(FieldArray("PowerFloorReflected", result.budget.floorReflected));
+  fd->AddArray(FieldArray("PowerDiffuseAbsorbed", result.budget.diffuseAbsorbed));
   fd->AddArray(FieldArray("PowerOnGroundPlane", result.plane.deposited));
   fd->AddArray(FieldScalar("LatticeIterations", static_cast<double>(result.lattice.iterations)));
   fd->AddArray(FieldScalar("LatticeRemainingFraction", result.lattice.remainingFraction));
   fd->AddArray(FieldScalar("LatticeConverged", result.lattice.converged ? 1.0 : 0.0));
+  fd->AddArray(FieldScalar("DiffuseBounces", static_cast<double>(result.lattice.bounces)));
   fd->AddArray(FieldScalar("LatticeSeconds", result.lattice.seconds));
 }
 

@@ -68,7 +68,7 @@ struct LightKey
   rs::TransportSettings Settings;
   std::vector<std::array<double, 12>> Lights;
   bool HavePlane = false;
-  glm::dvec3 PlaneOrigin{ 0.0 }, PlaneNormal{ 0.0 };
+  glm::dvec3 PlaneOrigin{ 0.0 }, PlaneNormal{ 0.0 }, PlaneAlbedo{ 0.0 };
 
   LightKey(const rs::TransportSettings& settings, const std::vector<rs::Light>& lights)
     : MaterialVersion(settings.materialVersion)
@@ -83,6 +83,8 @@ struct LightKey
     {
       this->PlaneOrigin = settings.plane.origin;
       this->PlaneNormal = settings.plane.normal;
+      // The plane reflects light back into the medium when the diffuse light is carried on.
+      this->PlaneAlbedo = settings.diffuseBounces > 0 ? settings.plane.albedo : glm::dvec3(0.0);
     }
   }
 
@@ -93,8 +95,8 @@ struct LightKey
       const rs::TransportSettings& s = k.Settings;
       return std::tie(k.MaterialVersion, s.rayHistoryLength, s.stepSize, s.gradientSmoothing,
         s.raysPerVoxel, s.device, s.seed, s.multipleScattering, s.lattice, s.schedule, s.blockSize,
-        s.stepsPerLaunch, s.convergenceThreshold, s.maxIterations, k.Lights, k.HavePlane,
-        k.PlaneOrigin, k.PlaneNormal);
+        s.stepsPerLaunch, s.convergenceThreshold, s.maxIterations, s.diffuseBounces, k.Lights,
+        k.HavePlane, k.PlaneOrigin, k.PlaneNormal, k.PlaneAlbedo);
     };
     return values(*this) == values(o);
   }
@@ -621,6 +623,7 @@ void vtkRefractiveScatteringFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlockSize: " << this->BlockSize << "\n";
   os << indent << "ConvergenceThreshold: " << this->ConvergenceThreshold << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "DiffuseBounces: " << this->DiffuseBounces << "\n";
   os << indent << "StepSize: " << this->StepSize << "\n";
   os << indent << "GradientSmoothing: " << this->GradientSmoothing << "\n";
   os << indent << "RaysPerVoxel: " << this->RaysPerVoxel << "\n";

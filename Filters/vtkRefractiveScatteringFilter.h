@@ -321,6 +321,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Times the diffuse light that leaves the medium is carried on: re-emitted
+   * from the surface (and, with a ground plane, what the plane reflects back)
+   * as rays that reach the plane, other objects and concave parts of the
+   * same object, and diffused again; it stops earlier once a bounce puts
+   * back less than ConvergenceThreshold of the light's power. 0: that light is lost (the
+   * paper's model). In [0, 64]. Default: 4. Needs MultipleScattering.
+   */
+  vtkSetClampMacro(DiffuseBounces, int, 0, 64);
+  vtkGetMacro(DiffuseBounces, int);
+  ///@}
+
+  ///@{
   /** delta of the paper: the ray-equation step, in voxels. Default: 0.5. */
   vtkSetClampMacro(StepSize, double, 0.01, 4.0);
   vtkGetMacro(StepSize, double);
@@ -582,6 +595,7 @@ protected:
   int BlockSize = 4;                  // b
   double ConvergenceThreshold = 1e-3; // diffusion stop criterion
   int MaxIterations = 10000;          // diffusion iteration bound
+  int DiffuseBounces = 4;             // re-emissions of the light leaving the medium
   double StepSize = 0.5;              // delta, voxels
   double GradientSmoothing = 1.0;     // Gaussian std. dev., voxels
   double RaysPerVoxel = 4.0;          // ray density

@@ -516,6 +516,29 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="DiffuseBounces"
+                         label="Diffuse Bounces"
+                         command="SetDiffuseBounces"
+                         number_of_elements="1"
+                         default_values="4"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="64"/>
+        <Documentation>
+          Times the diffuse light that leaves the medium is carried on, in
+          [0, 64]. Default: 4. The light the lattice loses through the
+          medium's surface is re-emitted there as rays (with the exit law of
+          diffuse light, radiance ~ 1 + 3 cos / 2), and with a ground plane
+          the light the plane reflects (its Albedo times its irradiance,
+          Lambertian) is sent back towards the medium; these rays light the
+          plane, other objects and concave parts of the same object, and
+          what they scatter is diffused again. Stops earlier once a bounce
+          puts back into the medium less than Convergence Threshold times the
+          light's power.
+          0: that light is lost (the paper's model). Needs Multiple
+          Scattering.
+        </Documentation>
+      </IntVectorProperty>
+
       <StringVectorProperty name="Device"
                             label="Device"
                             command="SetDevice"
@@ -889,6 +912,7 @@
         <Property name="StepsPerLaunch"/>
         <Property name="ConvergenceThreshold"/>
         <Property name="MaxIterations"/>
+        <Property name="DiffuseBounces"/>
       </PropertyGroup>
       <PropertyGroup label="Camera">
         <Property name="RenderImage"/>

@@ -1,6 +1,7 @@
 # Tests of the core (no VTK, no OpenCL): one driver, as VTK's
 # create_test_sourcelist style.
 set(core_tests
+  TestEscapeRays.cxx
   TestLightRays.cxx)
 create_test_sourcelist(core_test_sources RefractiveScatteringCoreTests.cxx ${core_tests})
 add_executable(RefractiveScatteringCoreTests ${core_test_sources})

@@ -2,14 +2,16 @@
 // (Testing/Data/RegressionBaseline/, written by
 //   RefractiveScatteringDeviceTests TestRegressionBaseline record DIR).
 // A refactoring that keeps the physics must keep:
-//  - the 64-bit fixed-point tallies bit for bit: the direct irradiance (the
-//    track-length deposits divided by a voxel volume), the ground plane's
-//    deposits and the ray budget (entered, scattered, absorbed, escaped, in
-//    flight, roulette), all summed with integer atomics, so independent of
-//    the order of the work items;
+//  - the 64-bit fixed-point tallies of the light rays bit for bit: the direct
+//    irradiance (the track-length deposits divided by a voxel volume) and the
+//    light rays' entered and absorbed power, summed with integer atomics, so
+//    independent of the order of the work items;
 //  - every float output within 1e-6 relative: the lattice fluence and budget,
-//    the rendered radiance and transmittance and the traced ray paths, whose
-//    float arithmetic may be contracted differently (fma) when code moves.
+//    and what the diffuse light carried on by rays adds to the plane's
+//    deposits and to the scattered, escaped, in-flight and roulette power
+//    (those rays' powers come from the lattice's float sums), the rendered
+//    radiance and transmittance and the traced ray paths, whose float
+//    arithmetic may be contracted differently (fma) when code moves.
 // The scenes cover every kernel and option: three light types, a refracting
 // lens inside a scattering sphere, the ground plane, the blocked and global
 // lattices, the concurrent and sequential schedules, a perspective and a
@@ -147,15 +149,20 @@ bool RunCase(rs::LightTransport& t, const std::string& name, const rslt::Medium&
   }
   Add(out, name + ".direct", r.directIrradiance, true);
   Add(out, name + ".scattered", r.scatteredIrradiance, false);
-  Add(out, name + ".plane", r.plane.irradiance, true);
-  Add(out, name + ".plane.deposited", r.plane.deposited, true);
+  // The plane and the scattered and escaped power take the diffuse light
+  // carried on by rays too, whose powers come from the lattice's float sums.
+  Add(out, name + ".plane", r.plane.irradiance, false);
+  Add(out, name + ".plane.deposited", r.plane.deposited, false);
   Add(out, name + ".plane.missed", r.plane.missed, true);
   Add(out, name + ".budget.entered", r.budget.entered, true);
-  Add(out, name + ".budget.scattered", r.budget.scattered, true);
+  Add(out, name + ".budget.scattered", r.budget.scattered, false);
   Add(out, name + ".budget.absorbed", r.budget.absorbed, true);
-  Add(out, name + ".budget.escaped", r.budget.escaped, true);
-  Add(out, name + ".budget.inFlight", r.budget.inFlight, true);
-  Add(out, name + ".budget.rouletteNet", r.budget.rouletteNet, true);
+  Add(out, name + ".budget.escaped", r.budget.escaped, false);
+  Add(out, name + ".budget.inFlight", r.budget.inFlight, false);
+  Add(out, name + ".budget.rouletteNet", r.budget.rouletteNet, false);
+  Add(out, name + ".budget.reemitted", r.budget.reemitted, false);
+  Add(out, name + ".budget.floorReflected", r.budget.floorReflected, false);
+  Add(out, name + ".budget.diffuseAbsorbed", r.budget.diffuseAbsorbed, false);
   Add(out, name + ".budget.latticeInjected", r.budget.latticeInjected, false);
   Add(out, name + ".budget.latticeAbsorbed", r.budget.latticeAbsorbed, false);
   Add(out, name + ".budget.latticeEscaped", r.budget.latticeEscaped, false);

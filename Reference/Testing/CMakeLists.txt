@@ -17,6 +17,7 @@ if (RS_VALIDATION_TESTS)
     TestValidationConvergence.cxx
     TestValidationBlocked.cxx
     TestValidationFloor.cxx
+    TestValidationEscape.cxx
     RenderReferenceTruth.cxx
     TestReferenceMitsuba.cxx
     TestReferenceTruth.cxx)
@@ -157,4 +158,11 @@ endforeach ()
 foreach (case IN ITEMS absorber cut)
   add_test(NAME RefractiveScatteringCore-TestValidationFloor-${case}
     COMMAND RefractiveScatteringReferenceTests TestValidationFloor ${case})
+endforeach ()
+
+# Diffuse light carried across vacuum to another object and to the floor,
+# against the reference renderer (Reference/Testing/TestValidationEscape.cxx).
+foreach (case IN ITEMS gap floor)
+  add_test(NAME RefractiveScatteringCore-TestValidationEscape-${case}
+    COMMAND RefractiveScatteringReferenceTests TestValidationEscape ${case})
 endforeach ()

@@ -492,8 +492,12 @@ bool Threshold(bool full)
   std::vector<Render> renders;
   for (double thr : thresholds)
   {
+    // The study is of the lattice's own stopping rule and its estimate of
+    // the fluence still to come: without the later bounces of the escaped
+    // light, which converge the lattice again after each (lattice-boltzmann.md).
     rs::TransportSettings s = Defaults();
     s.convergenceThreshold = thr;
+    s.diffuseBounces = 0;
     Render r;
     if (!RenderScene(transport, scene, s, r))
     {
@@ -504,7 +508,9 @@ bool Threshold(bool full)
   const Render& ref = renders.back();
   const double total = ScatteredTotal(ref.light);
   const std::size_t i4 = std::find(thresholds.begin(), thresholds.end(), 1e-4) - thresholds.begin();
-  const double oursNoise = full ? OursNoise(transport, scene, Defaults(), renders[i4]) : -1.0;
+  rs::TransportSettings noiseSettings = Defaults();
+  noiseSettings.diffuseBounces = 0;
+  const double oursNoise = full ? OursNoise(transport, scene, noiseSettings, renders[i4]) : -1.0;
   std::printf(
     "noise floors of the relative RMSE: truth %.4f, ours (two seeds; full sweep only) %.4f\n",
     TruthNoise(truth), oursNoise);
@@ -517,6 +523,7 @@ bool Threshold(bool full)
     {
       rs::TransportSettings s = Defaults();
       s.convergenceThreshold = thr;
+      s.diffuseBounces = 0;
       s.lattice = rs::TransportSettings::LatticeMode::Global;
       Render r;
       if (!RenderScene(transport, scene, s, r))

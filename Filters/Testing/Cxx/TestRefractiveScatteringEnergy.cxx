@@ -88,8 +88,15 @@ int TestRefractiveScatteringEnergy(int, char*[])
     }
     std::snprintf(what, sizeof(what), "absorbed tally vs sum(sigma_a phi V), channel %d", c);
     ok &= rstest::Near(what, absorbed, fromVolume, 0.005);
-    std::snprintf(what, sizeof(what), "entered vs scattered+absorbed+escaped+in flight, ch. %d", c);
-    ok &= rstest::Bookkeeping(what, entered, scattered + absorbed + escaped + inFlight);
+    // The diffuse light carried on (escape and floor rays) enters the rays'
+    // budget beside the light's.
+    const double carried =
+      rstest::Field(out, "PowerReemitted", c) + rstest::Field(out, "PowerFloorReflected", c);
+    const double diffuseAbsorbed = rstest::Field(out, "PowerDiffuseAbsorbed", c);
+    std::snprintf(
+      what, sizeof(what), "entered+carried vs scattered+absorbed+escaped+in flight, ch. %d", c);
+    ok &= rstest::Bookkeeping(
+      what, entered + carried, scattered + absorbed + diffuseAbsorbed + escaped + inFlight);
     // The beam entering the sphere's bounding box: E times the box's
     // projected area is an upper bound of what enters the points' bounds.
     if (!(entered > 0.0))

@@ -110,12 +110,15 @@ int TestRefractiveScatteringLattice(int, char*[])
       const double entered = rstest::Field(out, "PowerEntered", c);
       const double scattered = rstest::Field(out, "PowerScattered", c);
       const double march = rstest::Field(out, "PowerAbsorbed", c) +
-        rstest::Field(out, "PowerEscaped", c) + rstest::Field(out, "PowerInFlight", c) + scattered;
+        rstest::Field(out, "PowerDiffuseAbsorbed", c) + rstest::Field(out, "PowerEscaped", c) +
+        rstest::Field(out, "PowerInFlight", c) + scattered;
+      const double carried =
+        rstest::Field(out, "PowerReemitted", c) + rstest::Field(out, "PowerFloorReflected", c);
       const double injected = rstest::Field(out, "PowerLatticeInjected", c);
       const double lattice = rstest::Field(out, "PowerLatticeAbsorbed", c) +
         rstest::Field(out, "PowerLatticeEscaped", c) + rstest::Field(out, "PowerInLattice", c);
       std::snprintf(what, sizeof(what), "albedo %.2f ch %d: marching budget closes", albedo, c);
-      ok &= rstest::Bookkeeping(what, march, entered);
+      ok &= rstest::Bookkeeping(what, march, entered + carried);
       std::snprintf(
         what, sizeof(what), "albedo %.2f ch %d: lattice gets what was scattered", albedo, c);
       ok &= rstest::Bookkeeping(what, injected, scattered);

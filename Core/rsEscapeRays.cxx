@@ -1,0 +1,172 @@
+#include "rsEscapeRays.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rs
+{
+namespace
+{
+/** splitmix64: small, portable, deterministic. */
+struct Random
+{
+  std::uint64_t state;
+  explicit Random(std::uint64_t seed)
+    : state(seed * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull)
+  {
+  }
+  double uniform()
+  {
+    std::uint64_t z = (this->state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
+  }
+};
+
+double SigmaT(const MaterialVolume& m, int x, int y, int z)
+{
+  const Grid& g = m.grid;
+  if (x < 0 || y < 0 || z < 0 || x >= g.dims[0] || y >= g.dims[1] || z >= g.dims[2])
+  {
+    return 0.0;
+  }
+  const std::size_t i = static_cast<std::size_t>(x) +
+    static_cast<std::size_t>(g.dims[0]) * (y + static_cast<std::size_t>(g.dims[1]) * z);
+  double t = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    t += static_cast<double>(m.sigma_s[3 * i + c]) + m.sigma_a[3 * i + c];
+  }
+  return t;
+}
+
+}
+
+//------------------------------------------------------------------------------
+double EddingtonCosine(double u)
+{
+  // CDF (mu^2 + mu^3) / 2 = u, increasing on [0, 1]: Newton from the
+  // Lambertian guess, a few steps to double precision.
+  double mu = std::sqrt(u);
+  for (int i = 0; i < 8; ++i)
+  {
+    const double f = 0.5 * (mu * mu + mu * mu * mu) - u;
+    const double df = mu + 1.5 * mu * mu;
+    if (!(df > 0.0))
+    {
+      break;
+    }
+    mu = std::min(1.0, std::max(0.0, mu - f / df));
+  }
+  return mu;
+}
+
+namespace
+{
+/** Two unit vectors completing n to an orthonormal frame. */
+void Frame(const glm::dvec3& n, glm::dvec3& t, glm::dvec3& b)
+{
+  const glm::dvec3 a = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  t = glm::normalize(glm::cross(a, n));
+  b = glm::cross(n, t);
+}
+}
+
+//------------------------------------------------------------------------------
+glm::dvec3 MediumNormal(const MaterialVolume& m, int x, int y, int z)
+{
+  glm::dvec3 grad(0.0), open(0.0);
+  const double here = SigmaT(m, x, y, z);
+  for (int dz = -1; dz <= 1; ++dz)
+  {
+    for (int dy = -1; dy <= 1; ++dy)
+    {
+      for (int dx = -1; dx <= 1; ++dx)
+      {
+        const int d2 = dx * dx + dy * dy + dz * dz;
+        if (d2 == 0)
+        {
+          continue;
+        }
+        const double s = SigmaT(m, x + dx, y + dy, z + dz);
+        const glm::dvec3 e(dx, dy, dz);
+        grad += (s - here) * e / static_cast<double>(d2);
+        if (d2 == 1 && s <= 0.0)
+        {
+          open += e;
+        }
+      }
+    }
+  }
+  const glm::dvec3 spacing = m.grid.spacing;
+  grad /= spacing; // per world unit along each axis
+  if (glm::length(grad) > 0.0)
+  {
+    return -glm::normalize(grad);
+  }
+  return glm::length(open) > 0.0 ? glm::normalize(open) : glm::dvec3(0.0);
+}
+
+//------------------------------------------------------------------------------
+RaySet GenerateEscapeRays(const MaterialVolume& m, const std::vector<double>& escaped,
+  int raysPerSite, double haloSpacings, const Box& box, std::uint64_t seed)
+{
+  RaySet rays;
+  const Grid& g = m.grid;
+  const int K = std::max(1, raysPerSite);
+  // Strata: a ceil(sqrt K) x ceil(sqrt K) grid over the unit square, the first K cells.
+  const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(K))));
+  Random rng(seed ^ 0xE5CA9Eull);
+  const double step = std::min(g.spacing.x, std::min(g.spacing.y, g.spacing.z));
+  const glm::dvec3 lo = box.lo + 1e-9 * (box.hi - box.lo), hi = box.hi - 1e-9 * (box.hi - box.lo);
+  std::size_t i = 0;
+  for (int z = 0; z < g.dims[2]; ++z)
+  {
+    for (int y = 0; y < g.dims[1]; ++y)
+    {
+      for (int x = 0; x < g.dims[0]; ++x, ++i)
+      {
+        const glm::dvec3 E(escaped[3 * i], escaped[3 * i + 1], escaped[3 * i + 2]);
+        if (!(E.x > 0.0 || E.y > 0.0 || E.z > 0.0))
+        {
+          continue;
+        }
+        glm::dvec3 n = MediumNormal(m, x, y, z);
+        if (glm::length(n) == 0.0)
+        {
+          n = glm::dvec3(0, 0, 1); // an isolated site: any direction
+        }
+        glm::dvec3 t, b;
+        Frame(n, t, b);
+        // One spacing out, past the trilinear rim (the coefficients fall to
+        // 0 there): the lattice has already carried this light across the
+        // medium's surface, half a spacing out, and the rim around it; a ray
+        // started inside the rim would scatter part of it back into the same
+        // medium a second time.
+        // Out of a refracting medium also past the halo of the smoothed n,
+        // whose gradient would bend the ray back in: the lattice's index
+        // step has already refracted (and totally reflected) this light.
+        const bool refracting = m.n && m.n[i] != 1.0f;
+        const double out = (1.0 + (refracting ? haloSpacings : 0.0)) * step;
+        const glm::dvec3 o =
+          glm::clamp((g.origin + glm::dvec3(x, y, z) * g.spacing) + out * n, lo, hi);
+        for (int k = 0; k < K; ++k)
+        {
+          const double u1 = ((k % side) + rng.uniform()) / side;
+          const double u2 = ((k / side) + rng.uniform()) / side;
+          const double cz = EddingtonCosine(u1), phi = 2.0 * 3.14159265358979323846 * u2;
+          const double r = std::sqrt(std::max(0.0, 1.0 - cz * cz));
+          rays.origins.push_back(o);
+          rays.directions.push_back(
+            glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b + cz * n));
+          rays.powers.push_back(E / static_cast<double>(K));
+        }
+      }
+    }
+  }
+  return rays;
+}
+
+}
