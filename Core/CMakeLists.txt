@@ -18,6 +18,7 @@ add_library(RefractiveScatteringCore STATIC
   rsView.cxx
   rsView.h
   rsNoise.h
+  rsRandom.h
   rsVoxelize.cxx
   rsVoxelize.h)
 target_include_directories(RefractiveScatteringCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,4 +1,5 @@
 #include "rsEscapeRays.h"
+#include "rsRandom.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,24 +8,6 @@ namespace rs
 {
 namespace
 {
-/** splitmix64: small, portable, deterministic. */
-struct Random
-{
-  std::uint64_t state;
-  explicit Random(std::uint64_t seed)
-    : state(seed * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull)
-  {
-  }
-  double uniform()
-  {
-    std::uint64_t z = (this->state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
-  }
-};
-
 double SigmaT(const MaterialVolume& m, int x, int y, int z)
 {
   const Grid& g = m.grid;
@@ -41,7 +24,6 @@ double SigmaT(const MaterialVolume& m, int x, int y, int z)
   }
   return t;
 }
-
 }
 
 //------------------------------------------------------------------------------

@@ -1,4 +1,5 @@
 #include "rsGroundPlaneMap.h"
+#include "rsRandom.h"
 
 #include <algorithm>
 #include <cmath>
@@ -120,15 +121,9 @@ RaySet GenerateFloorRays(const GroundPlane& plane, const PlaneIrradiance& map,
   const glm::dvec3 N = plane.unitNormal(), U = plane.axisU(), V = plane.axisV();
   const int K = std::max(1, raysPerTexel);
   const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(K))));
-  std::uint64_t state = seed * 0x9E3779B97F4A7C15ull + 0xF100Bull;
-  auto uniform = [&state]()
-  {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
-  };
+  Random rng(seed);
+  auto uniform = [&rng]() { return rng.uniform(); };
+
   const double area = map.texel * map.texel;
   for (int b = 0; b < map.nv; ++b)
   {

@@ -1,4 +1,5 @@
 #include "rsLightRays.h"
+#include "rsRandom.h"
 
 #include <algorithm>
 #include <cmath>
@@ -56,23 +57,6 @@ double CubeFaceSolidAngle(double s0, double t0, double s1, double t1)
 
 namespace
 {
-/** splitmix64: small, portable, deterministic. */
-struct Random
-{
-  std::uint64_t state;
-  explicit Random(std::uint64_t seed)
-    : state(seed * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull)
-  {
-  }
-  double uniform()
-  {
-    std::uint64_t z = (this->state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
-  }
-};
 
 std::array<glm::dvec3, 8> Corners(const Box& b)
 {
