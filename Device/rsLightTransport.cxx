@@ -106,8 +106,8 @@ void LightTransport::Internals::Check(
 /**
  * The diffuse light that left the medium, carried on (TransportSettings::
  * diffuseBounces). Each bounce re-emits the lattice's escaped power since the
- * last bounce as cosine-distributed rays from the surface (GenerateEscapeRays)
- * and, with a ground plane of non-zero albedo, the light the plane reflected
+ * last bounce as rays from the surface with the exit law of diffuse light
+ * (GenerateEscapeRays) and, with a ground plane of non-zero albedo, the light the plane reflected
  * since the last bounce (its deposits, and on the first bounce also the
  * lights' unobstructed irradiance) as cosine-distributed rays from the plane
  * towards the launch box (GenerateFloorRays); marches them like light rays
@@ -135,6 +135,9 @@ std::vector<float> CarryDiffuseLight(device::CLContext& ctx, const device::Prepa
   }
   device::CLBuffer<cl_ulong> acc(ctx, "diffuse fluence", 3 * n);
   acc.Fill(ctx.Queue(), cl_ulong(0));
+  // The rays' batches share what is left with this accumulator.
+  const std::uint64_t accBytes = 3 * n * sizeof(cl_ulong);
+  const std::uint64_t raysMemory = memoryLeft > accBytes ? memoryLeft - accBytes : 0;
   const glm::dvec3 input = result.budget.entered;
   const double inputSum = input.x + input.y + input.z;
   const int raysPerSite = std::max(16, static_cast<int>(std::lround(4.0 * settings.raysPerVoxel)));
@@ -203,7 +206,7 @@ std::vector<float> CarryDiffuseLight(device::CLContext& ctx, const device::Prepa
       TransportSettings marchSettings = settings;
       marchSettings.seed = settings.seed + 104729u * (2 * bounce + kind + 1);
       device::MarchPass(ctx).Run(
-        vol, rays, powerNorm, marchSettings, memoryLeft, targets, part, nullptr, nullptr);
+        vol, rays, powerNorm, marchSettings, raysMemory, targets, part, nullptr, nullptr);
       EnergyBudget& b = result.budget;
       glm::dvec3 launched(0.0);
       for (const auto& P : rays.powers)
