@@ -91,17 +91,22 @@ std::vector<Light> EnvironmentLights(const EnvironmentMap& env, int count,
     const double phi = golden * k;
     dirs[k] = glm::dvec3(r * std::cos(phi), r * std::sin(phi), z);
   }
-  // Each pixel's power L dOmega goes to the nearest direction.
+  // Each pixel's power L dOmega goes to the nearest direction. A map with
+  // fewer than 8 pixels per direction is split into sub-cells (each with its
+  // pixel's radiance), so that every direction gathers its own part of it.
   std::vector<glm::dvec3> E(count, glm::dvec3(0.0));
-  const double du = 2.0 * Pi / env.width, dv = Pi / env.height;
-  for (int j = 0; j < env.height; ++j)
+  const int sub = std::max(
+    1, static_cast<int>(std::ceil(std::sqrt(8.0 * count / (double(env.width) * env.height)))));
+  const int w = env.width * sub, h = env.height * sub;
+  const double du = 2.0 * Pi / w, dv = Pi / h;
+  for (int j = 0; j < h; ++j)
   {
     const double lat0 = -0.5 * Pi + j * dv, lat1 = lat0 + dv;
     const double latc = 0.5 * (lat0 + lat1);
     const double dOmega = du * (std::sin(lat1) - std::sin(lat0)); // exact cell solid angle
-    for (int i = 0; i < env.width; ++i)
+    for (int i = 0; i < w; ++i)
     {
-      const double lon = ((i + 0.5) / env.width - 0.5) * 2.0 * Pi;
+      const double lon = ((i + 0.5) / w - 0.5) * 2.0 * Pi;
       const glm::dvec3 d =
         std::cos(latc) * (std::sin(lon) * right + std::cos(lon) * forward) + std::sin(latc) * up;
       int best = 0;
@@ -115,7 +120,8 @@ std::vector<Light> EnvironmentLights(const EnvironmentMap& env, int count,
           best = k;
         }
       }
-      const float* p = &env.radiance[3 * (static_cast<std::size_t>(i) + env.width * j)];
+      const float* p =
+        &env.radiance[3 * (static_cast<std::size_t>(i / sub) + env.width * (j / sub))];
       E[best] += dOmega * glm::dvec3(p[0], p[1], p[2]);
     }
   }

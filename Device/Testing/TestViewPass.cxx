@@ -409,7 +409,8 @@ bool TestCaustic(rs::LightTransport& t)
  * so a uniform radiance L gives lights whose irradiances sum to 4 pi L; a
  * single bright pixel becomes one light coming from that pixel's direction
  * (the image centre is forward = up x right = -Z: light travelling along +Z),
- * carrying L dOmega of that pixel; with a ground plane the directions below
+ * carrying L dOmega of that pixel; a 1 x 1 map, split into sub-cells, lights
+ * every direction with about its share; with a ground plane the directions below
  * it are dropped, leaving about half.
  */
 bool TestEnvironmentLights()
@@ -441,6 +442,28 @@ bool TestEnvironmentLights()
     "Environment lights: %zu lights, sum of E against 4 pi L: %.2e\n", lights.size(), worst);
   ok &= Check(
     lights.size() == 32 && worst < 1e-9, "a uniform environment's lights do not sum to 4 pi L");
+
+  // A uniform 1 x 1 map (far fewer pixels than lights) is split into sub-cells:
+  // every direction gets about its 4 pi / 32 share instead of one taking all.
+  {
+    const rs::EnvironmentMap tiny = UniformEnvironment(glm::dvec3(1.0));
+    const std::vector<rs::Light> split =
+      rs::EnvironmentLights(tiny, 32, glm::dvec3(0.0), 1.0, nullptr);
+    double total = 0.0, lo = 1e30, hi = 0.0;
+    for (const auto& l : split)
+    {
+      total += l.strength().y;
+      lo = std::min(lo, l.strength().y);
+      hi = std::max(hi, l.strength().y);
+    }
+    const double share = 4.0 * Pi / 32.0;
+    std::printf("  1 x 1 map: %zu lights, sum against 4 pi L %.2e, E from %.3f to %.3f of "
+                "4 pi L / 32\n",
+      split.size(), std::abs(total / (4.0 * Pi) - 1.0), lo / share, hi / share);
+    ok &= Check(split.size() == 32 && std::abs(total / (4.0 * Pi) - 1.0) < 1e-9 &&
+        lo > 0.5 * share && hi < 1.5 * share,
+      "a 1 x 1 environment is not shared among its lights");
+  }
 
   // One bright pixel at the image centre (u = v = 1/2 lies between pixels
   // 31/32 and 15/16: light pixel (32, 16), whose centre is just off -Z).
