@@ -735,6 +735,62 @@ glm::dvec3 TracePath(const Medium& med, const std::vector<Light>& lights, const 
   }
 }
 
+/**
+ * One camera path of channel c (or RGB when grey) lit by the environment
+ * alone: curved free flights by delta tracking (as the photons'), albedo
+ * weighting at real collisions, isotropic re-emission, Russian roulette; the
+ * path scores the environment's radiance where it leaves the bounds. Nothing
+ * is connected to a light and nothing is tallied. The walk carries the basic
+ * radiance L / n^2, which the curved flights conserve; camera and sky are both
+ * in vacuum.
+ */
+glm::dvec3 TraceSkyPath(const Medium& med, const Tracer& tracer, const EnvironmentMap& env,
+  const ReferenceSettings& s, const glm::dvec3& o, const glm::dvec3& d, int c,
+  const glm::dvec3& mask, Random& rng)
+{
+  glm::dvec3 x, v;
+  if (!tracer.Enter(o, d, true, x, v))
+  {
+    return mask * EnvironmentRadiance(env, d);
+  }
+  const double maj = med.majorant[c];
+  double beta = 1.0;
+  int order = 0;
+  auto none = [](const glm::dvec3&, const glm::dvec3&, double) {};
+  while (true)
+  {
+    const double t = maj > 0.0 ? -std::log(1.0 - rng.uniform()) / maj : Inf;
+    bool left = false;
+    tracer.Advance(x, v, t, Inf, left, none);
+    if (left)
+    {
+      return beta * mask * EnvironmentRadiance(env, v);
+    }
+    double ss, sa;
+    med.Coefficients(x, c, ss, sa);
+    if (!(rng.uniform() * maj < ss + sa))
+    {
+      continue; // null collision
+    }
+    beta *= ss / (ss + sa);
+    ++order;
+    if (!(beta > 0.0) || (s.maxScatteringOrder >= 0 && order > s.maxScatteringOrder))
+    {
+      return glm::dvec3(0.0);
+    }
+    if (order >= s.rouletteOrder)
+    {
+      const double q = std::min(1.0, beta);
+      if (rng.uniform() >= q)
+      {
+        return glm::dvec3(0.0);
+      }
+      beta /= q;
+    }
+    v = med.Index(x, nullptr) * IsotropicDirection(rng);
+  }
+}
+
 /** The box's bounding sphere. */
 void BoundingSphere(const Medium& med, glm::dvec3& center, double& radius)
 {
@@ -1129,7 +1185,15 @@ ReferenceResult RenderReference(const MaterialVolume& material, const std::vecto
     result.error = "camera needs a positive size and samplesPerPixel";
   }
   const bool tracing = s.method == ReferenceSettings::Method::PathTracing;
-  if (result.error.empty() && s.maxScatteringOrder == 0 && !tracing)
+  const bool sky = s.method == ReferenceSettings::Method::SkyTracing;
+  const bool marching = s.method == ReferenceSettings::Method::FluenceMarching;
+  const EnvironmentMap* env = (environment && !environment->empty()) ? environment : nullptr;
+  if (result.error.empty() && sky && (!lights.empty() || !env || s.plane.enabled))
+  {
+    result.error = "SkyTracing is lit by the environment alone: it needs an environment, no "
+                   "lights and no ground plane";
+  }
+  if (result.error.empty() && s.maxScatteringOrder == 0 && marching)
   {
     result.error =
       "FluenceMarching renders scattering orders from 1: maxScatteringOrder -1 or >= 1";
@@ -1144,14 +1208,13 @@ ReferenceResult RenderReference(const MaterialVolume& material, const std::vecto
     result.error = "PathTracing needs n = 1 everywhere (use FluenceMarching)";
     return result;
   }
-  const EnvironmentMap* env = (environment && !environment->empty()) ? environment : nullptr;
   if (s.plane.enabled && (!tracing || s.plane.checkerboard))
   {
     result.error = "the reference's ground plane needs PathTracing and no checkerboard";
     return result;
   }
   const GroundPlane* floor = s.plane.enabled ? &s.plane : nullptr;
-  if (!tracing && s.fluence)
+  if (marching && s.fluence)
   {
     if (s.fluence->size() != 3 * material.grid.numberOfPoints())
     {
@@ -1160,7 +1223,7 @@ ReferenceResult RenderReference(const MaterialVolume& material, const std::vecto
     }
     result.fluence = *s.fluence;
   }
-  else if (!tracing)
+  else if (marching)
   {
     PhotonPass(med, lights, s, result);
   }
@@ -1191,9 +1254,22 @@ ReferenceResult RenderReference(const MaterialVolume& material, const std::vecto
             glm::dvec3 o, d;
             CameraRay(camera, sx, sy, o, d);
             glm::dvec3 L(0.0);
-            if (!tracing)
+            if (marching)
             {
               L = MarchRay(med, tracer, result.fluence, env, o, d);
+            }
+            else if (sky && med.grey)
+            {
+              L = TraceSkyPath(med, tracer, *env, s, o, d, 0, glm::dvec3(1.0), rng);
+            }
+            else if (sky)
+            {
+              for (int c = 0; c < 3; ++c)
+              {
+                glm::dvec3 mask(0.0);
+                mask[c] = 1.0;
+                L += TraceSkyPath(med, tracer, *env, s, o, d, c, mask, rng);
+              }
             }
             else if (med.grey)
             {

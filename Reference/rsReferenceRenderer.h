@@ -11,7 +11,8 @@
  * travelling from position towards focalPoint, infinitely wide; point:
  * intensity I in W/sr; spot: a point light inside a hard cone of half-angle
  * coneAngle). Scattering is isotropic. The environment is seen by camera rays
- * that leave the medium (attenuated by it) but does not light the medium.
+ * that leave the medium (attenuated by it); it lights the medium only in
+ * SkyTracing, where it is the only light.
  * PathTracing may add a ground plane (ReferenceSettings::plane: the view
  * pass's GroundPlane, one-sided, infinite, Lambertian with its albedo, no
  * checkerboard): camera paths that reach its front side take the light of
@@ -49,11 +50,21 @@
  *   reflection reflects), without Fresnel reflection. The step is
  *   `stepSize` voxels.
  *
+ * - SkyTracing (any n in [1, 10]; the truth of refracting scenes that shares
+ *   no estimator with the plugin): camera paths lit by the environment alone
+ *   (no lights, no ground plane). Curved free flights as the photons' (RK4
+ *   on the ray equation, delta tracking along the curve), albedo weighting at
+ *   real collisions, isotropic re-emission, Russian roulette; a path scores
+ *   the environment's radiance in the direction in which it leaves the
+ *   bounds. No path is connected to a light, no fluence is tallied and no
+ *   source term is integrated. Unbiased for the trilinear medium; its
+ *   per-pixel standard error is returned.
+ *
  * Channels: a grey medium (sigma_s and sigma_a equal in R, G and B at every
  * point) is walked once with RGB weights; otherwise each channel is walked on
  * its own with its own majorant.
  *
- * Noise and bias: PathTracing is unbiased; its per-pixel standard error of
+ * Noise and bias: PathTracing and SkyTracing are unbiased; their per-pixel standard error of
  * the mean over samplesPerPixel is returned. FluenceMarching has the photon
  * noise of phi (relative noise of a voxel ~ 1 / sqrt(photon track crossings of
  * it)) and an O(h^2) bias from taking the dual-cell average of phi as the
@@ -86,8 +97,9 @@ struct ReferenceSettings
 {
   enum class Method
   {
-    PathTracing,    //!< camera paths with next-event estimation (n = 1 only)
-    FluenceMarching //!< photon fluence, then curved camera marches (any n)
+    PathTracing,     //!< camera paths with next-event estimation (n = 1 only)
+    FluenceMarching, //!< photon fluence, then curved camera marches (any n)
+    SkyTracing       //!< curved camera paths lit by the environment alone (any n)
   };
   Method method = Method::PathTracing;
   std::uint64_t seed = 1;

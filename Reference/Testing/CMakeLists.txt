@@ -4,7 +4,8 @@
 # RS_VALIDATION_TESTS only the reference renderer's quick checks are built.
 set(reference_quick_tests
   TestReferenceBeerLambert.cxx
-  TestReferenceRayPath.cxx)
+  TestReferenceRayPath.cxx
+  TestReferenceSky.cxx)
 set(reference_validation_tests
   TestReferenceEnergy.cxx
   TestReferenceModes.cxx

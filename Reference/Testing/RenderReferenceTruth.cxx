@@ -1,10 +1,13 @@
 // Not a test: renders the truth of a refracting validation scene with the
-// reference renderer (FluenceMarching), as render_mitsuba_truth.py does for
-// the index-matched ones.
+// reference renderer, as render_mitsuba_truth.py does for the index-matched
+// ones: FluenceMarching for the scenes with lights, SkyTracing (camera paths
+// lit by the environment alone) for the sky-lit ones.
 //   RefractiveScatteringReferenceTests RenderReferenceTruth <scene> <dir> [photonsPerLight] [spp]
 // Writes <dir>/<scene>.f32 (float32 RGB at the scene's camera size, row 0 at
-// the bottom), <scene>.se64.f32 (standard error of the 2 x 2-downsampled image
-// from 4 passes with independent photon seeds) and <scene>.json.
+// the bottom), <scene>.se64.f32 (standard error of the 2 x 2-downsampled image:
+// FluenceMarching from 4 passes with independent photon seeds, SkyTracing from
+// the pixels' own sample variance) and <scene>.json. SkyTracing's spp defaults
+// to the scene's `spp`; photonsPerLight is then ignored.
 #include "rsReferenceRenderer.h"
 #include "rsValidationScenes.h"
 
@@ -19,6 +22,61 @@
 #error "RS_VALIDATION_DIR must name Reference/Testing/Validation"
 #endif
 
+namespace
+{
+
+void WriteFloats(const std::string& path, const std::vector<float>& v)
+{
+  std::ofstream(path, std::ios::binary)
+    .write(reinterpret_cast<const char*>(v.data()),
+      static_cast<std::streamsize>(v.size() * sizeof(float)));
+}
+
+/** The sky-lit scenes: one SkyTracing pass; the truth's standard error from its pixels'. */
+int RenderSkyTruth(const rs::validation::Scene& scene, const std::string& dir, int spp)
+{
+  rs::Camera cam = scene.camera;
+  cam.samplesPerPixel = spp;
+  const int W = cam.width, H = cam.height;
+  rs::ReferenceSettings s;
+  s.method = rs::ReferenceSettings::Method::SkyTracing;
+  s.seed = 1000;
+  const rs::ReferenceResult r =
+    rs::RenderReference(scene.material(), {}, cam, scene.environmentMap(), s);
+  if (!r.ok)
+  {
+    std::printf("ERROR: %s\n", r.error.c_str());
+    return 1;
+  }
+  // The standard error of a 2 x 2 mean: sqrt(sum se^2) / 4.
+  std::vector<float> var(r.standardError.size());
+  for (std::size_t i = 0; i < var.size(); ++i)
+  {
+    var[i] = r.standardError[i] * r.standardError[i];
+  }
+  std::vector<float> se = rs::validation::Downsample(var, W, H);
+  for (float& x : se)
+  {
+    x = std::sqrt(x) / 2.0f; // Downsample averages: sqrt(mean se^2) / 2 = sqrt(sum se^2) / 4
+  }
+  WriteFloats(dir + "/" + scene.name + ".f32", r.radiance);
+  WriteFloats(dir + "/" + scene.name + ".se64.f32", se);
+  std::ofstream js(dir + "/" + scene.name + ".json");
+  js.precision(17);
+  js << "{\n \"scene\": \"" << scene.name << "\",\n \"width\": " << W << ",\n \"height\": " << H
+     << ",\n \"format\": \"float32 RGB, little endian, row 0 at the bottom (pixel (i, j) at 3 (i + "
+        "width j))\",\n \"units\": \"radiance W / (unit^2 sr)\",\n \"renderer\": {\"name\": "
+        "\"rs::RenderReference\", \"method\": \"SkyTracing\", \"spp\": "
+     << spp << ", \"stepSize\": " << s.stepSize << "},\n \"seconds\": " << r.seconds
+     << ",\n \"grid\": {\"sum_sigma_s\": [" << scene.Sum(0, 0) << ", " << scene.Sum(0, 1) << ", "
+     << scene.Sum(0, 2) << "], \"sum_sigma_a\": [" << scene.Sum(1, 0) << ", " << scene.Sum(1, 1)
+     << ", " << scene.Sum(1, 2) << "], \"sum_n\": [" << scene.Sum(2, 0) << "]}\n}\n";
+  std::printf("%s: SkyTracing, %d spp, %.1f s\n", scene.name.c_str(), spp, r.seconds);
+  return 0;
+}
+
+}
+
 int RenderReferenceTruth(int argc, char* argv[])
 {
   if (argc < 3)
@@ -28,11 +86,15 @@ int RenderReferenceTruth(int argc, char* argv[])
   }
   const std::string name = argv[1], dir = argv[2];
   const std::uint64_t photons = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : (1ull << 23);
-  const int spp = argc > 4 ? std::atoi(argv[4]) : 16;
   rs::validation::Scene scene;
   if (!rs::validation::FindScene(name, scene))
   {
     return 1;
+  }
+  const int spp = argc > 4 ? std::atoi(argv[4]) : (scene.skyLit ? scene.spp : 16);
+  if (scene.skyLit)
+  {
+    return RenderSkyTruth(scene, dir, spp);
   }
   rs::Camera cam = scene.camera;
   cam.samplesPerPixel = spp;

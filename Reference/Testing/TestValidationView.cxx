@@ -3,7 +3,13 @@
 // volpath for the index-matched scenes, the reference renderer's committed
 // truth for the refracting ones (luneburg_lens, graded_sphere).
 //
+// The sky-lit scenes (`sky`, `skymap`: no lights, the environment lights
+// the medium) are checked against the reference renderer's SkyTracing, camera
+// paths with curved flights that share no estimator with ours; ours lights
+// them with the environment's directional lights, as the filter does.
+//
 // Usage: TestValidationView <scene> <samplesPerPixel> <rmseLimit> <energyLimit>
+//          [environmentLights (32, the filter's default)] [gradientSmoothing (1, the default)]
 // Ours is rendered at 64 x 64 with samplesPerPixel camera rays per pixel
 // spread over the pixel (a box filter, as Mitsuba's box reconstruction), the
 // 128 x 128 truth box-downsampled 2 x 2 to it. Settings: RaysPerVoxel 16,
@@ -20,6 +26,7 @@
 #include "rsLightTransport.h"
 #include "rsValidationScenes.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -41,6 +48,7 @@ int TestValidationView(int argc, char* argv[])
   const std::string name = argv[1];
   const int spp = std::atoi(argv[2]);
   const double rmseLimit = std::atof(argv[3]), energyLimit = std::atof(argv[4]);
+  const int environmentLights = argc > 5 ? std::atoi(argv[5]) : 32;
   const std::string dir = RS_VALIDATION_DIR;
   rs::validation::Scene scene;
   if (!rs::validation::FindScene(name, scene))
@@ -65,12 +73,24 @@ int TestValidationView(int argc, char* argv[])
   const rs::MaterialVolume m = scene.material();
   rs::TransportSettings settings = rs::validation::Settings();
   settings.materialVersion = 1;
+  if (argc > 6)
+  {
+    settings.gradientSmoothing = std::atof(argv[6]);
+  }
+  std::vector<rs::Light> lights = scene.lights;
+  if (scene.skyLit)
+  {
+    const rs::Grid g = m.grid;
+    const glm::dvec3 lo = g.lower(), hi = g.upper();
+    lights = rs::EnvironmentLights(
+      scene.env, environmentLights, 0.5 * (lo + hi), 0.5 * glm::length(hi - lo), nullptr);
+  }
   rs::LightTransport transport;
   rs::TransportResult light;
   std::vector<float> phi(3 * m.grid.numberOfPoints(), 0.0f);
-  if (!scene.lights.empty())
+  if (!lights.empty())
   {
-    if (!transport.Run(m, scene.lights, settings, light))
+    if (!transport.Run(m, lights, settings, light))
     {
       std::printf("ERROR: light pass failed: %s\n", transport.LastError().c_str());
       return 1;
@@ -87,15 +107,34 @@ int TestValidationView(int argc, char* argv[])
   view.camera.samplesPerPixel = spp;
   view.environment = scene.environmentMap();
   rs::ViewResult image;
-  if (!transport.Render(m, phi, scene.lights, rs::PlaneIrradiance(), settings, view, image))
+  if (!transport.Render(m, phi, lights, rs::PlaneIrradiance(), settings, view, image))
   {
     std::printf("ERROR: view pass failed: %s\n", transport.LastError().c_str());
     return 1;
   }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const rs::validation::Comparison cmp =
+  const rs::validation::Comparison whole =
     rs::validation::Compare(image.radiance, truth, nullptr, seT.empty() ? nullptr : &seT);
+  // The sky-lit scenes' background is the same exact environment in both
+  // images: they are compared on the pixels whose camera ray crossed the
+  // medium (our transmittance below 0.99 in some channel).
+  std::vector<char> medium(image.radiance.size() / 3, 1);
+  for (std::size_t p = 0; p < medium.size(); ++p)
+  {
+    medium[p] = !scene.skyLit ||
+      std::min({ image.transmittance[3 * p], image.transmittance[3 * p + 1],
+        image.transmittance[3 * p + 2] }) < 0.99f;
+  }
+  const rs::validation::Comparison cmp = scene.skyLit
+    ? rs::validation::Compare(image.radiance, truth, nullptr, seT.empty() ? nullptr : &seT, &medium)
+    : whole;
+  if (scene.skyLit)
+  {
+    std::printf("%s: the whole image (background included): relative RMSE %.4f, energy ratio "
+                "%.4f; the medium's pixels (%d) below\n",
+      name.c_str(), whole.rmse, whole.energyRatio, cmp.selected);
+  }
   std::printf("%s: ours %dx%d at %d spp (%.1f s, %llu lattice steps), truth %.0f s: relative "
               "RMSE %.4f, per-pixel relative RMSE %.4f (%d pixels), energy ratio %.4f, chi2 %.1f\n",
     name.c_str(), view.camera.width, view.camera.height, spp, seconds,

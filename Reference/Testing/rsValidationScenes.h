@@ -43,6 +43,9 @@ struct Scene
   std::vector<Light> lights;
   bool hasEnvironment = false;
   glm::dvec3 environment{ 0.0 };
+  /** The environment lights the medium too (`sky`, `skymap`): no lights. */
+  bool skyLit = false;
+  std::vector<double> skyMap; //!< `skymap`'s zenith, horizon and ground colours (9 values)
   int spp = 0;
   std::vector<Shape> shapes;
   std::vector<Shape> index; //!< luneburg / graded / uniform spheres of refractive index
@@ -165,12 +168,45 @@ struct Scene
         }
       }
     }
-    if (this->hasEnvironment)
+    if (this->hasEnvironment && this->skyMap.size() == 9)
+    {
+      this->env = SkyMap(this->skyMap);
+    }
+    else if (this->hasEnvironment)
     {
       this->env.width = this->env.height = 1;
       this->env.radiance = { static_cast<float>(this->environment.x),
         static_cast<float>(this->environment.y), static_cast<float>(this->environment.z) };
     }
+  }
+
+  /**
+   * The `skymap` environment: 128 x 64 equirectangular pixels (up +Y, right
+   * +X, as the filter's defaults); above the horizon the radiance goes from
+   * the horizon colour to the zenith colour linearly in the sine of the
+   * elevation, below it is the ground colour (each pixel takes the value at
+   * its centre's direction).
+   */
+  static EnvironmentMap SkyMap(const std::vector<double>& c)
+  {
+    EnvironmentMap m;
+    m.width = 128;
+    m.height = 64;
+    m.radiance.resize(3 * static_cast<std::size_t>(m.width) * m.height);
+    for (int j = 0; j < m.height; ++j)
+    {
+      const double elevation = (((j + 0.5) / m.height) - 0.5) * 3.14159265358979323846;
+      const double u = std::sin(elevation);
+      for (int i = 0; i < m.width; ++i)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          const double L = u >= 0.0 ? c[3 + k] + u * (c[k] - c[3 + k]) : c[6 + k];
+          m.radiance[3 * (i + static_cast<std::size_t>(m.width) * j) + k] = static_cast<float>(L);
+        }
+      }
+    }
+    return m;
   }
 
   /** Sum of sigma_s (a = 0), sigma_a (a = 1) of channel c, or n (a = 2), in double, as the sidecar.
@@ -265,6 +301,18 @@ inline std::vector<Scene> LoadScenes(const std::string& path)
     {
       cur.hasEnvironment = true;
       cur.environment = glm::dvec3(v[0], v[1], v[2]);
+    }
+    else if (key == "sky" && v.size() == 3)
+    {
+      // A uniform SkyMap: 128 x 64 pixels, so that each environment light gathers many.
+      cur.hasEnvironment = cur.skyLit = true;
+      cur.environment = glm::dvec3(v[0], v[1], v[2]);
+      cur.skyMap = { v[0], v[1], v[2], v[0], v[1], v[2], v[0], v[1], v[2] };
+    }
+    else if (key == "skymap" && v.size() == 9)
+    {
+      cur.hasEnvironment = cur.skyLit = true;
+      cur.skyMap = v;
     }
     else if (key == "spp" && v.size() == 1)
     {
@@ -454,9 +502,14 @@ struct Comparison
   int selected = 0;
 };
 
-/** Pixels whose largest channel exceeds 1% of the image's maximum are selected. */
+/**
+ * Pixels whose largest channel exceeds 1% of the image's maximum are selected
+ * (and, with `only`, whose entry in it is non-zero); the energy ratio covers
+ * every pixel (every pixel of `only`).
+ */
 inline Comparison Compare(const std::vector<float>& a, const std::vector<float>& t,
-  const std::vector<float>* seA, const std::vector<float>* seT)
+  const std::vector<float>* seA, const std::vector<float>* seT,
+  const std::vector<char>* only = nullptr)
 {
   Comparison r;
   double tmax = 0.0;
@@ -468,6 +521,10 @@ inline Comparison Compare(const std::vector<float>& a, const std::vector<float>&
   int nrel = 0;
   for (std::size_t p = 0; 3 * p < t.size(); ++p)
   {
+    if (only && !(*only)[p])
+    {
+      continue;
+    }
     double m = 0.0;
     for (int c = 0; c < 3; ++c)
     {

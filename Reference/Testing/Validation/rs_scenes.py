@@ -35,6 +35,10 @@ def parse(path):
                                       'color': x[6:9], 'intensity': x[9], 'coneAngle': x[10]})
             elif k == 'environment':
                 cur['environment'] = [float(a) for a in v]
+            elif k == 'sky':
+                cur['sky'] = ('uniform', [float(a) for a in v])
+            elif k == 'skymap':
+                cur['sky'] = ('map', [float(a) for a in v])
             elif k == 'albedo':
                 cur['albedo'] = [float(a) for a in v]
             elif k == 'spp':
