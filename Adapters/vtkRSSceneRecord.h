@@ -74,7 +74,7 @@ public:
     // The array read per material field (rs::MaterialFields); empty: none (n = 1).
     rs::MaterialArrayNames MaterialArrays{ { "sigma_s", "sigma_a", "" } };
     double StepSize = 0.5;
-    double GradientSmoothing = 1.0;
+    double GradientSmoothing = 0.0;
     int Environment = NO_ENVIRONMENT;
     std::string EnvironmentFileName;
     std::uint64_t EnvironmentHash = 0;

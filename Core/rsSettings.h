@@ -23,7 +23,7 @@ struct TransportSettings
 {
   int rayHistoryLength = 16;      //!< k: voxel visits per ray per marching chunk
   double stepSize = 0.5;          //!< delta, in voxels (of the smallest spacing)
-  double gradientSmoothing = 1.0; //!< std. dev. of the Gaussian on n, in voxels
+  double gradientSmoothing = 0.0; //!< std. dev. of the Gaussian on n, in voxels (0: none)
   double raysPerVoxel = 4.0;      //!< rays per voxel face area across the beam
   std::string device = "auto";    //!< see SelectDevice(); RS_OPENCL_DEVICE overrides it
   std::uint64_t seed = 0;         //!< jitter and roulette seed

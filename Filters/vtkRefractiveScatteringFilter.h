@@ -343,7 +343,9 @@ public:
   /**
    * Standard deviation in voxels of the Gaussian applied to n before its
    * gradient is taken (outside the grid counts as vacuum, n = 1). 0 turns the
-   * smoothing off. Default: 1.
+   * smoothing off: the gradient of the point samples, which the sky-lit
+   * validation scenes measure as the more accurate (the smoothed index's halo
+   * bends rays that miss the object). Default: 0.
    */
   vtkSetClampMacro(GradientSmoothing, double, 0.0, 16.0);
   vtkGetMacro(GradientSmoothing, double);
@@ -597,7 +599,7 @@ protected:
   int MaxIterations = 10000;          // diffusion iteration bound
   int DiffuseBounces = 4;             // re-emissions of the light leaving the medium
   double StepSize = 0.5;              // delta, voxels
-  double GradientSmoothing = 1.0;     // Gaussian std. dev., voxels
+  double GradientSmoothing = 0.0;     // Gaussian std. dev., voxels
   double RaysPerVoxel = 4.0;          // ray density
   char* Device = nullptr;             // OpenCL device choice
   int RandomSeed = 0;                 // jitter / roulette seed

@@ -392,14 +392,15 @@
                             label="Gradient Smoothing"
                             command="SetGradientSmoothing"
                             number_of_elements="1"
-                            default_values="1"
+                            default_values="0"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="16"/>
         <Documentation>
           Standard deviation, in voxels, of the Gaussian applied to the
           refractive index n before its gradient is taken (outside the grid
-          counts as vacuum, n = 1), in [0, 16]. 0 turns the smoothing off.
-          Default: 1.
+          counts as vacuum, n = 1), in [0, 16]. 0 turns the smoothing off
+          (the gradient of the point samples: the more accurate refraction
+          against the sky-lit validation truth). Default: 0.
         </Documentation>
       </DoubleVectorProperty>
 

@@ -8,8 +8,8 @@
 //     through the far face (where only v_z changes) at
 //       sin(theta_out) = sqrt(n(y1)^2 - n(y0)^2) = n(y0) sinh(g D / n(y0)).
 //     The exit angle must match within 0.05 degree (measured 0.022 with the
-//     leapfrog step, 0.079 with the explicit Euler step before it); without
-//     bending it is 0.
+//     leapfrog step, 0.079 with the explicit Euler step); without bending it
+//     is 0. Run with GradientSmoothing 1: the closed form's faces are sharp.
 //     D is the thickness the index field has: its point samples, trilinear
 //     between the last material point and the vacuum point next to it (and
 //     then smoothed, which keeps the integral), put the index step half a
@@ -142,6 +142,11 @@ bool TestGradientIndex(rs::LightTransport& t)
   view.exitDirections = true;
   rs::TransportSettings settings;
   settings.stepSize = 0.25;
+  // The closed form has sharp faces half a spacing past the outer points; the
+  // smoothed n (1 voxel) resolves them (0.022 degree). With the point samples
+  // (GradientSmoothing 0, the default) n jumps within one cell there and the
+  // exit angle depends on where the steps fall in it: up to 0.070 degree.
+  settings.gradientSmoothing = 1.0;
   std::vector<float> phi(3 * m.grid.numberOfPoints(), 0.0f);
   rs::ViewResult r;
   if (!t.Render(m.volume(), phi, {}, rs::PlaneIrradiance(), settings, view, r))

@@ -166,7 +166,7 @@ def test_defaults_and_no_fallback():
         "ConvergenceThreshold": 1e-3, "MaxIterations": 10000, "StepSize": 0.5,
         "MultipleScattering": 1, "Lattice": "Blocked", "Schedule": "Concurrent",
         "StepsPerLaunch": 8,
-        "GradientSmoothing": 1.0, "RaysPerVoxel": 4.0, "Device": "auto", "RandomSeed": 0,
+        "GradientSmoothing": 0.0, "RaysPerVoxel": 4.0, "Device": "auto", "RandomSeed": 0,
         "MemoryBudget": 0.0,
     }
     for name, value in expect.items():
