@@ -83,11 +83,16 @@ endforeach ()
 # Limits: the measured value (Documentation/validation.md) plus a margin of
 # about a third, within the validation targets (0.10 and 0.05). sphere_spot is the
 # paper's Fig. 7; sphere_spot_n13 is the same sphere with n = 1.3 inside.
+# The sky-lit refracting scenes (*_sky) assert the physics issue's accuracy
+# targets against their independent truth (SkyTracing): relative RMSE <= 0.08
+# and energy within 0.03, on the medium's pixels.
 foreach (case IN ITEMS slab:16:0.01:0.005 sphere_a0500:16:0.045:0.025 sphere_a0950:16:0.065:0.03
                        sphere_a0999:16:0.09:0.035 two_spheres:16:0.055:0.02
                        cloud_spot:16:0.035:0.01 thin_point:16:0.02:0.01
                        luneburg_lens:16:0.10:0.04 graded_sphere:16:0.075:0.05
-                       sphere_spot:16:0.085:0.045 sphere_spot_n13:16:0.09:0.04)
+                       sphere_spot:16:0.085:0.045 sphere_spot_n13:16:0.09:0.04
+                       luneburg_lens_sky:64:0.08:0.03 graded_sphere_sky:64:0.08:0.03
+                       sphere_n13_sky:64:0.08:0.03)
   # ours
   string(REPLACE ":" ";" fields "${case}")
   list(GET fields 0 scene)

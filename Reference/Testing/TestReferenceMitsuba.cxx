@@ -5,8 +5,8 @@
 // Usage: TestReferenceMitsuba <scene> <samplesPerPixel> [PathTracing|FluenceMarching]
 // Ours is rendered at half the truth's size (64 x 64), the truth box-downsampled
 // 2 x 2 to it (pixel averages both). Reported: relative RMSE over the pixels
-// above 1% of the maximum (sqrt(sum (a - t)^2 / sum t^2)), the per-pixel relative
-// RMSE, the ratio of total image energy, and chi2 = sum (a - t)^2 / sum (se_a^2
+// above 1% of the maximum (sqrt(sum (a - t)^2 / sum t^2)), the ratio of total
+// image energy, and chi2 = sum (a - t)^2 / sum (se_a^2
 // + se_t^2), the squared differences over the two renderers' combined variance
 // (1 when they agree to within Monte Carlo noise). Asserted:
 //  - both sides built the same grids (the sidecar's sums of sigma_s and
@@ -111,11 +111,11 @@ int TestReferenceMitsuba(int argc, char* argv[])
     varSum += double(seT[i]) * seT[i] + double(r.standardError[i]) * r.standardError[i];
   }
   const double energySE = std::sqrt(varSum) / sumT;
-  std::printf("%s: ours %s %dx%d at %d spp (%.1f s), Mitsuba %g spp: relative RMSE %.4f, "
-              "per-pixel relative RMSE %.4f (%d pixels), energy ratio %.4f +- %.4f, chi2 %.3f\n",
+  std::printf("%s: ours %s %dx%d at %d spp (%.1f s), Mitsuba %g spp: relative RMSE %.4f "
+              "(%d pixels), energy ratio %.4f +- %.4f, chi2 %.3f\n",
     name.c_str(), march ? "FluenceMarching" : "PathTracing", cam.width, cam.height, spp, r.seconds,
-    truthSpp.empty() ? 0.0 : truthSpp[0], cmp.rmse, cmp.pixelRmse, cmp.selected, cmp.energyRatio,
-    energySE, cmp.chi2);
+    truthSpp.empty() ? 0.0 : truthSpp[0], cmp.rmse, cmp.selected, cmp.energyRatio, energySE,
+    cmp.chi2);
   if (!(cmp.chi2 < 1.5))
   {
     std::printf("ERROR: %s differs from Mitsuba beyond Monte Carlo noise (chi2 %.3f >= 1.5)\n",

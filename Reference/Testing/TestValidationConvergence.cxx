@@ -39,7 +39,7 @@
 //    and its error at 32^3 >= 1.5 x that at 64^3 (0.9493: 2.3 x).
 //  stepsize: sphere_a0950's energy changes by <= 0.3% from delta 1 to 0.25
 //    (0.11%), its RMSE against Mitsuba <= 0.065 at delta 1 ... 0.25 (0.047);
-//    luneburg_lens within RMSE 0.10 of its truth at delta 0.25 (0.0878), its
+//    luneburg_lens within RMSE 0.10 of its truth at delta 0.25 (0.0659), its
 //    error against our delta 0.25 image >= 2 x smaller at 0.5 than at 1
 //    (0.0009 to 0.0002 with the leapfrog step, second order: 5 x; the Euler
 //    step before it gave 3.2 x, first order 3).

@@ -195,10 +195,10 @@ int TestValidationFloor(int argc, char* argv[])
   }
   const rs::validation::Comparison cmp =
     rs::validation::Compare(image.radiance, truth.radiance, nullptr, &truth.standardError);
-  std::printf("%s: ours against the reference (%d spp, %.1f s): relative RMSE %.4f, per-pixel "
-              "relative RMSE %.4f (%d pixels), energy ratio %.4f, chi2 %.1f\n",
-    name.c_str(), camera.samplesPerPixel, truth.seconds, cmp.rmse, cmp.pixelRmse, cmp.selected,
-    cmp.energyRatio, cmp.chi2);
+  std::printf("%s: ours against the reference (%d spp, %.1f s): relative RMSE %.4f "
+              "(%d pixels), energy ratio %.4f, chi2 %.1f\n",
+    name.c_str(), camera.samplesPerPixel, truth.seconds, cmp.rmse, cmp.selected, cmp.energyRatio,
+    cmp.chi2);
   if (!(cmp.rmse <= 0.05) || !(std::abs(cmp.energyRatio - 1.0) <= 0.02))
   {
     std::printf("ERROR: %s misses the targets (RMSE <= 0.05, energy within 0.02)\n", name.c_str());

@@ -9,14 +9,14 @@
 // them with the environment's directional lights, as the filter does.
 //
 // Usage: TestValidationView <scene> <samplesPerPixel> <rmseLimit> <energyLimit>
-//          [environmentLights (32, the filter's default)] [gradientSmoothing (1, the default)]
+//          [environmentLights (32, the filter's default)] [gradientSmoothing (0, the default)]
 // Ours is rendered at 64 x 64 with samplesPerPixel camera rays per pixel
 // spread over the pixel (a box filter, as Mitsuba's box reconstruction), the
 // 128 x 128 truth box-downsampled 2 x 2 to it. Settings: RaysPerVoxel 16,
 // ConvergenceThreshold 1e-4, everything else the filter's defaults.
 // Reported (and printed as a VALIDATION line for Documentation/validation.md):
 // relative RMSE over the pixels above 1% of the maximum (sqrt(sum (a - t)^2 /
-// sum t^2)), the per-pixel relative RMSE, the ratio of total image energy,
+// sum t^2)), the ratio of total image energy,
 // chi2 against the truth's standard errors, and both run times. Asserted:
 // relative RMSE <= rmseLimit and |energy ratio - 1| <= energyLimit, limits set
 // from the measured values in Reference/Testing/CMakeLists.txt (the validation
@@ -134,15 +134,16 @@ int TestValidationView(int argc, char* argv[])
     std::printf("%s: the whole image (background included): relative RMSE %.4f, energy ratio "
                 "%.4f; the medium's pixels (%d) below\n",
       name.c_str(), whole.rmse, whole.energyRatio, cmp.selected);
+    std::printf("VALIDATION-WHOLE,%s,%.5f,%.5f\n", name.c_str(), whole.rmse, whole.energyRatio);
   }
   std::printf("%s: ours %dx%d at %d spp (%.1f s, %llu lattice steps), truth %.0f s: relative "
-              "RMSE %.4f, per-pixel relative RMSE %.4f (%d pixels), energy ratio %.4f, chi2 %.1f\n",
+              "RMSE %.4f (%d pixels), energy ratio %.4f, chi2 %.1f\n",
     name.c_str(), view.camera.width, view.camera.height, spp, seconds,
     static_cast<unsigned long long>(light.lattice.iterations),
-    truthSeconds.empty() ? 0.0 : truthSeconds[0], cmp.rmse, cmp.pixelRmse, cmp.selected,
-    cmp.energyRatio, cmp.chi2);
-  std::printf("VALIDATION,%s,%.5f,%.5f,%.5f,%.1f,%.0f\n", name.c_str(), cmp.rmse, cmp.pixelRmse,
-    cmp.energyRatio, seconds, truthSeconds.empty() ? 0.0 : truthSeconds[0]);
+    truthSeconds.empty() ? 0.0 : truthSeconds[0], cmp.rmse, cmp.selected, cmp.energyRatio,
+    cmp.chi2);
+  std::printf("VALIDATION,%s,%.5f,%.5f,%.1f,%.0f\n", name.c_str(), cmp.rmse, cmp.energyRatio,
+    seconds, truthSeconds.empty() ? 0.0 : truthSeconds[0]);
   bool ok = true;
   if (!(cmp.rmse <= rmseLimit))
   {

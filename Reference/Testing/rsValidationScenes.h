@@ -497,6 +497,7 @@ struct Comparison
 {
   double rmse = 0.0;        //!< sqrt(sum (a - t)^2 / sum t^2) over the selected pixels and channels
   double pixelRmse = 0.0;   //!< sqrt(mean ((a - t) / t)^2) over the selected values with t > 0
+                            //!< (a column of the convergence studies' CSVs only; not asserted)
   double energyRatio = 0.0; //!< sum a / sum t over the whole image
   double chi2 = 0.0; //!< sum (a - t)^2 / sum (se_a^2 + se_t^2) over the selected values (1: noise)
   int selected = 0;

@@ -404,7 +404,7 @@ CI_TEXT = "\n".join([
     "  at 32^3 at least 1.5 x that at 64^3 (0.9493: 2.3 x).",
     "* stepsize (1, 0.5, 0.25 at 64^3): `sphere_a0950` (n = 1) changes by <= 0.3% in energy",
     "  from StepSize 1 to 0.25 (0.11%) and stays within RMSE 0.065 of Mitsuba (0.047);",
-    "  `luneburg_lens` within RMSE 0.10 of its truth at 0.25 (0.0878), and its error against our",
+    "  `luneburg_lens` within RMSE 0.10 of its truth at 0.25 (0.0659), and its error against our",
     "  0.25 image falls at least 2 x from StepSize 1 to 0.5 (0.0009 to 0.0002; second order: 5 x).",
     "* threshold (1e-2 ... 1e-6, reference 1e-6): steps grow; the fluence missing within 0.5-1.5 x",
     "  the threshold and the estimate within 10% of it (1e-2 ... 1e-4); steps per decade within",

@@ -121,7 +121,7 @@ for scene, spp, rmse, energy in cases("ours"):
     for line in run(["TestValidationView", scene, spp, rmse, energy]):
         if line.startswith("VALIDATION,"):
             f = line.split(",")
-            fig7.append((f[1], float(f[2]), float(f[3]), float(f[4]), float(f[5]), float(f[6]),
+            fig7.append((f[1], float(f[2]), float(f[3]), float(f[4]), float(f[5]),
                          int(spp), float(rmse), float(energy)))
     ours = load(scene + ".ours.f32")
     full = np.fromfile(os.path.join(validation, "truth", scene + ".f32"), np.float32)
@@ -226,8 +226,8 @@ L += ["",
 for r in fig7:
     png = "fig7.png" if r[0] == FIG7_SCENES[0] else "fig7_%s.png" % r[0]
     L += ["**%s**" % r[0], "", "![%s: ours | truth | difference](images/validation/paper/%s)" % (r[0], png), ""]
-L += ["| scene | truth | relative RMSE | per-pixel rel. RMSE | energy ratio | ours (s) | truth (s) | spp | RMSE limit | energy limit |",
-      "|---|---|---|---|---|---|---|---|---|---|"]
+L += ["| scene | truth | relative RMSE | energy ratio | ours (s) | truth (s) | spp | RMSE limit | energy limit |",
+      "|---|---|---|---|---|---|---|---|---|"]
 for r in fig7:
     side = truth_json.get(r[0], {})
     if "mitsuba" in side:
@@ -237,7 +237,7 @@ for r in fig7:
             side["renderer"]["passes"], side["renderer"]["photonsPerLight"], side["renderer"]["spp"])
     else:
         what = "?"
-    L.append("| `%s` | %s | %.4f | %.4f | %.4f | %.1f | %.0f | %d | %.3f | %.3f |" % (
+    L.append("| `%s` | %s | %.4f | %.4f | %.1f | %.0f | %d | %.3f | %.3f |" % (
         (r[0], what) + r[1:]))
 L += ["",
       "Where the difference lies: ratio ours / truth of the image energy (channel mean) in bands of",
@@ -251,16 +251,17 @@ for r in fig7:
         L.append("| `%s` | %g to %g | %d | %.3f | %.3f |" % (r[0], lo, hi, count, ratio, share))
 L += ["",
       "The tests `RefractiveScatteringCore-TestValidationView-<scene>` assert the limits in the",
-      "last two columns (validation targets: relative RMSE <= 0.10, energy within 5%). The Mitsuba",
+      "last two columns (regression limits: the measured value plus about a third). The Mitsuba",
       "truth of `sphere_spot` is cross-checked by the reference renderer's PathTracing",
       "(`TestReferenceMitsuba-sphere_spot-PathTracing`, see `Reference/Testing/Validation/README.md`).",
       ""]
 for r in fig7:
-    if abs(r[3] - 1.0) > 0.05 or r[1] > 0.10:
+    # The physics issue's targets for the index-matched scenes (Mitsuba truth): 5%, 2%.
+    if r[0] == "sphere_spot" and (abs(r[2] - 1.0) > 0.02 or r[1] > 0.05):
         L += ["**Open:** `%s` is %.1f%% %s than its truth (relative RMSE %.3f), beyond "
-              "the validation targets (RMSE 0.10, energy 5%%); its test asserts the measured values "
-              "with a margin." % (r[0], 100 * abs(r[3] - 1.0),
-                                  "brighter" if r[3] > 1.0 else "darker", r[1]), ""]
+              "the accuracy targets (RMSE 0.05, energy 2%%); its test asserts the measured values "
+              "with a margin." % (r[0], 100 * abs(r[2] - 1.0),
+                                  "brighter" if r[2] > 1.0 else "darker", r[1]), ""]
 
 page = os.path.join(root, "Documentation", "validation.md")
 text = open(page).read() if os.path.exists(page) else ""
