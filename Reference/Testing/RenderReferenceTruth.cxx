@@ -32,6 +32,29 @@ void WriteFloats(const std::string& path, const std::vector<float>& v)
       static_cast<std::streamsize>(v.size() * sizeof(float)));
 }
 
+/**
+ * <dir>/<scene>.f32, .se64.f32 and the .json sidecar; `renderer` is the JSON
+ * object's members after the renderer's name.
+ */
+void WriteTruth(const rs::validation::Scene& scene, const std::string& dir,
+  const std::vector<float>& radiance, const std::vector<float>& se, const std::string& renderer,
+  double seconds)
+{
+  WriteFloats(dir + "/" + scene.name + ".f32", radiance);
+  WriteFloats(dir + "/" + scene.name + ".se64.f32", se);
+  std::ofstream js(dir + "/" + scene.name + ".json");
+  js.precision(17);
+  js << "{\n \"scene\": \"" << scene.name << "\",\n \"width\": " << scene.camera.width
+     << ",\n \"height\": " << scene.camera.height
+     << ",\n \"format\": \"float32 RGB, little endian, row 0 at the bottom (pixel (i, j) at 3 (i + "
+        "width j))\",\n \"units\": \"radiance W / (unit^2 sr)\",\n \"renderer\": {\"name\": "
+        "\"rs::RenderReference\", "
+     << renderer << "},\n \"seconds\": " << seconds << ",\n \"grid\": {\"sum_sigma_s\": ["
+     << scene.Sum(0, 0) << ", " << scene.Sum(0, 1) << ", " << scene.Sum(0, 2)
+     << "], \"sum_sigma_a\": [" << scene.Sum(1, 0) << ", " << scene.Sum(1, 1) << ", "
+     << scene.Sum(1, 2) << "], \"sum_n\": [" << scene.Sum(2, 0) << "]}\n}\n";
+}
+
 /** The sky-lit scenes: one SkyTracing pass; the truth's standard error from its pixels'. */
 int RenderSkyTruth(const rs::validation::Scene& scene, const std::string& dir, int spp)
 {
@@ -59,18 +82,9 @@ int RenderSkyTruth(const rs::validation::Scene& scene, const std::string& dir, i
   {
     x = std::sqrt(x) / 2.0f; // Downsample averages: sqrt(mean se^2) / 2 = sqrt(sum se^2) / 4
   }
-  WriteFloats(dir + "/" + scene.name + ".f32", r.radiance);
-  WriteFloats(dir + "/" + scene.name + ".se64.f32", se);
-  std::ofstream js(dir + "/" + scene.name + ".json");
-  js.precision(17);
-  js << "{\n \"scene\": \"" << scene.name << "\",\n \"width\": " << W << ",\n \"height\": " << H
-     << ",\n \"format\": \"float32 RGB, little endian, row 0 at the bottom (pixel (i, j) at 3 (i + "
-        "width j))\",\n \"units\": \"radiance W / (unit^2 sr)\",\n \"renderer\": {\"name\": "
-        "\"rs::RenderReference\", \"method\": \"SkyTracing\", \"spp\": "
-     << spp << ", \"stepSize\": " << s.stepSize << "},\n \"seconds\": " << r.seconds
-     << ",\n \"grid\": {\"sum_sigma_s\": [" << scene.Sum(0, 0) << ", " << scene.Sum(0, 1) << ", "
-     << scene.Sum(0, 2) << "], \"sum_sigma_a\": [" << scene.Sum(1, 0) << ", " << scene.Sum(1, 1)
-     << ", " << scene.Sum(1, 2) << "], \"sum_n\": [" << scene.Sum(2, 0) << "]}\n}\n";
+  WriteTruth(scene, dir, r.radiance, se,
+    "\"method\": \"SkyTracing\", \"spp\": " + std::to_string(spp) + ", \"stepSize\": 0.25",
+    r.seconds);
   std::printf("%s: SkyTracing, %d spp, %.1f s\n", scene.name.c_str(), spp, r.seconds);
   return 0;
 }
@@ -146,23 +160,11 @@ int RenderReferenceTruth(int argc, char* argv[])
     const double mu = s / passes;
     se[i] = static_cast<float>(std::sqrt(std::max(0.0, s2 / passes - mu * mu) / (passes - 1)));
   }
-  std::ofstream(dir + "/" + name + ".f32", std::ios::binary)
-    .write(reinterpret_cast<const char*>(mean.data()),
-      static_cast<std::streamsize>(mean.size() * sizeof(float)));
-  std::ofstream(dir + "/" + name + ".se64.f32", std::ios::binary)
-    .write(reinterpret_cast<const char*>(se.data()),
-      static_cast<std::streamsize>(se.size() * sizeof(float)));
-  std::ofstream js(dir + "/" + name + ".json");
-  js.precision(17);
-  js << "{\n \"scene\": \"" << name << "\",\n \"width\": " << W << ",\n \"height\": " << H
-     << ",\n \"format\": \"float32 RGB, little endian, row 0 at the bottom (pixel (i, j) at 3 (i + "
-        "width j))\",\n \"units\": \"radiance W / (unit^2 sr)\",\n \"renderer\": {\"name\": "
-        "\"rs::RenderReference\", \"method\": \"FluenceMarching\", \"photonsPerLight\": "
-     << photons << ", \"passes\": " << passes << ", \"spp\": " << spp
-     << ", \"stepSize\": 0.25},\n \"seconds\": " << seconds << ",\n \"grid\": {\"sum_sigma_s\": ["
-     << scene.Sum(0, 0) << ", " << scene.Sum(0, 1) << ", " << scene.Sum(0, 2)
-     << "], \"sum_sigma_a\": [" << scene.Sum(1, 0) << ", " << scene.Sum(1, 1) << ", "
-     << scene.Sum(1, 2) << "], \"sum_n\": [" << scene.Sum(2, 0) << "]}\n}\n";
+  WriteTruth(scene, dir, mean, se,
+    "\"method\": \"FluenceMarching\", \"photonsPerLight\": " + std::to_string(photons) +
+      ", \"passes\": " + std::to_string(passes) + ", \"spp\": " + std::to_string(spp) +
+      ", \"stepSize\": 0.25",
+    seconds);
   std::printf("%s: %d passes, %.1f s\n", name.c_str(), passes, seconds);
   return 0;
 }
