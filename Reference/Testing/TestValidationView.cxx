@@ -10,10 +10,11 @@
 //
 // Usage: TestValidationView <scene> <samplesPerPixel> <rmseLimit> <energyLimit>
 //          [environmentLights (32, the filter's default)] [gradientSmoothing (0, the default)]
+//          [raysPerVoxel (16; 4 for the sky-lit scenes, per environment light)]
 // Ours is rendered at 64 x 64 with samplesPerPixel camera rays per pixel
 // spread over the pixel (a box filter, as Mitsuba's box reconstruction), the
-// 128 x 128 truth box-downsampled 2 x 2 to it. Settings: RaysPerVoxel 16,
-// ConvergenceThreshold 1e-4, everything else the filter's defaults.
+// 128 x 128 truth box-downsampled 2 x 2 to it. Settings: RaysPerVoxel 16 (4 per environment light
+// for the sky-lit scenes), ConvergenceThreshold 1e-4, everything else the filter's defaults.
 // Reported (and printed as a VALIDATION line for Documentation/validation.md):
 // relative RMSE over the pixels above 1% of the maximum (sqrt(sum (a - t)^2 /
 // sum t^2)), the ratio of total image energy,
@@ -76,6 +77,18 @@ int TestValidationView(int argc, char* argv[])
   if (argc > 6)
   {
     settings.gradientSmoothing = std::atof(argv[6]);
+  }
+  // Sky-lit: RaysPerVoxel 4 (the filter's default) per environment light. The
+  // 32 lights then march 8 x the rays of a one-light scene at 16; the images
+  // read the same to 4 digits as at 16 (graded_sphere_sky 0.0593 / 1.0090) at
+  // a third of the time.
+  if (scene.skyLit)
+  {
+    settings.raysPerVoxel = 4.0;
+  }
+  if (argc > 7)
+  {
+    settings.raysPerVoxel = std::atof(argv[7]);
   }
   std::vector<rs::Light> lights = scene.lights;
   if (scene.skyLit)

@@ -142,7 +142,7 @@ if sky_rows:
         "## Refracting scenes against the independent sky-lit truth",
         "",
         "Lit by the environment alone (`sky` / `skymap` in `scenes.txt`; ours: the environment's 32",
-        "directional lights, the filter's default), truth by SkyTracing: camera paths with curved",
+        "directional lights, the filter's default, at RaysPerVoxel 4 each), truth by SkyTracing: camera paths with curved",
         "RK4 flights in the trilinear n that score the sky where they leave, with no light",
         "connection, fluence or source term (`Reference/rsReferenceRenderer.h`). Relative RMSE and",
         "energy ratio on the medium's pixels (asserted: 0.08, 0.03) and over the whole image",
