@@ -8,10 +8,11 @@ namespace rs
 {
 namespace
 {
-double SigmaT(const MaterialVolume& m, int x, int y, int z)
+double SigmaT(const MaterialVolume& m, int x, int y, int z, const GridPlaneHeight* cut)
 {
   const Grid& g = m.grid;
-  if (x < 0 || y < 0 || z < 0 || x >= g.dims[0] || y >= g.dims[1] || z >= g.dims[2])
+  if (x < 0 || y < 0 || z < 0 || x >= g.dims[0] || y >= g.dims[1] || z >= g.dims[2] ||
+    (cut && cut->Behind(x, y, z)))
   {
     return 0.0;
   }
@@ -57,10 +58,10 @@ void Frame(const glm::dvec3& n, glm::dvec3& t, glm::dvec3& b)
 }
 
 //------------------------------------------------------------------------------
-glm::dvec3 MediumNormal(const MaterialVolume& m, int x, int y, int z)
+glm::dvec3 MediumNormal(const MaterialVolume& m, int x, int y, int z, const GridPlaneHeight* cut)
 {
   glm::dvec3 grad(0.0), open(0.0);
-  const double here = SigmaT(m, x, y, z);
+  const double here = SigmaT(m, x, y, z, cut);
   for (int dz = -1; dz <= 1; ++dz)
   {
     for (int dy = -1; dy <= 1; ++dy)
@@ -72,7 +73,7 @@ glm::dvec3 MediumNormal(const MaterialVolume& m, int x, int y, int z)
         {
           continue;
         }
-        const double s = SigmaT(m, x + dx, y + dy, z + dz);
+        const double s = SigmaT(m, x + dx, y + dy, z + dz, cut);
         const glm::dvec3 e(dx, dy, dz);
         grad += (s - here) * e / static_cast<double>(d2);
         if (d2 == 1 && s <= 0.0)
@@ -93,8 +94,11 @@ glm::dvec3 MediumNormal(const MaterialVolume& m, int x, int y, int z)
 
 //------------------------------------------------------------------------------
 RaySet GenerateEscapeRays(const MaterialVolume& m, const std::vector<double>& escaped,
-  int raysPerSite, double haloSpacings, const Box& box, std::uint64_t seed)
+  int raysPerSite, double haloSpacings, const Box& box, std::uint64_t seed,
+  const GroundPlane* plane)
 {
+  const GridPlaneHeight cut = plane ? GridPlaneHeight(*plane, m.grid) : GridPlaneHeight();
+  const GridPlaneHeight* cutp = cut.enabled ? &cut : nullptr;
   RaySet rays;
   const Grid& g = m.grid;
   const int K = std::max(1, raysPerSite);
@@ -115,7 +119,7 @@ RaySet GenerateEscapeRays(const MaterialVolume& m, const std::vector<double>& es
         {
           continue;
         }
-        glm::dvec3 n = MediumNormal(m, x, y, z);
+        glm::dvec3 n = MediumNormal(m, x, y, z, cutp);
         if (glm::length(n) == 0.0)
         {
           n = glm::dvec3(0, 0, 1); // an isolated site: any direction
@@ -132,8 +136,19 @@ RaySet GenerateEscapeRays(const MaterialVolume& m, const std::vector<double>& es
         // step has already refracted (and totally reflected) this light.
         const bool refracting = m.n && m.n[i] != 1.0f;
         const double out = (1.0 + (refracting ? haloSpacings : 0.0)) * step;
-        const glm::dvec3 o =
-          glm::clamp((g.origin + glm::dvec3(x, y, z) * g.spacing) + out * n, lo, hi);
+        glm::dvec3 o = glm::clamp((g.origin + glm::dvec3(x, y, z) * g.spacing) + out * n, lo, hi);
+        if (cutp)
+        {
+          // Next to a plane that cuts the medium the start may fall behind
+          // it: start just in front of the plane instead, so that the rays
+          // towards it land on it at once.
+          const glm::dvec3 N = glm::normalize(plane->normal);
+          const double above = glm::dot(o - plane->origin, N), least = 1e-3 * step;
+          if (above < least)
+          {
+            o += (least - above) * N;
+          }
+        }
         for (int k = 0; k < K; ++k)
         {
           const double u1 = ((k % side) + rng.uniform()) / side;

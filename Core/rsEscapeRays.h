@@ -16,6 +16,7 @@
 #ifndef rsEscapeRays_h
 #define rsEscapeRays_h
 
+#include "rsGroundPlaneMap.h"
 #include "rsLightRays.h"
 #include "rsScene.h"
 
@@ -28,11 +29,13 @@ namespace rs
 /**
  * Outward unit normal of the medium at point (x, y, z): minus the central
  * difference gradient of sigma_t (summed over channels) over the 26
- * neighbours, weighted by 1 / distance^2 (a smoothed occupancy gradient);
+ * neighbours, weighted by 1 / distance^2 (a smoothed occupancy gradient;
+ * points behind `cut`, when given, count as vacuum);
  * where that vanishes, the sum of the axis directions towards the vacuum
  * neighbours; zero if neither exists (an interior site).
  */
-glm::dvec3 MediumNormal(const MaterialVolume& m, int x, int y, int z);
+glm::dvec3 MediumNormal(
+  const MaterialVolume& m, int x, int y, int z, const GridPlaneHeight* cut = nullptr);
 
 /**
  * The direction cosine mu in [0, 1] of the exit law, pdf(mu) = mu + 3 mu^2 / 2
@@ -47,11 +50,14 @@ double EddingtonCosine(double u);
  * of the site's power, starting one spacing out along the normal (past the
  * trilinear rim, which the lattice has already crossed), from a site with
  * n != 1 `haloSpacings` further (past the smoothed index's halo), kept
- * inside `box`. Deterministic for a
- * given seed; the powers sum exactly to those of `escaped`.
+ * inside `box`. With a ground plane (`plane`, enabled) the points behind it
+ * are vacuum (GridPlaneHeight) and a start behind or on it moves just in front
+ * of it along its normal. Deterministic for a given seed; the powers sum
+ * exactly to those of `escaped`.
  */
 RaySet GenerateEscapeRays(const MaterialVolume& m, const std::vector<double>& escaped,
-  int raysPerSite, double haloSpacings, const Box& box, std::uint64_t seed);
+  int raysPerSite, double haloSpacings, const Box& box, std::uint64_t seed,
+  const GroundPlane* plane = nullptr);
 
 }
 

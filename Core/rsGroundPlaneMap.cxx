@@ -9,6 +9,20 @@ namespace rs
 {
 
 //------------------------------------------------------------------------------
+GridPlaneHeight::GridPlaneHeight(const GroundPlane& plane, const Grid& grid)
+{
+  const double len = glm::length(plane.normal);
+  if (!plane.enabled || !(len > 0.0) || !std::isfinite(len))
+  {
+    return;
+  }
+  const glm::dvec3 N = plane.normal / len;
+  this->enabled = true;
+  this->perIndex = grid.spacing * N;
+  this->atOrigin = glm::dot(grid.origin - plane.origin, N);
+}
+
+//------------------------------------------------------------------------------
 PlaneIrradiance PlaneMapGeometry(
   const GroundPlane& plane, const std::vector<Light>& lights, const Box& box, double h)
 {

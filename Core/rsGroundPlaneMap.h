@@ -14,6 +14,29 @@ namespace rs
 {
 
 /**
+ * The ground plane's signed height (world units, along its unit normal) above
+ * the grid point (x, y, z), a linear function of the indices. A point on or
+ * behind an enabled plane is vacuum for the multiple-scattering lattice and
+ * the escape rays: light and camera rays stop at the plane, so the medium
+ * behind it is neither lit nor seen, and diffuse light that reaches the plane
+ * lands on it.
+ */
+struct GridPlaneHeight
+{
+  bool enabled = false;
+  glm::dvec3 perIndex{ 0.0 }; // height change per grid index along x, y, z
+  double atOrigin = 0.0;      // height of the grid's point (0, 0, 0)
+
+  GridPlaneHeight() = default;
+  GridPlaneHeight(const GroundPlane& plane, const Grid& grid);
+  double operator()(int x, int y, int z) const
+  {
+    return this->perIndex.x * x + this->perIndex.y * y + this->perIndex.z * z + this->atOrigin;
+  }
+  bool Behind(int x, int y, int z) const { return this->enabled && !((*this)(x, y, z) > 0.0); }
+};
+
+/**
  * The ground plane's deposit map: a rectangle on the plane covering where the
  * rays of `lights` through `box` land (the box corners projected along the
  * light rays, and orthogonally), grown by a quarter of its size for light

@@ -72,6 +72,8 @@ void LatticePass::Setup(const PreparedVolume& vol, const MaterialVolume& m,
   CLContext& ctx = this->Context;
   cl::CommandQueue& q = ctx.Queue();
   this->count = m.grid.numberOfPoints();
+  this->planeHeight = GridPlaneHeight(settings.plane, m.grid);
+  this->h = vol.h;
   for (int a = 0; a < 3; ++a)
   {
     this->dims[a] = m.grid.dims[a];
@@ -150,6 +152,11 @@ rs_lattice_params LatticePass::Params() const
   p.count = static_cast<cl_int>(this->count);
   p.inv_scale = static_cast<cl_float>(1.0 / FixedScale);
   p.num_sites = this->nSites;
+  if (this->planeHeight.enabled)
+  {
+    const glm::dvec3 k = this->planeHeight.perIndex / this->h;
+    p.plane = Float4(k.x, k.y, k.z, this->planeHeight.atOrigin / this->h);
+  }
   return p;
 }
 
@@ -202,18 +209,25 @@ void LatticePass::Build(const TransportSettings& settings, bool reflect)
 void LatticePass::SetupMonitor(const MaterialVolume& m)
 {
   // Monitored sites: a strided subset (at most ~4096) of the sites where the
-  // medium interacts (sigma_t > 0 in some channel).
+  // medium interacts (sigma_t > 0 in some channel), in front of the plane.
   const std::size_t n = this->count;
   std::vector<cl_int> monitored;
   std::size_t scattering = 0;
+  const int nx = this->dims[0], ny = this->dims[1];
+  auto site = [&](std::size_t i)
+  {
+    const int x = static_cast<int>(i % nx), y = static_cast<int>((i / nx) % ny),
+              z = static_cast<int>(i / (static_cast<std::size_t>(nx) * ny));
+    return Interacts(m, i) && !this->planeHeight.Behind(x, y, z);
+  };
   for (std::size_t i = 0; i < n; ++i)
   {
-    scattering += Interacts(m, i) ? 1 : 0;
+    scattering += site(i) ? 1 : 0;
   }
   const std::size_t stride = std::max<std::size_t>(1, scattering / 4096);
   for (std::size_t i = 0, k = 0; i < n; ++i)
   {
-    if (Interacts(m, i))
+    if (site(i))
     {
       if (k++ % stride == 0)
       {

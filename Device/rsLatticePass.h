@@ -11,6 +11,7 @@
 #ifndef rsLatticePass_h
 #define rsLatticePass_h
 
+#include "rsGroundPlaneMap.h"
 #include "rsInitPass.h"
 #include "rsResults.h"
 
@@ -102,7 +103,9 @@ private:
   int fixedSteps = 0;
   int dims[3] = { 0, 0, 0 };
   std::size_t count = 0;
-  int blockEdge = 4; // b
+  GridPlaneHeight planeHeight; // sites on or behind the ground plane are vacuum
+  double h = 1.0;              // the voxel size, the kernels' unit of length
+  int blockEdge = 4;           // b
   int nb[3] = { 0, 0, 0 };
   std::size_t nBlocks = 0;
   int stepsPerLaunch = 8;

@@ -178,15 +178,8 @@ bool vtkRSFilterScene::BuildPlane(
   {
     rs::AutoGroundPlane(plane, this->Bounds, margin);
   }
-  else if (filter->GetMultipleScattering() &&
-    rs::GroundPlaneClearance(plane, this->Bounds, glm::dvec3(0.0)) < 0.0)
-  {
-    // Light and camera rays stop on a plane that cuts the volume; the
-    // lattice's diffusion does not see it.
-    this->Warnings.emplace_back("The ground plane cuts the volume's bounds: light and camera "
-                                "rays stop on it, but the multiple-scattering lattice does not "
-                                "(its diffuse light spreads into the medium behind the plane).");
-  }
+  // A plane that cuts the volume needs nothing more: light and camera rays
+  // stop on it and the lattice treats the medium behind it as vacuum.
   return true;
 }
 

@@ -96,6 +96,10 @@ typedef struct
   rs_float inv_scale; /* normalised power per fixed-point unit of a stage buffer */
   rs_int num_sites;   /* monitored sites (rs_lbl_monitor) */
   rs_int pad_;
+  /* The ground plane's height above site r (x, y, z, in units of h):
+   * dot(plane.xyz, r) + plane.w. A site at or below the plane is vacuum for
+   * the lattice; all zero without a plane. */
+  rs_float4 plane;
 } rs_lattice_params;
 
 /* Arguments of rs_march besides its buffers. */

@@ -120,8 +120,14 @@ __kernel void rs_lbl_params(__global const float4* fields, __global const float*
   w.x = sa.x > 1e-4f ? (1.0f - a.x) / sa.x : 1.0f - 0.5f * sa.x;
   w.y = sa.y > 1e-4f ? (1.0f - a.y) / sa.y : 1.0f - 0.5f * sa.y;
   w.z = sa.z > 1e-4f ? (1.0f - a.z) / sa.z : 1.0f - 0.5f * sa.z;
-  /* n = 0 marks a vacuum site: not part of the lattice. */
-  const int medium = tau.x > 0.0f || tau.y > 0.0f || tau.z > 0.0f;
+  /* n = 0 marks a vacuum site: not part of the lattice. So is a site on or
+   * behind the ground plane: light and camera rays stop at the plane, and
+   * diffuse light that reaches it lands on it (the escape rays). */
+  const int4 r = (int4)(id % lat.dims.x, (id / lat.dims.x) % lat.dims.y,
+    id / (lat.dims.x * lat.dims.y), 0);
+  const float height = dot(lat.plane.xyz, convert_float3(r.xyz)) + lat.plane.w;
+  const int behind = any(lat.plane != (float4)(0.0f)) && !(height > 0.0f);
+  const int medium = (tau.x > 0.0f || tau.y > 0.0f || tau.z > 0.0f) && !behind;
   P0[id] = (float4)(s, medium ? n[id] : 0.0f);
   P1[id] = (float4)(a, 0.0f);
   P2[id] = (float4)(w, 0.0f);

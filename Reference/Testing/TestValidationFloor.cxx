@@ -17,7 +17,26 @@
 //    and camera rays end on it, so nothing reaches the medium below it. The
 //    camera looks down through the cube at floor points that the sun reaches
 //    through the top face: exp(-sigma_a 0.75 / cos(30 deg)) exp(-sigma_a 0.75).
-// Asserted:
+//  - "stand": a scattering cube (sigma_t = 16, sigma_t h = 0.5, albedo
+//    0.95) on 33^3 points with 4 vacuum points around it, cut by the floor
+//    at z = -0.25 + h/2 (between two planes of points). Light and camera rays
+//    stop at the plane, the multiple-scattering lattice treats the points
+//    behind it as vacuum and its escaping light lands on the plane, so the
+//    medium behind the plane must not matter. Asserted: against the same
+//    cube truncated at the plane (no medium behind it; the lattice's sites
+//    are the same) the image within relative RMSE 0.03 and energy 0.01
+//    (measured 0.0010, 0.9999), the power landing on the floor and the power
+//    the diffuse light scatters above the plane within 0.5% (measured 0.02%
+//    and 0.06%). The two scenes differ only in the half cell of medium above
+//    the plane, 0.5% of the medium's height, which the rays see
+//    interpolated towards 0 in the truncated cube. With the lattice blind to
+//    the plane the cut cube read 1.5% more scattered power and 0.9% more on
+//    the floor (its diffuse light spread below the plane and came back).
+//    Printed, not asserted: the image against the reference renderer's path
+//    tracing and the floor in the cube's shadow (the lattice's bias at flat
+//    vacuum faces, Documentation/lattice-boltzmann.md). The energy budget
+//    closes to 1e-5 (bookkeeping).
+// Asserted for "absorber" and "cut":
 //  1. the reference's floor against the closed form, seen from above at a
 //     lit point (exact: no medium on the paths) and at the shadow's core
 //     (within 4 standard errors, + 1e-6);
@@ -72,11 +91,187 @@ void Stats(const std::vector<float>& radiance, double& mean, double& relStd)
   mean = s / n;
   relStd = std::sqrt(std::max(0.0, s2 / n - mean * mean) * n / (n - 1)) / mean;
 }
+
+/** The relative error of the rays' and the lattice's energy budget of a light pass. */
+double BudgetError(const rs::TransportResult& r)
+{
+  const rs::EnergyBudget& b = r.budget;
+  const double in = b.entered.x + b.floorReflected.x + b.rouletteNet.x;
+  const double out = b.absorbed.x + b.diffuseAbsorbed.x + b.latticeAbsorbed.x + b.escaped.x +
+    b.inFlight.x + (b.latticeEscaped.x - b.reemitted.x) + b.latticeRemaining.x;
+  return std::abs(out - in) / in;
+}
+
+/** The "stand" case (see the file comment). */
+int StandingCube()
+{
+  const int cube = 33, margin = 4, n = cube + 2 * margin;
+  const double h = 1.0 / (cube - 1);
+  const double sigmaT = 16.0, albedo = 0.95;
+  const double floorZ = -0.25 + 0.5 * h;
+  rs::GroundPlane floor;
+  floor.enabled = true;
+  floor.origin = { 0.0, 0.0, floorZ };
+  floor.normal = { 0.0, 0.0, 1.0 };
+  floor.albedo = glm::dvec3(Albedo);
+
+  rs::Light sun;
+  sun.type = rs::Light::Type::Directional;
+  sun.position = { -std::sin(Theta), 0.0, std::cos(Theta) };
+  sun.focalPoint = { 0.0, 0.0, 0.0 };
+  sun.intensity = 1.0;
+  const std::vector<rs::Light> lights{ sun };
+
+  rs::Camera camera;
+  camera.position = { 0.3, -3.0, 2.0 };
+  camera.focalPoint = { 0.3, 0.0, -0.4 };
+  camera.viewUp = { 0.0, 0.0, 1.0 };
+  camera.viewAngle = 36.0;
+  camera.width = 64;
+  camera.height = 48;
+  camera.samplesPerPixel = 256;
+
+  // [0] the cube cut by the plane, [1] the cube truncated at the plane.
+  std::vector<float> ss[2], sa[2];
+  rs::MaterialVolume m[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    ss[k].assign(3 * static_cast<std::size_t>(n) * n * n, 0.0f);
+    sa[k].assign(ss[k].size(), 0.0f);
+    m[k].grid.dims = { { n, n, n } };
+    m[k].grid.origin = glm::dvec3(-0.5 - margin * h);
+    m[k].grid.spacing = glm::dvec3(h);
+    for (int z = margin; z < margin + cube; ++z)
+    {
+      if (k == 1 && !(-0.5 + (z - margin) * h > floorZ))
+      {
+        continue;
+      }
+      for (int y = margin; y < margin + cube; ++y)
+      {
+        for (int x = margin; x < margin + cube; ++x)
+        {
+          const std::size_t i = x + n * (y + static_cast<std::size_t>(n) * z);
+          for (int c = 0; c < 3; ++c)
+          {
+            ss[k][3 * i + c] = static_cast<float>(albedo * sigmaT);
+            sa[k][3 * i + c] = static_cast<float>((1.0 - albedo) * sigmaT);
+          }
+        }
+      }
+    }
+    m[k].sigma_s = ss[k].data();
+    m[k].sigma_a = sa[k].data();
+  }
+
+  rs::TransportSettings settings = rs::validation::Settings();
+  settings.plane = floor;
+  rs::ViewSettings view;
+  view.camera = camera;
+  view.camera.samplesPerPixel = 16;
+  view.plane = floor;
+  rs::LightTransport transport;
+  rs::ViewResult image[2], shadow;
+  double deposited[2], scattered[2];
+  bool ok = true;
+  for (int k = 0; k < 2; ++k)
+  {
+    rs::TransportResult light;
+    if (!transport.Run(m[k], lights, settings, light))
+    {
+      std::printf("ERROR: light pass failed: %s\n", transport.LastError().c_str());
+      return 1;
+    }
+    const double budget = BudgetError(light);
+    std::printf("%s bookkeeping (%s cube): energy budget closes to %.2e (tolerance 1e-5); %d "
+                "bounces of diffuse light\n",
+      budget <= 1e-5 ? "ok   " : "ERROR:", k == 0 ? "cut" : "truncated", budget,
+      light.lattice.bounces);
+    ok &= budget <= 1e-5;
+    std::vector<float> phi(light.directIrradiance);
+    for (std::size_t i = 0; i < phi.size(); ++i)
+    {
+      phi[i] += light.scatteredIrradiance[i];
+    }
+    deposited[k] = light.plane.deposited.x;
+    // sigma_s phi_scattered V over the medium above the plane (its points above z = -0.25 + h).
+    scattered[k] = 0.0;
+    for (std::size_t i = 0; i < phi.size() / 3; ++i)
+    {
+      const int z = static_cast<int>(i / (static_cast<std::size_t>(n) * n));
+      if (-0.5 + (z - margin) * h > floorZ + 0.6 * h)
+      {
+        scattered[k] += ss[k][3 * i] * light.scatteredIrradiance[3 * i] * h * h * h;
+      }
+    }
+    if (!transport.Render(m[k], phi, lights, light.plane, settings, view, image[k]))
+    {
+      std::printf("ERROR: view pass failed: %s\n", transport.LastError().c_str());
+      return 1;
+    }
+    if (k == 0)
+    {
+      rs::ViewSettings down = view;
+      down.camera = Down(0.7, 16);
+      if (!transport.Render(m[k], phi, lights, light.plane, settings, down, shadow))
+      {
+        std::printf("ERROR: view pass failed: %s\n", transport.LastError().c_str());
+        return 1;
+      }
+    }
+  }
+  const rs::validation::Comparison same =
+    rs::validation::Compare(image[0].radiance, image[1].radiance, nullptr, nullptr);
+  const bool sameOk = same.rmse <= 0.03 && std::abs(same.energyRatio - 1.0) <= 0.01;
+  std::printf("%s the cube cut by the plane against the cube truncated at it: relative RMSE "
+              "%.4f (limit 0.03), energy ratio %.4f (limit 1 +- 0.01)\n",
+    sameOk ? "ok   " : "ERROR:", same.rmse, same.energyRatio);
+  ok &= sameOk;
+  const bool bulkOk = std::abs(deposited[0] / deposited[1] - 1.0) <= 0.005 &&
+    std::abs(scattered[0] / scattered[1] - 1.0) <= 0.005;
+  std::printf("%s power landing on the floor: cut %.6g, truncated %.6g (ratio %.4f); power "
+              "scattered by the diffuse light above the plane: cut %.6g, truncated %.6g (ratio "
+              "%.4f) (limits 1 +- 0.005)\n",
+    bulkOk ? "ok   " : "ERROR:", deposited[0], deposited[1], deposited[0] / deposited[1],
+    scattered[0], scattered[1], scattered[0] / scattered[1]);
+  ok &= bulkOk;
+
+  // The reference renderer's path tracing with its floor, which stops at the plane too.
+  rs::ReferenceSettings rsSettings;
+  rsSettings.threads = 2;
+  rsSettings.plane = floor;
+  const rs::ReferenceResult truth = rs::RenderReference(m[0], lights, camera, nullptr, rsSettings);
+  const rs::ReferenceResult truthShadow =
+    rs::RenderReference(m[0], lights, Down(0.7, 2048), nullptr, rsSettings);
+  if (!truth.ok || !truthShadow.ok)
+  {
+    std::printf("ERROR: reference failed: %s%s\n", truth.error.c_str(), truthShadow.error.c_str());
+    return 1;
+  }
+  const rs::validation::Comparison cmp =
+    rs::validation::Compare(image[0].radiance, truth.radiance, nullptr, &truth.standardError);
+  const bool met = cmp.rmse <= 0.05 && std::abs(cmp.energyRatio - 1.0) <= 0.02;
+  std::printf("%s stand: ours against the reference (%d spp): relative RMSE %.4f, energy ratio "
+              "%.4f (targets 0.05, 1 +- 0.02; the lattice's bias at flat vacuum faces)\n",
+    met ? "ok   " : "MISSED", camera.samplesPerPixel, cmp.rmse, cmp.energyRatio);
+  double oursShadow, truthMean, noise;
+  Stats(shadow.radiance, oursShadow, noise);
+  Stats(truthShadow.radiance, truthMean, noise);
+  std::printf("%s stand: the floor in the cube's shadow (x in [0.6, 0.8]): ours %.6g, reference "
+              "%.6g, ratio %.4f (target 1 +- 0.10)\n",
+    std::abs(oursShadow / truthMean - 1.0) <= 0.1 ? "ok   " : "MISSED", oursShadow, truthMean,
+    oursShadow / truthMean);
+  return ok ? 0 : 1;
+}
 }
 
 int TestValidationFloor(int argc, char* argv[])
 {
   const std::string name = argc > 1 ? argv[1] : "absorber";
+  if (name == "stand")
+  {
+    return StandingCube();
+  }
   if (name != "absorber" && name != "cut")
   {
     std::printf("ERROR: unknown case '%s'\n", name.c_str());
