@@ -27,6 +27,7 @@ namespace testing
 struct LatticeControls
 {
   bool reflectingBoundary = false; //!< walls reflect instead of letting density escape
+  bool reflectingSides = false;    //!< only the grid's walls across x and y reflect (a slab)
   int fixedSteps = 0;              //!< > 0: run exactly this many LBL steps (no convergence test)
 };
 

@@ -100,7 +100,11 @@ void LatticePass::Setup(const PreparedVolume& vol, const MaterialVolume& m,
     this->nb[a] = (this->dims[a] + this->blockEdge - 1) / this->blockEdge;
   }
   this->nBlocks = static_cast<std::size_t>(this->nb[0]) * this->nb[1] * this->nb[2];
-  this->Build(settings, controls && controls->reflectingBoundary);
+  this->Build(settings,
+    !controls                        ? 0
+      : controls->reflectingBoundary ? 1
+      : controls->reflectingSides    ? 2
+                                     : 0);
 
   const cl_float4 zero = Float4(0, 0, 0);
   for (CLBuffer<cl_float4>* b : { &this->P0, &this->P1, &this->P2 })
@@ -161,7 +165,7 @@ rs_lattice_params LatticePass::Params() const
 }
 
 //------------------------------------------------------------------------------
-void LatticePass::Build(const TransportSettings& settings, bool reflect)
+void LatticePass::Build(const TransportSettings& settings, int walls)
 {
   CLContext& ctx = this->Context;
   const std::size_t b3 =
@@ -179,7 +183,7 @@ void LatticePass::Build(const TransportSettings& settings, bool reflect)
   const Defines defines = { { "RS_BRICK", std::to_string(BrickSize) },
     { "RS_B", std::to_string(this->blockEdge) },
     { "RS_STEPS", std::to_string(settings.stepsPerLaunch) },
-    { "RS_REFLECT", reflect ? "1" : "0" } };
+    { "RS_REFLECT", std::to_string(walls) } };
   cl::Program& program = ctx.Program("rsLattice.cl", rsLatticeKernel, defines);
   this->kParams = cl::Kernel(program, "rs_lbl_params");
   this->kSpill = cl::Kernel(program, "rs_lbl_spill_weights");

@@ -90,7 +90,8 @@ private:
 
   /** The kernels' scalar arguments. */
   rs_lattice_params Params() const;
-  void Build(const TransportSettings& settings, bool reflect);
+  /** walls: 0 vacuum, 1 every grid wall reflects, 2 those across x and y (tests only). */
+  void Build(const TransportSettings& settings, int walls);
   void SetupMonitor(const MaterialVolume& m);
   void Launch();
   void Monitor(glm::dvec3& total, glm::dvec3& increment);

@@ -37,7 +37,8 @@
  * Every kernel takes the lattice's dimensions and scalars in one
  * rs_lattice_params (rsDeviceTypes.h). Compile-time constants (-D): RS_B
  * (block edge b), RS_STEPS (LBL steps per launch of the blocked kernel),
- * RS_REFLECT (1: reflecting walls, test only).
+ * RS_REFLECT (test only: 1, every wall reflects; 2, the grid's walls across
+ * x and y reflect, a laterally infinite slab).
  */
 
 #ifndef RS_B
@@ -70,6 +71,13 @@ inline int rs_face_site(int i, int4 l)
 inline int rs_inside(int4 p, int4 d)
 {
   return p.x >= 0 && p.y >= 0 && p.z >= 0 && p.x < d.x && p.y < d.y && p.z < d.z;
+}
+
+/* Whether a hop in direction i from vacuum at src is a reflection off a
+ * test-only wall (RS_REFLECT) rather than an escape. */
+inline int rs_wall(int i, int4 src, int4 d)
+{
+  return RS_REFLECT == 1 || (RS_REFLECT == 2 && i / 2 < 2 && !rs_inside(src, d));
 }
 
 /* Transmitted fraction of a hop from index n0 to n1 (n1 = 1 for a hop out
@@ -325,7 +333,7 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
     }
     else
     {
-      const float t = RS_REFLECT ? 0.0f : rs_transmit(p0.w, 1.0f);
+      const float t = rs_wall(i, src, dims) ? 0.0f : rs_transmit(p0.w, 1.0f);
       fi[i] = (1.0f - t) * own;
       esc += t * own;
     }
@@ -441,7 +449,8 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
         (spread ? 1.0f / RS_STEPS : 1.0f);
     }
     tsrc[i] = rs_transmit(nsrc[i], p0.w); /* hop src -> r */
-    town[i] = (srcKind[i] == 2 && RS_REFLECT) ? 0.0f : rs_transmit(p0.w, nsrc[i]); /* r -> src */
+    town[i] = (srcKind[i] == 2 && rs_wall(i, src, dims)) ? 0.0f
+                                                        : rs_transmit(p0.w, nsrc[i]); /* r -> src */
     if (active && srcKind[i] != 2 && town[i] > 1.0f) /* only hops up a step owe */
     {
       debt[i] = debt_g[(size_t)i * count + id];

@@ -9,6 +9,7 @@ set(device_tests
   TestLatticeRefractiveIndex.cxx
   TestLatticeConvergence.cxx
   TestLatticeTwoLayer.cxx
+  TestLatticeMilne.cxx
   TestViewPass.cxx
   TestRegressionBaseline.cxx
   TestDeviceTypesLayout.cxx)
