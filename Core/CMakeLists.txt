@@ -7,6 +7,8 @@ add_library(RefractiveScatteringCore STATIC
   rsEscapeRays.h
   rsGroundPlaneMap.cxx
   rsGroundPlaneMap.h
+  rsPlaneFilter.cxx
+  rsPlaneFilter.h
   rsLightRays.cxx
   rsLightRays.h
   rsResults.h

@@ -3,6 +3,7 @@
 #include "rsDeviceCommon.h"
 #include "rsLatticePass.h"
 #include "rsMarchKernel.h"
+#include "rsPlaneFilter.h"
 
 #include <algorithm>
 
@@ -16,7 +17,7 @@ PlaneDeposits::PlaneDeposits(CLContext& context, const PreparedVolume& vol, cons
   const PlaneIrradiance& geometry)
 {
   const std::size_t texels = static_cast<std::size_t>(geometry.nu) * geometry.nv;
-  this->acc = CLBuffer<cl_ulong>(context, "plane_acc", 3 * texels);
+  this->acc = CLBuffer<cl_ulong>(context, "plane_acc", 4 * texels);
   this->acc.Fill(context.Queue(), cl_ulong(0));
   const glm::dvec3 o = vol.ToKernel(gp.origin);
   const glm::dvec3 N = gp.unitNormal(), U = gp.axisU(), V = gp.axisV();
@@ -36,16 +37,26 @@ PlaneDeposits::PlaneDeposits(CLContext& context, const PreparedVolume& vol, cons
 void PlaneDeposits::Read(cl::CommandQueue& q, double powerNorm, PlaneIrradiance& out) const
 {
   const std::size_t texels = static_cast<std::size_t>(out.nu) * out.nv;
-  std::vector<cl_ulong> fixed(3 * texels);
+  std::vector<cl_ulong> fixed(4 * texels);
   this->acc.Read(q, fixed.data(), fixed.size());
+  // Normalised power and square roots (rs_plane_deposit), filtered, then in W per area.
+  std::vector<double> power(3 * texels), roots(texels);
+  for (std::size_t t = 0; t < texels; ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      power[3 * t + c] = static_cast<double>(fixed[4 * t + c]) / FixedScale;
+    }
+    roots[t] = static_cast<double>(fixed[4 * t + 3]) / RootScale;
+  }
+  PlaneFilterDeposits(power, roots, out.nu, out.nv);
   out.irradiance.resize(3 * texels);
-  const double toPower = powerNorm / FixedScale;
   const double area = out.texel * out.texel;
   for (std::size_t t = 0; t < texels; ++t)
   {
     for (int c = 0; c < 3; ++c)
     {
-      const double P = static_cast<double>(fixed[3 * t + c]) * toPower;
+      const double P = power[3 * t + c] * powerNorm;
       out.deposited[c] += P;
       out.irradiance[3 * t + c] = static_cast<float>(P / area);
     }

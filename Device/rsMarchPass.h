@@ -28,13 +28,16 @@ class LatticePass;
 /** The ground plane's deposit map on the device (rs_plane_deposit). */
 struct PlaneDeposits
 {
-  CLBuffer<cl_ulong> acc; // 3 fixed-point channels per texel
+  CLBuffer<cl_ulong> acc; // 4 fixed-point channels per texel: power (3), the hits' square roots
   rs_plane_map map;       // the map's geometry, as rs_march takes it
 
   /** The map `geometry` of `plane` in the kernel units of `vol`, zeroed. */
   PlaneDeposits(CLContext& context, const PreparedVolume& vol, const GroundPlane& plane,
     const PlaneIrradiance& geometry);
-  /** Reads the deposits into `out` (power / texel area, and the total deposited). */
+  /**
+   * Reads the deposits into `out` (power / texel area, and the total
+   * deposited), through the map's noise filter (PlaneFilterDeposits).
+   */
   void Read(cl::CommandQueue& q, double powerNorm, PlaneIrradiance& out) const;
 };
 

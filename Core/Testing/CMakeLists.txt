@@ -2,7 +2,8 @@
 # create_test_sourcelist style.
 set(core_tests
   TestEscapeRays.cxx
-  TestLightRays.cxx)
+  TestLightRays.cxx
+  TestPlaneFilter.cxx)
 create_test_sourcelist(core_test_sources RefractiveScatteringCoreTests.cxx ${core_tests})
 add_executable(RefractiveScatteringCoreTests ${core_test_sources})
 # RefractiveScatteringReference: the closed forms of rsAnalytic.h.

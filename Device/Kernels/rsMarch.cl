@@ -61,6 +61,9 @@
 #ifndef RS_ROULETTE
 #define RS_ROULETTE 1e-4f
 #endif
+/* Fixed-point units per unit of sqrt(normalised power) of the plane map's
+ * fourth channel: 2^48, so that 10^8 hits of the whole power cannot overflow. */
+#define RS_ROOT_SCALE 281474976710656.0f
 
 /* PCG-style generator, one 32-bit state per ray. */
 inline float rs_uniform(uint* state)
@@ -109,7 +112,8 @@ inline void rs_add_fixed(__global ulong* acc, float value, float scale)
 /* Ground plane (view pass, Sec. III-D): a ray leaving the padded box continues
  * straight; where it reaches the plane from its front side its power is
  * splatted bilinearly into the plane's irradiance map (texel centres at
- * (a + 1/2) texel along U, V from the map's corner), in fixed point. plane_o.w
+ * (a + 1/2) texel along U, V from the map's corner), in fixed point, 4 ulong
+ * per texel: the 3 channels and the hits' square roots. plane_o.w
  * > 0 enables it; plane_map = (corner along U, corner along V, texel, 0), all
  * in h units. */
 inline void rs_plane_deposit(float3 x, float3 d, float3 P, __global ulong* plane_acc,
@@ -143,10 +147,12 @@ inline void rs_plane_deposit(float3 x, float3 d, float3 P, __global ulong* plane
       continue;
     }
     const float w = ((k & 1) ? ta : 1.0f - ta) * ((k >> 1) ? tb : 1.0f - tb);
-    __global ulong* acc = plane_acc + 3 * ((size_t)ia + (size_t)plane_dims.x * ib);
+    __global ulong* acc = plane_acc + 4 * ((size_t)ia + (size_t)plane_dims.x * ib);
     rs_add_fixed(acc, w * P.x, scale);
     rs_add_fixed(acc + 1, w * P.y, scale);
     rs_add_fixed(acc + 2, w * P.z, scale);
+    /* The hits' square roots, for the map's noise filter (rsPlaneFilter.h). */
+    rs_add_fixed(acc + 3, sqrt(w * (P.x + P.y + P.z) * (1.0f / 3.0f)), RS_ROOT_SCALE);
   }
 }
 

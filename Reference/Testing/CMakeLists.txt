@@ -161,7 +161,7 @@ endforeach ()
 
 # The ground plane against the reference renderer's floor and a closed form
 # (Reference/Testing/TestValidationFloor.cxx).
-foreach (case IN ITEMS absorber cut stand)
+foreach (case IN ITEMS absorber cut stand sparse)
   add_test(NAME RefractiveScatteringCore-TestValidationFloor-${case}
     COMMAND RefractiveScatteringReferenceTests TestValidationFloor ${case})
 endforeach ()

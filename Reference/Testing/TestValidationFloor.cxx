@@ -36,6 +36,18 @@
 //    tracing and the floor in the cube's shadow (the lattice's bias at flat
 //    vacuum faces, Documentation/lattice-boltzmann.md). The energy budget
 //    closes to 1e-5 (bookkeeping).
+//  - "sparse": the plane map's noise where few light rays arrive. The cube
+//    with sigma_a = 10 over the floor at z = -1: the sun's rays through its
+//    core keep 1e-5 of their power, below the marching's Russian roulette
+//    (1e-4), so one in ten survives, carrying 1e-4: at the default
+//    RaysPerVoxel 4 a few survivors per texel, the salt-and-pepper of a dark
+//    shadow. Asserted over 4 seeds, on the shadow's core kept clear of its
+//    edges by more than the filter's reach: the texel-to-texel relative
+//    standard deviation at most 0.75 (measured 0.32-0.51 with the map's
+//    noise filter, rsPlaneFilter.h; 0.89-1.29 without it), and the mean of
+//    the 4 seeds' core means within 0.28 of the closed form
+//    cos(30 deg) exp(-sigma_a / cos(30 deg)) (4 standard deviations of that
+//    mean: the survivors' count varies by 14% per seed).
 // Asserted for "absorber" and "cut":
 //  1. the reference's floor against the closed form, seen from above at a
 //     lit point (exact: no medium on the paths) and at the shadow's core
@@ -100,6 +112,88 @@ double BudgetError(const rs::TransportResult& r)
   const double out = b.absorbed.x + b.diffuseAbsorbed.x + b.latticeAbsorbed.x + b.escaped.x +
     b.inFlight.x + (b.latticeEscaped.x - b.reemitted.x) + b.latticeRemaining.x;
   return std::abs(out - in) / in;
+}
+
+/** The "sparse" case (see the file comment). */
+int SparseShadow()
+{
+  const int n = 33;
+  const double h = 1.0 / (n - 1), sigmaA = 10.0;
+  std::vector<float> ss(3 * static_cast<std::size_t>(n) * n * n, 0.0f);
+  std::vector<float> sa(ss.size(), static_cast<float>(sigmaA));
+  rs::MaterialVolume m;
+  m.grid.dims = { { n, n, n } };
+  m.grid.origin = glm::dvec3(-0.5);
+  m.grid.spacing = glm::dvec3(h);
+  m.sigma_s = ss.data();
+  m.sigma_a = sa.data();
+  rs::Light sun;
+  sun.type = rs::Light::Type::Directional;
+  sun.position = { -std::sin(Theta), 0.0, std::cos(Theta) };
+  sun.focalPoint = { 0.0, 0.0, 0.0 };
+  sun.intensity = 1.0;
+  rs::GroundPlane floor;
+  floor.enabled = true;
+  floor.origin = { 0.0, 0.0, -1.0 };
+  floor.normal = { 0.0, 0.0, 1.0 };
+  floor.albedo = glm::dvec3(Albedo);
+  // The core of the shadow: the sun's rays from the cube's top face to its
+  // bottom face land in x in [0.366, 0.789]; kept clear of its edges by more
+  // than the filter's reach (4 texels = 0.125).
+  const double x0 = 0.52, x1 = 0.64, y0 = -0.3, y1 = 0.3;
+  const double truth = std::cos(Theta) * std::exp(-sigmaA / std::cos(Theta));
+  rs::LightTransport transport;
+  bool ok = true;
+  double worstNoise = 0.0, sumRatio = 0.0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed)
+  {
+    rs::TransportSettings settings; // the defaults: RaysPerVoxel 4
+    settings.multipleScattering = false;
+    settings.plane = floor;
+    settings.seed = seed;
+    rs::TransportResult r;
+    if (!transport.Run(m, { sun }, settings, r))
+    {
+      std::printf("ERROR: light pass failed: %s\n", transport.LastError().c_str());
+      return 1;
+    }
+    const rs::PlaneIrradiance& map = r.plane;
+    const glm::dvec3 U = floor.axisU(), V = floor.axisV();
+    double s = 0.0, s2 = 0.0;
+    int count = 0;
+    for (int b = 0; b < map.nv; ++b)
+    {
+      for (int a = 0; a < map.nu; ++a)
+      {
+        const glm::dvec3 p = map.origin + (a + 0.5) * map.texel * U + (b + 0.5) * map.texel * V;
+        if (p.x < x0 || p.x > x1 || p.y < y0 || p.y > y1)
+        {
+          continue;
+        }
+        const double E = map.irradiance[3 * (a + static_cast<std::size_t>(map.nu) * b)];
+        s += E;
+        s2 += E * E;
+        ++count;
+      }
+    }
+    const double mean = s / count;
+    const double noise = std::sqrt(std::max(0.0, s2 / count - mean * mean)) / mean;
+    std::printf("seed %llu: shadow core (%d texels of %.4f): mean %.4g, closed form %.4g (ratio "
+                "%.4f), texel-to-texel relative std %.3f\n",
+      static_cast<unsigned long long>(seed), count, map.texel, mean, truth, mean / truth, noise);
+    worstNoise = std::max(worstNoise, noise);
+    sumRatio += mean / truth;
+  }
+  const bool quiet = worstNoise <= 0.75;
+  std::printf("%s the plane map's noise in the shadow core, worst of 4 seeds: texel-to-texel "
+              "relative std %.3f (limit 0.75)\n",
+    quiet ? "ok   " : "ERROR:", worstNoise);
+  const bool fair = std::abs(sumRatio / 4.0 - 1.0) <= 0.28;
+  std::printf("%s the shadow core's mean over the 4 seeds: %.4f of the closed form (limit 1 +- "
+              "0.28)\n",
+    fair ? "ok   " : "ERROR:", sumRatio / 4.0);
+  ok &= quiet && fair;
+  return ok ? 0 : 1;
 }
 
 /** The "stand" case (see the file comment). */
@@ -271,6 +365,10 @@ int TestValidationFloor(int argc, char* argv[])
   if (name == "stand")
   {
     return StandingCube();
+  }
+  if (name == "sparse")
+  {
+    return SparseShadow();
   }
   if (name != "absorber" && name != "cut")
   {
