@@ -24,6 +24,7 @@
 //    tracing with its floor (the target), the budget closes to 1e-5.
 #include "rsLightTransport.h"
 #include "rsReferenceRenderer.h"
+#include "rsValidationScenes.h"
 
 #include <cmath>
 #include <cstdio>
@@ -64,15 +65,6 @@ bool Check(const char* what, double ours, double truth, double tol)
   return ok;
 }
 
-/** The budget of a run: light in = absorbed + lost + left over, relative error. */
-double BudgetError(const rs::TransportResult& r)
-{
-  const rs::EnergyBudget& b = r.budget;
-  const double in = b.entered.x + b.floorReflected.x + b.rouletteNet.x;
-  const double out = b.absorbed.x + b.diffuseAbsorbed.x + b.latticeAbsorbed.x + b.escaped.x +
-    b.inFlight.x + (b.latticeEscaped.x - b.reemitted.x) + b.latticeRemaining.x;
-  return std::abs(out - in) / in;
-}
 }
 
 int TestValidationEscape(int argc, char* argv[])
@@ -153,7 +145,7 @@ int TestValidationEscape(int argc, char* argv[])
     name.c_str(), ours.lattice.bounces, ours.budget.reemitted.x, ours.budget.latticeEscaped.x,
     ours.budget.entered.x);
   bool ok = true;
-  const double budget = BudgetError(ours);
+  const double budget = rs::validation::BudgetError(ours);
   std::printf("%s bookkeeping: energy budget closes to %.2e (tolerance 1e-5)\n",
     budget <= 1e-5 ? "ok   " : "ERROR:", budget);
   ok &= budget <= 1e-5;

@@ -104,39 +104,69 @@ void Stats(const std::vector<float>& radiance, double& mean, double& relStd)
   relStd = std::sqrt(std::max(0.0, s2 / n - mean * mean) * n / (n - 1)) / mean;
 }
 
-/** The relative error of the rays' and the lattice's energy budget of a light pass. */
-double BudgetError(const rs::TransportResult& r)
+/**
+ * A camera from (0.3, -3, 2) looking at (0.3, 0, focalZ) with the view angle
+ * `angle`, 64 x 48 pixels at 256 samples: the cube, its shadow and the floor.
+ */
+rs::Camera Oblique(double focalZ, double angle)
 {
-  const rs::EnergyBudget& b = r.budget;
-  const double in = b.entered.x + b.floorReflected.x + b.rouletteNet.x;
-  const double out = b.absorbed.x + b.diffuseAbsorbed.x + b.latticeAbsorbed.x + b.escaped.x +
-    b.inFlight.x + (b.latticeEscaped.x - b.reemitted.x) + b.latticeRemaining.x;
-  return std::abs(out - in) / in;
+  rs::Camera c;
+  c.position = { 0.3, -3.0, 2.0 };
+  c.focalPoint = { 0.3, 0.0, focalZ };
+  c.viewUp = { 0.0, 0.0, 1.0 };
+  c.viewAngle = angle;
+  c.width = 64;
+  c.height = 48;
+  c.samplesPerPixel = 256;
+  return c;
 }
 
-/** The "sparse" case (see the file comment). */
-int SparseShadow()
+/** The sun of every case: irradiance 1, Theta from the vertical, from -x. */
+rs::Light Sun()
 {
-  const int n = 33;
-  const double h = 1.0 / (n - 1), sigmaA = 10.0;
-  std::vector<float> ss(3 * static_cast<std::size_t>(n) * n * n, 0.0f);
-  std::vector<float> sa(ss.size(), static_cast<float>(sigmaA));
-  rs::MaterialVolume m;
-  m.grid.dims = { { n, n, n } };
-  m.grid.origin = glm::dvec3(-0.5);
-  m.grid.spacing = glm::dvec3(h);
-  m.sigma_s = ss.data();
-  m.sigma_a = sa.data();
   rs::Light sun;
   sun.type = rs::Light::Type::Directional;
   sun.position = { -std::sin(Theta), 0.0, std::cos(Theta) };
   sun.focalPoint = { 0.0, 0.0, 0.0 };
   sun.intensity = 1.0;
+  return sun;
+}
+
+/** The floor z = height, albedo Albedo. */
+rs::GroundPlane Floor(double height)
+{
   rs::GroundPlane floor;
   floor.enabled = true;
-  floor.origin = { 0.0, 0.0, -1.0 };
+  floor.origin = { 0.0, 0.0, height };
   floor.normal = { 0.0, 0.0, 1.0 };
   floor.albedo = glm::dvec3(Albedo);
+  return floor;
+}
+
+/** The homogeneous cube [-0.5, 0.5]^3 as 33^3 points, its arrays in ss and sa. */
+rs::MaterialVolume Cube(
+  double sigmaS, double sigmaA, std::vector<float>& ss, std::vector<float>& sa)
+{
+  const int n = 33;
+  ss.assign(3 * static_cast<std::size_t>(n) * n * n, static_cast<float>(sigmaS));
+  sa.assign(ss.size(), static_cast<float>(sigmaA));
+  rs::MaterialVolume m;
+  m.grid.dims = { { n, n, n } };
+  m.grid.origin = glm::dvec3(-0.5);
+  m.grid.spacing = glm::dvec3(1.0 / (n - 1));
+  m.sigma_s = ss.data();
+  m.sigma_a = sa.data();
+  return m;
+}
+
+/** The "sparse" case (see the file comment). */
+int SparseShadow()
+{
+  const double sigmaA = 10.0;
+  std::vector<float> ss, sa;
+  const rs::MaterialVolume m = Cube(0.0, sigmaA, ss, sa);
+  const rs::Light sun = Sun();
+  const rs::GroundPlane floor = Floor(-1.0);
   // The core of the shadow: the sun's rays from the cube's top face to its
   // bottom face land in x in [0.366, 0.789]; kept clear of its edges by more
   // than the filter's reach (4 texels = 0.125).
@@ -203,27 +233,10 @@ int StandingCube()
   const double h = 1.0 / (cube - 1);
   const double sigmaT = 16.0, albedo = 0.95;
   const double floorZ = -0.25 + 0.5 * h;
-  rs::GroundPlane floor;
-  floor.enabled = true;
-  floor.origin = { 0.0, 0.0, floorZ };
-  floor.normal = { 0.0, 0.0, 1.0 };
-  floor.albedo = glm::dvec3(Albedo);
+  const rs::GroundPlane floor = Floor(floorZ);
+  const std::vector<rs::Light> lights{ Sun() };
 
-  rs::Light sun;
-  sun.type = rs::Light::Type::Directional;
-  sun.position = { -std::sin(Theta), 0.0, std::cos(Theta) };
-  sun.focalPoint = { 0.0, 0.0, 0.0 };
-  sun.intensity = 1.0;
-  const std::vector<rs::Light> lights{ sun };
-
-  rs::Camera camera;
-  camera.position = { 0.3, -3.0, 2.0 };
-  camera.focalPoint = { 0.3, 0.0, -0.4 };
-  camera.viewUp = { 0.0, 0.0, 1.0 };
-  camera.viewAngle = 36.0;
-  camera.width = 64;
-  camera.height = 48;
-  camera.samplesPerPixel = 256;
+  const rs::Camera camera = Oblique(-0.4, 36.0);
 
   // [0] the cube cut by the plane, [1] the cube truncated at the plane.
   std::vector<float> ss[2], sa[2];
@@ -276,7 +289,7 @@ int StandingCube()
       std::printf("ERROR: light pass failed: %s\n", transport.LastError().c_str());
       return 1;
     }
-    const double budget = BudgetError(light);
+    const double budget = rs::validation::BudgetError(light);
     std::printf("%s bookkeeping (%s cube): energy budget closes to %.2e (tolerance 1e-5); %d "
                 "bounces of diffuse light\n",
       budget <= 1e-5 ? "ok   " : "ERROR:", k == 0 ? "cut" : "truncated", budget,
@@ -375,32 +388,12 @@ int TestValidationFloor(int argc, char* argv[])
     std::printf("ERROR: unknown case '%s'\n", name.c_str());
     return 1;
   }
-  // The cube [-0.5, 0.5]^3 as 33^3 points.
-  const int n = 33;
-  const double h = 1.0 / (n - 1);
-  std::vector<float> ss(3 * static_cast<std::size_t>(n) * n * n, 0.0f);
-  std::vector<float> sa(ss.size(), static_cast<float>(SigmaA));
-  rs::MaterialVolume m;
-  m.grid.dims = { { n, n, n } };
-  m.grid.origin = glm::dvec3(-0.5);
-  m.grid.spacing = glm::dvec3(h);
-  m.sigma_s = ss.data();
-  m.sigma_a = sa.data();
-
-  rs::Light sun;
-  sun.type = rs::Light::Type::Directional;
-  sun.position = { -std::sin(Theta), 0.0, std::cos(Theta) };
-  sun.focalPoint = { 0.0, 0.0, 0.0 };
-  sun.intensity = 1.0;
-  const std::vector<rs::Light> lights{ sun };
-
-  rs::GroundPlane floor;
-  floor.enabled = true;
+  std::vector<float> ss, sa;
+  const rs::MaterialVolume m = Cube(0.0, SigmaA, ss, sa);
+  const std::vector<rs::Light> lights{ Sun() };
   const bool cut = name == "cut";
   const double floorZ = cut ? -0.25 : -1.0;
-  floor.origin = { 0.0, 0.0, floorZ };
-  floor.normal = { 0.0, 0.0, 1.0 };
-  floor.albedo = glm::dvec3(Albedo);
+  const rs::GroundPlane floor = Floor(floorZ);
 
   const double lit = Albedo / Pi * std::cos(Theta);
   const double depth = 0.5 - std::max(floorZ, -0.5); // the cube above the floor
@@ -450,14 +443,7 @@ int TestValidationFloor(int argc, char* argv[])
   }
 
   // 2. Our image against the reference's.
-  rs::Camera camera;
-  camera.position = { 0.3, -3.0, 2.0 };
-  camera.focalPoint = { 0.3, 0.0, -0.7 };
-  camera.viewUp = { 0.0, 0.0, 1.0 };
-  camera.viewAngle = 40.0;
-  camera.width = 64;
-  camera.height = 48;
-  camera.samplesPerPixel = 256;
+  const rs::Camera camera = Oblique(-0.7, 40.0);
   const rs::ReferenceResult truth = rs::RenderReference(m, lights, camera, nullptr, rsSettings);
   if (!truth.ok)
   {

@@ -336,6 +336,21 @@ inline std::vector<Scene> LoadScenes(const std::string& path)
  * stop it first), everything else the filter's defaults. materialVersion
  * stays 0 (no device cache) for callers that change the grid.
  */
+/**
+ * The relative error of a light pass's energy budget over the rays, the
+ * lattice and the diffuse light carried on (channel 0): light in (entered,
+ * floor-reflected, roulette) against absorbed, escaped, still in flight and
+ * left in the lattice. A bookkeeping guard: it holds by construction.
+ */
+inline double BudgetError(const rs::TransportResult& r)
+{
+  const rs::EnergyBudget& b = r.budget;
+  const double in = b.entered.x + b.floorReflected.x + b.rouletteNet.x;
+  const double out = b.absorbed.x + b.diffuseAbsorbed.x + b.latticeAbsorbed.x + b.escaped.x +
+    b.inFlight.x + (b.latticeEscaped.x - b.reemitted.x) + b.latticeRemaining.x;
+  return std::abs(out - in) / in;
+}
+
 inline rs::TransportSettings Settings()
 {
   rs::TransportSettings s;
