@@ -99,6 +99,7 @@ RaySet GenerateEscapeRays(const MaterialVolume& m, const std::vector<double>& es
 {
   const GridPlaneHeight cut = plane ? GridPlaneHeight(*plane, m.grid) : GridPlaneHeight();
   const GridPlaneHeight* cutp = cut.enabled ? &cut : nullptr;
+  const glm::dvec3 planeN = cutp ? glm::normalize(plane->normal) : glm::dvec3(0.0);
   RaySet rays;
   const Grid& g = m.grid;
   const int K = std::max(1, raysPerSite);
@@ -142,11 +143,10 @@ RaySet GenerateEscapeRays(const MaterialVolume& m, const std::vector<double>& es
           // Next to a plane that cuts the medium the start may fall behind
           // it: start just in front of the plane instead, so that the rays
           // towards it land on it at once.
-          const glm::dvec3 N = glm::normalize(plane->normal);
-          const double above = glm::dot(o - plane->origin, N), least = 1e-3 * step;
+          const double above = glm::dot(o - plane->origin, planeN), least = 1e-3 * step;
           if (above < least)
           {
-            o += (least - above) * N;
+            o += (least - above) * planeN;
           }
         }
         for (int k = 0; k < K; ++k)

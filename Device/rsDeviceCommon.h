@@ -24,9 +24,10 @@ constexpr double RouletteThreshold = 1e-4;
 constexpr int BrickSize = 4;
 // Fixed-point units per unit of normalised power times h (see rsMarch.cl, rs_add_fixed).
 constexpr double FixedScale = 72057594037927936.0; // 2^56
-/** Units per sqrt(normalised power) of the plane map's fourth channel (rsMarch.cl RS_ROOT_SCALE).
- */
-constexpr double RootScale = 281474976710656.0; // 2^48
+// Fixed-point units per unit of sqrt(normalised power) of the plane map's
+// fourth channel (rsMarch.cl RS_ROOT_SCALE): 2^48, so that 10^8 hits of the
+// whole power cannot overflow.
+constexpr double RootScale = 281474976710656.0;
 
 inline cl::NDRange Range3(int x, int y, int z)
 {

@@ -73,7 +73,11 @@ void LatticePass::Setup(const PreparedVolume& vol, const MaterialVolume& m,
   cl::CommandQueue& q = ctx.Queue();
   this->count = m.grid.numberOfPoints();
   this->planeHeight = GridPlaneHeight(settings.plane, m.grid);
-  this->h = vol.h;
+  // The kernels' height above the plane, in units of h (rs_lattice_params::plane).
+  const glm::dvec3 k = this->planeHeight.perIndex / vol.h;
+  this->planeKernel = this->planeHeight.enabled
+    ? Float4(k.x, k.y, k.z, this->planeHeight.atOrigin / vol.h)
+    : Float4(0, 0, 0, 0);
   for (int a = 0; a < 3; ++a)
   {
     this->dims[a] = m.grid.dims[a];
@@ -156,11 +160,7 @@ rs_lattice_params LatticePass::Params() const
   p.count = static_cast<cl_int>(this->count);
   p.inv_scale = static_cast<cl_float>(1.0 / FixedScale);
   p.num_sites = this->nSites;
-  if (this->planeHeight.enabled)
-  {
-    const glm::dvec3 k = this->planeHeight.perIndex / this->h;
-    p.plane = Float4(k.x, k.y, k.z, this->planeHeight.atOrigin / this->h);
-  }
+  p.plane = this->planeKernel;
   return p;
 }
 

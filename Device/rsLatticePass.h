@@ -105,7 +105,7 @@ private:
   int dims[3] = { 0, 0, 0 };
   std::size_t count = 0;
   GridPlaneHeight planeHeight; // sites on or behind the ground plane are vacuum
-  double h = 1.0;              // the voxel size, the kernels' unit of length
+  cl_float4 planeKernel{};     // the same, as rs_lattice_params::plane
   int blockEdge = 4;           // b
   int nb[3] = { 0, 0, 0 };
   std::size_t nBlocks = 0;

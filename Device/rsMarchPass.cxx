@@ -84,7 +84,8 @@ Defines MarchPass::KernelDefines(const TransportSettings& settings)
     { "RS_HCAP", std::to_string(MarchPass::HistoryCapacity(settings)) },
     { "RS_MAX_PIECES", std::to_string(MaxPieces(settings.stepSize)) },
     { "RS_STEP", FloatLiteral(settings.stepSize) },
-    { "RS_ROULETTE", FloatLiteral(RouletteThreshold) } };
+    { "RS_ROULETTE", FloatLiteral(RouletteThreshold) },
+    { "RS_ROOT_SCALE", FloatLiteral(RootScale) } };
 }
 
 //------------------------------------------------------------------------------

@@ -62,8 +62,10 @@
 #define RS_ROULETTE 1e-4f
 #endif
 /* Fixed-point units per unit of sqrt(normalised power) of the plane map's
- * fourth channel: 2^48, so that 10^8 hits of the whole power cannot overflow. */
+ * fourth channel (the host's RootScale). */
+#ifndef RS_ROOT_SCALE
 #define RS_ROOT_SCALE 281474976710656.0f
+#endif
 
 /* PCG-style generator, one 32-bit state per ray. */
 inline float rs_uniform(uint* state)

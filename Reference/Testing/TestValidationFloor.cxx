@@ -189,25 +189,22 @@ int SparseShadow()
     }
     const rs::PlaneIrradiance& map = r.plane;
     const glm::dvec3 U = floor.axisU(), V = floor.axisV();
-    double s = 0.0, s2 = 0.0;
-    int count = 0;
+    std::vector<float> core; // the core's texels, 3 channels each, for Stats
     for (int b = 0; b < map.nv; ++b)
     {
       for (int a = 0; a < map.nu; ++a)
       {
         const glm::dvec3 p = map.origin + (a + 0.5) * map.texel * U + (b + 0.5) * map.texel * V;
-        if (p.x < x0 || p.x > x1 || p.y < y0 || p.y > y1)
+        if (p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1)
         {
-          continue;
+          const float* E = &map.irradiance[3 * (a + static_cast<std::size_t>(map.nu) * b)];
+          core.insert(core.end(), E, E + 3);
         }
-        const double E = map.irradiance[3 * (a + static_cast<std::size_t>(map.nu) * b)];
-        s += E;
-        s2 += E * E;
-        ++count;
       }
     }
-    const double mean = s / count;
-    const double noise = std::sqrt(std::max(0.0, s2 / count - mean * mean)) / mean;
+    const int count = static_cast<int>(core.size() / 3);
+    double mean, noise;
+    Stats(core, mean, noise);
     std::printf("seed %llu: shadow core (%d texels of %.4f): mean %.4g, closed form %.4g (ratio "
                 "%.4f), texel-to-texel relative std %.3f\n",
       static_cast<unsigned long long>(seed), count, map.texel, mean, truth, mean / truth, noise);
