@@ -37,7 +37,7 @@ LatticePass::Layout LatticePass::MakeLayout(const Grid& g, int blockSize, bool g
   l.stage = 3 * n;
   l.perPoint = n;
   l.f = 6 * n;
-  l.fBuffers = global ? 3 : 2; // f (and f_alt), and the debts of hops up an index step
+  l.fBuffers = global ? 3 : 2; // f (and f_alt), and the debts (index steps, vacuum faces)
   if (!global)
   {
     std::size_t blocks = 1;
@@ -521,7 +521,7 @@ void LatticePass::Finish(const Grid& g, double powerNorm, TransportResult& resul
     }
   }
   result.lattice.minDensity = minDensity * powerNorm;
-  // Density sent up an index step ahead of its payment is owed.
+  // Density sent up an index step or out through a vacuum face ahead of its payment is owed.
   for (const auto& v : debtH)
   {
     b.latticeRemaining -= powerNorm * Vec3(v);

@@ -32,7 +32,8 @@
  * final sums, however many steps ran (escaped is a compensated sum too).
  *
  * Per-site parameters (rs_lbl_params): P0 = (s_r, s_g, s_b, n; 0 for vacuum),
- * P1 = (a_r, a_g, a_b, 0), P2 = (w_r, w_g, w_b, 0) with w in h units.
+ * P1 = (a_r, a_g, a_b, T) with T the transmission of a hop into vacuum
+ * (rs_vacuum_transmit), P2 = (w_r, w_g, w_b, 0) with w in h units.
  *
  * Every kernel takes the lattice's dimensions and scalars in one
  * rs_lattice_params (rsDeviceTypes.h). Compile-time constants (-D): RS_B
@@ -85,28 +86,103 @@ inline int rs_wall(int i, int4 src, int4 d)
  * opposite direction at the same site (a negative share for T > 1: the hop
  * up an index step draws it from the opposite direction). With
  * q2 = (n_low / n_high)^2 and m = (1 - q2)^(3/2),
- *   T_down = 2 q2 / (1 + q2 + m),   T_up = 2 / (1 + q2 + m).
+ *   T_down = 2 q2 / (1 + q2 + 2m/3),   T_up = 2 / (1 + q2 + 2m/3).
  * Diffuse light at a step without Fresnel reflection (P1 radiance
  * (phi + 3 mu J) / 4 pi on each side) loses by total internal reflection the
  * share 1 - q2 of the isotropic part of the partial current going down and
  * only m of its flux part (the rays beyond the critical angle carry little
- * normal flux); going up everything is transmitted. These T make the
- * lattice's two-stream balance across a hop reproduce both conditions:
+ * normal flux); going up everything is transmitted: phi_low = q2 phi_high -
+ * 2 m J. The lattice's two-stream balance across a hop (partial currents
+ * F/6 +- J/2, F = sum_i f_i <-> phi) reproduces both conditions with these T:
  * T_down / T_up = q2 is detailed balance for an equilibrium density
- * proportional to n^2, and (2 - T_down - T_up) / T_up = m is the flux part's
- * reflection (Documentation/lattice-boltzmann.md). T_up is at most 1.080
- * (q2 = 5/9): its negative reflected share is owed and paid from later
+ * proportional to n^2, and 3 (2 - T_down - T_up) / T_up = 2 m is the flux
+ * part's reflection (Documentation/lattice-boltzmann.md). T_up rises to 1.2
+ * as q2 -> 0 (1.162 at n = 1.5): its negative reflected share is owed and paid from later
  * arrivals (rs_lbl_global_step), so densities stay non-negative. Across a smooth gradient
  * m = O(dn^(3/2)) per hop, so the lattice's diffusion coefficient stays
  * 1 / (3 sigma_t), as in the diffusion equation of a graded index,
- * J = -D (grad phi - phi grad ln n^2); at a large step T -> (q2, 1). */
+ * J = -D (grad phi - phi grad ln n^2). */
 inline float rs_transmit(float n0, float n1)
 {
   const float lo = fmin(n0, n1), hi = fmax(n0, n1);
   const float q2 = (lo / hi) * (lo / hi);
   const float c2 = 1.0f - q2;
-  const float up = 2.0f / (1.0f + q2 + c2 * sqrt(c2));
+  const float up = 2.0f / (1.0f + q2 + (2.0f / 3.0f) * c2 * sqrt(c2));
   return n1 < n0 ? q2 * up : up;
+}
+
+/* Whether point q is a medium site (sigma_t > 0, in front of the plane); the
+ * test-only reflecting walls (RS_REFLECT) mirror the medium across them. */
+inline int rs_occupied(__global const float4* fields, int4 q, rs_lattice_params lat)
+{
+  const int4 d = lat.dims;
+  if (RS_REFLECT == 1)
+  {
+    q = clamp(q, (int4)(0), d - (int4)(1));
+  }
+  else if (RS_REFLECT == 2)
+  {
+    q.xy = clamp(q.xy, (int2)(0), d.xy - (int2)(1));
+  }
+  if (!rs_inside(q, d))
+  {
+    return 0;
+  }
+  const int qid = rs_lin(q.x, q.y, q.z, d);
+  const float3 tq = rs_field(fields, RS_FIELD_SIGMA_S, d)[qid].xyz +
+    rs_field(fields, RS_FIELD_SIGMA_A, d)[qid].xyz;
+  const float height = dot(lat.plane.xyz, convert_float3(q.xyz)) + lat.plane.w;
+  const int behind = any(lat.plane != (float4)(0.0f)) && !(height > 0.0f);
+  return (tq.x > 0.0f || tq.y > 0.0f || tq.z > 0.0f) && !behind;
+}
+
+/* The staircase factor g = |nu_x| + |nu_y| + |nu_z| of the medium's surface
+ * at site r: the axis faces of the lattice expose g times the area of a
+ * surface with unit normal nu. nu is the occupancy gradient over the 26
+ * neighbours (weights 1/d^2); where it vanishes (a sheet or a lone site, whose
+ * faces are flat) g = 1. */
+inline float rs_staircase(__global const float4* fields, int4 r, rs_lattice_params lat)
+{
+  float3 grad = (float3)(0.0f);
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+      {
+        const int d2 = dx * dx + dy * dy + dz * dz;
+        if (d2 > 0)
+        {
+          const float occ = (float)rs_occupied(fields, r + (int4)(dx, dy, dz, 0), lat);
+          grad += occ * (float3)(dx, dy, dz) / (float)d2;
+        }
+      }
+  const float len = length(grad);
+  const float g = len > 1e-3f ? (fabs(grad.x) + fabs(grad.y) + fabs(grad.z)) / len : 1.0f;
+  return clamp(g, 1.0f, 1.7320508f);
+}
+
+/* Transmitted fraction T of a hop out of a medium of index n into vacuum,
+ * where the surface's staircase factor is g; the rest, 1 - T, is reflected
+ * back (a negative share for T > 1, owed: rs_pay_vacuum_debt).
+ * In the normalisation of the fluence tally (phi <-> sum_i f_i, under which
+ * D = 1 / (3 sigma_t)) the lattice's steady state next to a flat face that
+ * reflects the share R of each outgoing hop extrapolates to zero at
+ * lambda = (1 + R) / ((1 - R) sigma_t) beyond the surface, exactly, for every
+ * tau_t. The target is the transport length of the half-space: Milne's
+ * 0.7104 / sigma_t at n = 1; with total internal reflection (q2 = 1/n^2,
+ * m = (1 - q2)^(3/2)) Marshak's condition q2 phi/4 = (1 + m) J/2 gives
+ * 2 (1 + m) / (3 q2 sigma_t), to which Milne's correction over Marshak's
+ * 2/3 is added. A staircase of g axis faces per unit of true area conducts
+ * g times as much, so each face gets
+ *   kappa = (1 - R) / (1 + R) = 1 / (g sigma_t lambda),  T = 2 kappa / (1 + kappa).
+ * (Flat face, n = 1: T = 1.169; g = 1.5: 0.968; g = sqrt 3: 0.897.) */
+inline float rs_vacuum_transmit(float n, float g)
+{
+  const float q2 = n > 1.0f ? 1.0f / (n * n) : 1.0f;
+  const float c2 = 1.0f - q2;
+  const float milne = 0.7104f - 2.0f / 3.0f;
+  const float lambda = 2.0f * (1.0f + c2 * sqrt(c2)) / (3.0f * q2) + milne;
+  const float kappa = 1.0f / (g * lambda);
+  return 2.0f * kappa / (1.0f + kappa);
 }
 
 /* Per-site lattice parameters from sigma (per h) and n. */
@@ -137,7 +213,7 @@ __kernel void rs_lbl_params(__global const float4* fields, __global const float*
   const int behind = any(lat.plane != (float4)(0.0f)) && !(height > 0.0f);
   const int medium = (tau.x > 0.0f || tau.y > 0.0f || tau.z > 0.0f) && !behind;
   P0[id] = (float4)(s, medium ? n[id] : 0.0f);
-  P1[id] = (float4)(a, 0.0f);
+  P1[id] = (float4)(a, medium ? rs_vacuum_transmit(n[id], rs_staircase(fields, r, lat)) : 0.0f);
   P2[id] = (float4)(w, 0.0f);
 }
 
@@ -264,8 +340,8 @@ inline void rs_kahan_add(__global float4* sum, __global float4* c, int id, float
  * the site's mean would become negative, so s is limited, per channel, to the
  * largest value that keeps every density non-negative,
  * s <= f_max / (f_max - F / 6). The collision conserves sum_i f_i for any s;
- * the limit only acts on strongly directional densities. */
-inline void rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi)
+ * the limit only acts on strongly directional densities. Returns the s used. */
+inline float4 rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi)
 {
   const float4 sum = fi[0] + fi[1] + fi[2] + fi[3] + fi[4] + fi[5];
   const float4 fmaxi = fmax(fmax(fmax(fi[0], fi[1]), fmax(fi[2], fi[3])), fmax(fi[4], fi[5]));
@@ -279,6 +355,41 @@ inline void rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi)
   {
     fi[i] = fmax(a * (((float4)(1.0f) - s) * fi[i] + iso), (float4)(0.0f));
   }
+  return s;
+}
+
+/* A vacuum face whose transmission T exceeds 1 (rs_vacuum_transmit) reflects
+ * the negative share 1 - T of the outgoing hop into its own direction at the
+ * site. That share is owed (owed[i], per direction) and paid after the
+ * collision: owed density collides as the site's density does (the s the
+ * collision used), so the packet a [(1 - s) d_j + s D / 6], D = sum_i d_i,
+ * is taken from the collided densities and w D from the fluence path, for
+ * the largest share theta <= 1 (per channel) that leaves every density
+ * non-negative; the rest stays owed to the next step. Paid in full this is
+ * the linear lattice with the negative reflection; a part paid later is the
+ * same packet delayed, which does not change the time-integrated fluence of
+ * the linear, time-invariant lattice. */
+inline void rs_pay_vacuum_debt(float4* fi, float4* owed, float4 s, float4 p1, float4 p2, float4* phi)
+{
+  const float4 D = owed[0] + owed[1] + owed[2] + owed[3] + owed[4] + owed[5];
+  if (all(D == (float4)(0.0f)))
+  {
+    return;
+  }
+  const float4 a = (float4)(p1.xyz, 0.0f);
+  float4 pk[6];
+  float4 theta = (float4)(1.0f);
+  for (int j = 0; j < 6; ++j)
+  {
+    pk[j] = a * (((float4)(1.0f) - s) * owed[j] + s * D * (1.0f / 6.0f));
+    theta = select(theta, fmin(theta, fi[j] / pk[j]), pk[j] > (float4)(0.0f));
+  }
+  for (int j = 0; j < 6; ++j)
+  {
+    fi[j] = fmax(fi[j] - theta * pk[j], (float4)(0.0f));
+    owed[j] *= (float4)(1.0f) - theta;
+  }
+  *phi -= (float4)(p2.xyz, 0.0f) * theta * D;
 }
 
 /* One step of the unblocked lattice (the reference: "Global"). f_in and
@@ -306,9 +417,13 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
     return;
   }
   float4 fi[6];
+  float4 owed[6]; /* by vacuum faces with T > 1 (rs_pay_vacuum_debt) */
   float4 esc = (float4)(0.0f);
+  const float4 p1 = P1[id];
+  int owes = 0; /* the directions that owe */
   for (int i = 0; i < 6; ++i)
   {
+    owed[i] = (float4)(0.0f);
     const int4 src = r - rs_dir(i);
     const float4 own = f_in[(size_t)(i ^ 1) * count + id]; /* heading to src */
     const int sid = rs_inside(src, dims) ? rs_lin(src.x, src.y, src.z, dims) : 0;
@@ -333,16 +448,27 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
     }
     else
     {
-      const float t = rs_wall(i, src, dims) ? 0.0f : rs_transmit(p0.w, 1.0f);
-      fi[i] = (1.0f - t) * own;
+      const float t = rs_wall(i, src, dims) ? 0.0f : p1.w;
+      fi[i] = fmax(1.0f - t, 0.0f) * own;
       esc += t * own;
+      if (t > 1.0f)
+      {
+        owed[i] = debt[(size_t)i * count + id] + (t - 1.0f) * own;
+        owes |= 1 << i;
+      }
     }
   }
   float4 ph = (float4)(0.0f);
-  rs_collide(fi, p0, P1[id], P2[id], &ph);
+  const float4 p2 = P2[id];
+  const float4 s = rs_collide(fi, p0, p1, p2, &ph);
+  rs_pay_vacuum_debt(fi, owed, s, p1, p2, &ph);
   for (int i = 0; i < 6; ++i)
   {
     f_out[(size_t)i * count + id] = fi[i];
+    if (owes & (1 << i))
+    {
+      debt[(size_t)i * count + id] = owed[i];
+    }
   }
   rs_kahan_add(phi, phi_c, id, ph);
   dphi[id] += ph; /* this launch's increment, for the convergence test */
@@ -405,10 +531,12 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   float4 p0 = (float4)(0.0f, 0.0f, 0.0f, 1.0f), p1 = (float4)(1.0f), p2 = (float4)(0.0f);
   float nsrc[6], tsrc[6], town[6];
   float4 debt[6];    /* owed by hops up an index step (see the steps below) */
+  float4 owed[6];    /* owed by vacuum faces with T > 1 (rs_pay_vacuum_debt) */
   float4 arrival[6]; /* arriving across block faces, per step */
-  /* Over-relaxing sites (s > 1) receive what crosses a block face in equal
-   * shares over the launch's steps, the others all at its first step. */
-  const int spread = active && (P0[id].x > 1.0f || P0[id].y > 1.0f || P0[id].z > 1.0f);
+  /* Over-relaxing sites (s > 1) and sites that owe to a vacuum face
+   * (rs_pay_vacuum_debt) receive what crosses a block face in equal shares
+   * over the launch's steps, the others all at its first step. */
+  int spread = active && (P0[id].x > 1.0f || P0[id].y > 1.0f || P0[id].z > 1.0f);
   int srcKind[6]; /* 0: in block, 1: other block, 2: outside the grid */
   int srcLocal[6];
   if (active)
@@ -440,21 +568,30 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
       srcLocal[i] = inBlock ? ls.x + RS_B * (ls.y + RS_B * ls.z) : 0;
     }
     debt[i] = (float4)(0.0f);
+    owed[i] = (float4)(0.0f);
     arrival[i] = (float4)(0.0f);
     if (active && srcKind[i] == 1)
     {
       const int4 nbk = bi - c;
       const int nblock = nbk.x + nb.x * (nbk.y + nb.y * nbk.z);
-      arrival[i] = iface_in[((size_t)nblock * 6 + i) * (RS_B * RS_B) + rs_face_site(i, l)] *
-        (spread ? 1.0f / RS_STEPS : 1.0f);
+      arrival[i] = iface_in[((size_t)nblock * 6 + i) * (RS_B * RS_B) + rs_face_site(i, l)];
     }
     tsrc[i] = rs_transmit(nsrc[i], p0.w); /* hop src -> r */
-    town[i] = (srcKind[i] == 2 && rs_wall(i, src, dims)) ? 0.0f
-                                                        : rs_transmit(p0.w, nsrc[i]); /* r -> src */
+    town[i] = srcKind[i] != 2 ? rs_transmit(p0.w, nsrc[i]) /* r -> src */
+      : rs_wall(i, src, dims) ? 0.0f : p1.w;
     if (active && srcKind[i] != 2 && town[i] > 1.0f) /* only hops up a step owe */
     {
       debt[i] = debt_g[(size_t)i * count + id];
     }
+    if (active && srcKind[i] == 2 && town[i] > 1.0f)
+    {
+      owed[i] = debt_g[(size_t)i * count + id];
+      spread = 1;
+    }
+  }
+  for (int i = 0; i < 6; ++i)
+  {
+    arrival[i] *= spread ? 1.0f / RS_STEPS : 1.0f;
   }
   barrier(CLK_LOCAL_MEM_FENCE);
 
@@ -503,12 +640,14 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
         continue;
       }
       esc += town[i] * own;
-      fi[i] = in + (1.0f - town[i]) * own;
+      fi[i] = in + fmax(1.0f - town[i], 0.0f) * own;
+      owed[i] += fmax(town[i] - 1.0f, 0.0f) * own;
     }
     barrier(CLK_LOCAL_MEM_FENCE);
     if (active)
     {
-      rs_collide(fi, p0, p1, p2, &ph);
+      const float4 s = rs_collide(fi, p0, p1, p2, &ph);
+      rs_pay_vacuum_debt(fi, owed, s, p1, p2, &ph);
     }
     for (int i = 0; i < 6; ++i)
     {
@@ -527,9 +666,9 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   }
   for (int i = 0; i < 6; ++i)
   {
-    if (srcKind[i] != 2 && town[i] > 1.0f)
+    if (town[i] > 1.0f)
     {
-      debt_g[(size_t)i * count + id] = debt[i];
+      debt_g[(size_t)i * count + id] = srcKind[i] == 2 ? owed[i] : debt[i];
     }
   }
   rs_store_face_sums(iface_out, block, l, out);

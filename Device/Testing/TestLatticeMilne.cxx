@@ -8,26 +8,97 @@
 // extrapolation length is lambda = -h/2 - z0. Fitted by least squares over
 // the sites z in [max(4, 5 / tau_t), 50] (at least 5 mean free paths from the
 // face, 10 from the source), at tau_t = sigma_t h = 0.5, 1, 2 and 4.
-//  - Asserted: the lattice's own closed form. Its vacuum rule lets the
-//    outgoing hop escape and reflects nothing (R = 0), and its steady state
-//    next to the face extrapolates to (1 + R) / ((1 - R) sigma_t) = 1 / sigma_t
-//    beyond the surface, for every tau_t (Documentation/lattice-boltzmann.md):
-//    sigma_t lambda within 2% of 1 (the fit's discretisation; measured
-//    1.0003 to 1.0112). The fit's residuals stay below 1e-3 of the fluence
-//    (the profile is linear there).
-//  - Printed, not asserted (MISSED): transport theory's length, Milne's
-//    0.7104 / sigma_t for a conservative half-space; the physics issue's
-//    target is 8%, today's rule is 41% above it.
+//  - Asserted: transport theory's length, Milne's 0.7104 / sigma_t for a
+//    conservative half-space, within the physics target of 8%. The vacuum
+//    rule (rs_vacuum_transmit) transmits T = 1.169 of each outgoing hop at a
+//    flat face and owes the negative reflected share, so that the lattice's
+//    closed form (1 + R) / ((1 - R) sigma_t), R = 1 - T, is Milne's length at
+//    every tau_t (measured 0.7107 to 0.7215: the rest is the fit's
+//    discretisation). The blocked lattice (the default) runs it; the fit's
+//    residuals stay below 1e-3 of the fluence (the profile is linear there).
+//  - A conservative sphere (radius 20 sites) around a point source, tau_t =
+//    0.5 and 1: phi = a / r + b fitted over 6 <= r <= R - 4 in all directions.
+//    Asserted: a within 5% of S / (4 pi D) (measured 1.014, 1.003). Printed:
+//    the extrapolation length beyond the sites' volume-equivalent radius,
+//    where the staircase factor g of rs_vacuum_transmit is estimated per site
+//    (measured 0.609 and 0.665 / sigma_t, 14% and 6% under Milne's).
 #include "rsDeviceTesting.h"
 #include "rsLatticeTestUtilities.h"
 
 #include <cmath>
 #include <cstdio>
 
+namespace
+{
+// A conservative sphere (radius 20 sites) with a point source at its centre:
+// the steady fluence of diffusion is phi(r) = S / (4 pi D) (1 / r - 1 / (R +
+// lambda)). The amplitude is asserted; lambda on the staircase surface is
+// printed against Milne's flat-face length.
+bool Sphere(rs::LightTransport& t, double tau, bool& ok)
+{
+  const int N = 48, c = 24;
+  const double radius = 20.0;
+  int inside = 0;
+  const rslt::Medium m = rslt::MakeMedium(N, N, N,
+    [&](int x, int y, int z, float& s, float& a, float&)
+    {
+      const double r2 = double(x - c) * (x - c) + double(y - c) * (y - c) + double(z - c) * (z - c);
+      s = r2 <= radius * radius ? static_cast<float>(tau) : 0.0f;
+      a = 0.0f;
+      inside += r2 <= radius * radius;
+    });
+  const double rEff = std::cbrt(3.0 * inside / (4.0 * M_PI));
+  rs::TransportSettings s;
+  s.convergenceThreshold = 1e-7;
+  s.maxIterations = 10000000;
+  rs::TransportResult r;
+  if (!rs::testing::RunLattice(
+        t, m.volume(), rslt::PointSource(m, c, c, c), s, rs::testing::LatticeControls(), r))
+  {
+    std::printf("FAIL: %s\n", t.LastError().c_str());
+    return false;
+  }
+  // phi = a / r + b over the sites with 6 <= r <= R - 4, all directions.
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (int z = 0; z < N; ++z)
+    for (int y = 0; y < N; ++y)
+      for (int x = 0; x < N; ++x)
+      {
+        const double rr =
+          std::sqrt(double(x - c) * (x - c) + double(y - c) * (y - c) + double(z - c) * (z - c));
+        if (rr >= 6.0 && rr <= radius - 4.0)
+        {
+          const double u = 1.0 / rr, v = r.scatteredIrradiance[3 * m.index(x, y, z)];
+          n += 1;
+          sx += u;
+          sy += v;
+          sxx += u * u;
+          sxy += u * v;
+        }
+      }
+  const double a = (n * sxy - sx * sy) / (n * sxx - sx * sx), b = (sy - a * sx) / n;
+  const double amp = a / (3.0 * tau / (4.0 * M_PI)); // S / (4 pi D), S = 1, D = 1 / (3 sigma_t)
+  const double lambda = -a / b - rEff;
+  std::printf("sphere, tau_t %.1f: %llu steps, R %.3f (the sites' volume); phi = a / r + b over "
+              "6 <= r <= R - 4: sigma_t lambda = %.4f (%+.1f%% of Milne's)\n",
+    tau, static_cast<unsigned long long>(r.lattice.iterations), rEff, tau * lambda,
+    100.0 * (tau * lambda / 0.7104 - 1.0));
+  ok &= rslt::Check("sphere: amplitude a vs S / (4 pi D)", amp, 1.0, 0.05);
+  return true;
+}
+}
+
 int TestLatticeMilne(int, char*[])
 {
   bool ok = true;
   rs::LightTransport t;
+  for (double tau : { 0.5, 1.0 })
+  {
+    if (!Sphere(t, tau, ok))
+    {
+      return 1;
+    }
+  }
   const int side = 4, depth = 80, sourceZ = 60;
   for (double tau : { 0.5, 1.0, 2.0, 4.0 })
   {
@@ -92,11 +163,7 @@ int TestLatticeMilne(int, char*[])
     std::printf("tau_t %.1f: %llu steps; fitted z in [%d, %d]: residuals %.1e of phi; "
                 "sigma_t lambda = %.4f (Milne 0.7104)\n",
       tau, static_cast<unsigned long long>(r.lattice.iterations), z0, z1, worst, tau * lambda);
-    ok &= rslt::Check(
-      "extrapolation length sigma_t lambda vs the lattice's 1", tau * lambda, 1.0, 0.02);
-    const double milne = tau * lambda / 0.7104 - 1.0;
-    std::printf("%s sigma_t lambda against Milne's 0.7104: %+.1f%% (target 8%%)\n",
-      std::abs(milne) <= 0.08 ? "  ok " : "MISSED", 100.0 * milne);
+    ok &= rslt::Check("extrapolation length sigma_t lambda vs Milne's", tau * lambda, 0.7104, 0.08);
     if (!(worst < 1e-3))
     {
       std::printf("FAIL: the fluence is not linear in the fitted region (%.2e)\n", worst);

@@ -128,6 +128,19 @@ foreach (case IN ITEMS sphere_a0950:4194304:0.7:0.01:0.05:0.012
     FAIL_REGULAR_EXPRESSION "ERROR: ")
 endforeach ()
 
+# An index step (n = 1 above, 1.5 below) inside a scattering cube, against the
+# reference renderer's photons: the step's own error (each half's ratio over
+# that of the same cube without the step, index_step_control) within the
+# physics target of 3%; each half's ratio is printed against the same target.
+# Absorbed, core and shell: regression limits, the measured 1.1265, 1.0653,
+# 1.0749 (the cube's flat vacuum faces and grazing-lit sides, the same in the
+# control) plus four photon-noise standard deviations (about 0.7% each at 2^19).
+add_test(NAME RefractiveScatteringCore-TestValidationFluence-index_step
+  COMMAND RefractiveScatteringReferenceTests TestValidationFluence index_step 524288 0.6
+          0.16 0.10 0.11 0.03 index_step_control)
+set_tests_properties(RefractiveScatteringCore-TestValidationFluence-index_step PROPERTIES
+  FAIL_REGULAR_EXPRESSION "ERROR: ")
+
 # Convergence studies (error against grid size, StepSize, ConvergenceThreshold), the CI
 # subsets; the full sweeps for Documentation/validation.md are
 # Reference/Testing/Validation/make_convergence_plots.py --run BUILD_DIR (not tests).

@@ -48,7 +48,7 @@ struct Scene
   std::vector<double> skyMap; //!< `skymap`'s zenith, horizon and ground colours (9 values)
   int spp = 0;
   std::vector<Shape> shapes;
-  std::vector<Shape> index; //!< luneburg / graded / uniform spheres of refractive index
+  std::vector<Shape> index; //!< luneburg / graded / uniform spheres, nbox boxes of refractive index
   std::vector<float> sigma_s, sigma_a;
   std::vector<float> refractiveIndex; //!< empty when index-matched
   EnvironmentMap env;                 //!< 1 x 1 uniform map when hasEnvironment
@@ -151,6 +151,16 @@ struct Scene
             for (const Shape& s : this->index)
             {
               const std::vector<double>& v = s.v;
+              if (s.kind == "nbox")
+              {
+                const double px = coord(x), py = coord(y), pz = coord(z);
+                if (px >= v[0] && px <= v[3] && py >= v[1] && py <= v[4] && pz >= v[2] &&
+                  pz <= v[5])
+                {
+                  value = v[6];
+                }
+                continue;
+              }
               const double r =
                 std::sqrt((coord(x) - v[0]) * (coord(x) - v[0]) +
                   (coord(y) - v[1]) * (coord(y) - v[1]) + (coord(z) - v[2]) * (coord(z) - v[2])) /
@@ -318,7 +328,7 @@ inline std::vector<Scene> LoadScenes(const std::string& path)
     {
       cur.spp = static_cast<int>(v[0]);
     }
-    else if (key == "luneburg" || key == "graded" || key == "uniform")
+    else if (key == "luneburg" || key == "graded" || key == "uniform" || key == "nbox")
     {
       cur.index.push_back({ key, v });
     }

@@ -45,7 +45,7 @@ def parse(path):
                 cur['spp'] = int(v[0])
             elif k == 'continuum':
                 cur['continuum'] = True
-            elif k in ('luneburg', 'graded', 'uniform'):
+            elif k in ('luneburg', 'graded', 'uniform', 'nbox'):
                 cur.setdefault('index', []).append((k, [float(a) for a in v]))
             elif k in ('sphere', 'box', 'blob'):
                 cur['shapes'].append((k, [float(a) for a in v]))
@@ -97,6 +97,11 @@ def refractive_index(scene):
     x, y, z = points(scene)
     idx = np.ones((n, n, n))
     for kind, v in scene['index']:
+        if kind == 'nbox':
+            inside = ((x >= v[0]) & (x <= v[3]) & (y >= v[1]) & (y <= v[4]) &
+                      (z >= v[2]) & (z <= v[5]))
+            idx = np.where(inside, v[6], idx)
+            continue
         r = np.sqrt((x - v[0]) ** 2 + (y - v[1]) ** 2 + (z - v[2]) ** 2) / v[3]
         if kind == 'luneburg':
             idx = np.where(r < 1.0, np.sqrt(np.maximum(2.0 - r * r, 1.0)), idx)
