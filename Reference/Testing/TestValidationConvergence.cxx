@@ -33,10 +33,11 @@
 //
 // Asserted ("ERROR: " on failure; limits from the measured numbers of
 // Documentation/validation.md, section Convergence, given in brackets):
-//  resolution: at 64^3 relative RMSE <= 0.09 (0.0726) and energy within 0.006
-//    of the continuum (0.9960); the 32^3 RMSE >= 1.5 x the 64^3 one (1.88 x);
-//    against Mitsuba on the same grid, the energy within 0.03 at 64^3 (0.9780)
-//    and its error at 32^3 >= 1.5 x that at 64^3 (0.9493: 2.3 x).
+//  resolution: at 64^3 relative RMSE <= 0.09 (0.0603) and energy within 0.022
+//    of the continuum (1.0181: the 64^3 grid's own truth reads 1.0185 of the
+//    continuum's, ours 0.9996 of it); the 32^3 RMSE >= 1.5 x the 64^3 one
+//    (2.1 x); against Mitsuba on the same grid, the energy within 0.03 at 64^3
+//    (0.9996) and its error at 32^3 >= 1.5 x that at 64^3 (0.9744).
 //  stepsize: sphere_a0950's energy changes by <= 0.3% from delta 1 to 0.25
 //    (0.11%), its RMSE against Mitsuba <= 0.065 at delta 1 ... 0.25 (0.047);
 //    luneburg_lens within RMSE 0.10 of its truth at delta 0.25 (0.0659), its
@@ -357,10 +358,10 @@ bool Resolution(bool full)
   bool ok = true;
   const auto& c32 = cmps.front();
   const auto& c64 = cmps[i64];
-  // Measured: 64^3 relative RMSE 0.0726, energy ratio 0.9960; 32^3 0.1367 (1.88 x).
+  // Measured: 64^3 relative RMSE 0.0603, energy ratio 1.0181; 32^3 0.1263 (2.1 x).
   ok &= Check(c64.rmse <= 0.09, Format("64^3 relative RMSE %.4f above 0.09", c64.rmse));
-  ok &= Check(std::abs(c64.energyRatio - 1.0) <= 0.006,
-    Format("64^3 energy ratio %.4f off by more than 0.006", c64.energyRatio));
+  ok &= Check(std::abs(c64.energyRatio - 1.0) <= 0.022,
+    Format("64^3 energy ratio %.4f off by more than 0.022", c64.energyRatio));
   ok &= Check(c32.rmse >= 1.5 * c64.rmse,
     Format("32^3 relative RMSE %.4f not 1.5 x 64^3's %.4f", c32.rmse, c64.rmse));
   // Our solver's own energy error (against Mitsuba on the same grid; measured -5.1% at
