@@ -86,14 +86,17 @@ endforeach ()
 # sky-lit twin sphere_n13_sky 1.0195 within the 3% target): the measured deviation
 # plus four standard deviations of the image energy (about 0.3% at 16 spp). sphere_spot is the
 # paper's Fig. 7; sphere_spot_n13 is the same sphere with n = 1.3 inside.
+# The index-matched scenes (slab to thin_point, sphere_spot) assert at most the
+# physics issue's accuracy targets against Mitsuba 3: relative RMSE <= 0.05 and
+# energy within 0.02 (measured: Documentation/validation.md).
 # The sky-lit refracting scenes (*_sky) assert the physics issue's accuracy
 # targets against their independent truth (SkyTracing): relative RMSE <= 0.08
 # and energy within 0.03, on the medium's pixels.
-foreach (case IN ITEMS slab:16:0.01:0.005 sphere_a0500:16:0.045:0.025 sphere_a0950:16:0.065:0.03
-                       sphere_a0999:16:0.09:0.035 two_spheres:16:0.055:0.02
+foreach (case IN ITEMS slab:16:0.01:0.005 sphere_a0500:16:0.045:0.02 sphere_a0950:16:0.05:0.02
+                       sphere_a0999:16:0.05:0.02 two_spheres:16:0.05:0.02
                        cloud_spot:16:0.035:0.01 thin_point:16:0.02:0.01
                        luneburg_lens:16:0.10:0.04 graded_sphere:16:0.075:0.05
-                       sphere_spot:16:0.085:0.045 sphere_spot_n13:16:0.09:0.055
+                       sphere_spot:16:0.05:0.02 sphere_spot_n13:16:0.09:0.055
                        luneburg_lens_sky:64:0.08:0.03 graded_sphere_sky:64:0.08:0.03
                        sphere_n13_sky:64:0.08:0.03)
   # ours
