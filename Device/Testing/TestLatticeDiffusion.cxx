@@ -3,14 +3,16 @@
 // source and the walls the fluence is phi ~ exp(-mu_eff r) / r, so the slope of
 // ln(r phi) against r must equal -mu_eff = -sqrt(3 sigma_a sigma_t) within 5%,
 // along an axis and along the body diagonal. The naive mapping of the lattice
-// scattering parameter (s = sigma_s h) is printed for comparison.
+// scattering parameter (s = sigma_s h) is printed for comparison. The same
+// fits' amplitudes A (r phi = A exp(-mu r)) are printed against S / (4 pi D),
+// the physics target of 5%: missed along the axis (Documentation/lattice-boltzmann.md).
 #include "rsDeviceTesting.h"
 #include "rsLatticeTestUtilities.h"
 
 namespace
 {
-/** Least-squares slope of y(x). */
-double Slope(const std::vector<double>& x, const std::vector<double>& y)
+/** Least-squares slope of y(x); its intercept in *icpt. */
+double Slope(const std::vector<double>& x, const std::vector<double>& y, double* icpt)
 {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   const double n = static_cast<double>(x.size());
@@ -21,7 +23,9 @@ double Slope(const std::vector<double>& x, const std::vector<double>& y)
     sxx += x[i] * x[i];
     sxy += x[i] * y[i];
   }
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  *icpt = (sy - slope * sx) / n;
+  return slope;
 }
 }
 
@@ -68,10 +72,17 @@ int TestLatticeDiffusion(int, char*[])
       x.push_back(rr);
       y.push_back(std::log(rr * r.scatteredIrradiance[3 * i]));
     }
-    const double slope = Slope(x, y);
+    double icpt = 0.0;
+    const double slope = Slope(x, y, &icpt);
     ok &= rslt::Check(diagonal ? "slope of ln(r phi) along the body diagonal (-mu_eff)"
                                : "slope of ln(r phi) along the x axis (-mu_eff)",
       -slope, muEff, 0.05);
+    // The same fit's amplitude A of r phi = A exp(-mu r), against S / (4 pi D)
+    // with S = 1 W injected and D = 1 / (3 sigma_t).
+    const double amplitude = std::exp(icpt) / (3.0 * sigmaT / (4.0 * M_PI));
+    std::printf("%s amplitude along the %s: %.4f of S / (4 pi D) (target 1 +- 0.05)\n",
+      std::abs(amplitude - 1.0) <= 0.05 ? "  ok  " : "MISSED", diagonal ? "body diagonal" : "x axis",
+      amplitude);
   }
   // What the naive mapping s = sigma_s h would give in a continuum: the
   // lattice diffusion coefficient h (2 - s) / (6 s).
