@@ -81,8 +81,8 @@ int TestLatticeDiffusion(int, char*[])
     // with S = 1 W injected and D = 1 / (3 sigma_t).
     const double amplitude = std::exp(icpt) / (3.0 * sigmaT / (4.0 * M_PI));
     std::printf("%s amplitude along the %s: %.4f of S / (4 pi D) (target 1 +- 0.05)\n",
-      std::abs(amplitude - 1.0) <= 0.05 ? "  ok  " : "MISSED", diagonal ? "body diagonal" : "x axis",
-      amplitude);
+      std::abs(amplitude - 1.0) <= 0.05 ? "  ok  " : "MISSED",
+      diagonal ? "body diagonal" : "x axis", amplitude);
   }
   // What the naive mapping s = sigma_s h would give in a continuum: the
   // lattice diffusion coefficient h (2 - s) / (6 s).
