@@ -82,7 +82,7 @@ endforeach ()
 # validation scene: scene:samples per pixel:relative RMSE limit:energy limit.
 # Limits: the measured value (Documentation/validation.md) plus a margin of
 # about a third, within the validation targets (0.10 and 0.05). sphere_spot_n13's
-# energy limit follows the Milne-consistent vacuum rule (1.031 -> 1.0419, its
+# energy limit follows the Milne-consistent vacuum rule (1.0211 -> 1.0419, its
 # sky-lit twin sphere_n13_sky 1.0195 within the 3% target): the measured deviation
 # plus four standard deviations of the image energy (about 0.3% at 16 spp). sphere_spot is the
 # paper's Fig. 7; sphere_spot_n13 is the same sphere with n = 1.3 inside.
