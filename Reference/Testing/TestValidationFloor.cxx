@@ -26,15 +26,16 @@
 //    cube truncated at the plane (no medium behind it; the lattice's sites
 //    are the same) the image within relative RMSE 0.03 and energy 0.01
 //    (measured 0.0010, 0.9999), the power landing on the floor and the power
-//    the diffuse light scatters above the plane within 0.5% (measured 0.02%
-//    and 0.06%). The two scenes differ only in the half cell of medium above
+//    the diffuse light scatters above the plane within 0.5% (measured 0.03%
+//    and 0.07%). The two scenes differ only in the half cell of medium above
 //    the plane, 0.5% of the medium's height, which the rays see
 //    interpolated towards 0 in the truncated cube. With the lattice blind to
 //    the plane the cut cube read 1.5% more scattered power and 0.9% more on
 //    the floor (its diffuse light spread below the plane and came back).
 //    Printed, not asserted: the image against the reference renderer's path
-//    tracing and the floor in the cube's shadow (the lattice's bias at flat
-//    vacuum faces, Documentation/lattice-boltzmann.md). The energy budget
+//    tracing and the floor in the cube's shadow (measured 0.061 / 1.009 and
+//    0.66: the lattice holds the light scattered near the cube's surface too
+//    long, Documentation/lattice-boltzmann.md, section Vacuum). The energy budget
 //    closes to 1e-5 (bookkeeping).
 //  - "sparse": the plane map's noise where few light rays arrive. The cube
 //    with sigma_a = 10 over the floor at z = -1: the sun's rays through its
@@ -356,7 +357,7 @@ int StandingCube()
     rs::validation::Compare(image[0].radiance, truth.radiance, nullptr, &truth.standardError);
   const bool met = cmp.rmse <= 0.05 && std::abs(cmp.energyRatio - 1.0) <= 0.02;
   std::printf("%s stand: ours against the reference (%d spp): relative RMSE %.4f, energy ratio "
-              "%.4f (targets 0.05, 1 +- 0.02; the lattice's bias at flat vacuum faces)\n",
+              "%.4f (targets 0.05, 1 +- 0.02; first flights near the surface)\n",
     met ? "ok   " : "MISSED", camera.samplesPerPixel, cmp.rmse, cmp.energyRatio);
   double oursShadow, truthMean, noise;
   Stats(shadow.radiance, oursShadow, noise);
