@@ -143,7 +143,7 @@ endforeach ()
 # that of the same cube without the step, index_step_control) within the
 # physics target of 3%; each half's ratio is printed against the same target.
 # Absorbed, core and shell: regression limits, the measured 1.1265, 1.0653,
-# 1.0749 (the cube's flat vacuum faces and grazing-lit sides, the same in the
+# 1.0749 (the cube's own excess, which grows with depth; the same in the
 # control) plus four photon-noise standard deviations (about 0.7% each at 2^19).
 add_test(NAME RefractiveScatteringCore-TestValidationFluence-index_step
   COMMAND RefractiveScatteringReferenceTests TestValidationFluence index_step 524288 0.6
