@@ -160,6 +160,44 @@ inline float rs_staircase(__global const float4* fields, int4 r, rs_lattice_para
   return clamp(g, 1.0f, 1.7320508f);
 }
 
+/* Transport theory's extrapolation length sigma_t lambda of a conservative
+ * half-space of index n with total internal reflection at the surface (rays
+ * with mu < mu_c = sqrt(1 - 1/n^2) reflect specularly, the others leave; no
+ * Fresnel reflection, as in the reference renderer), from a discrete-
+ * ordinates solution of the Milne problem
+ * (Reference/Testing/Validation/milne_tir.py; 0.71037 at n = 1, Milne's
+ * 0.71045). Marshak's condition with total internal reflection plus Milne's
+ * correction over Marshak's 2/3, 2 (1 + m) / (3 q2) + 0.0437, overestimates
+ * it by 9% at n = 1.2 to 1.35 and 8% at n = 1.5. Linear in n between the
+ * nodes (1 to 1.5 by 0.05, to 2 by 0.1, to 3 by 0.2); beyond 3, Marshak's
+ * value scaled by the ratio at 3. */
+__constant float rs_milne_tir_n[21] = { 1.00f, 1.05f, 1.10f, 1.15f, 1.20f, 1.25f, 1.30f, 1.35f,
+  1.40f, 1.45f, 1.50f, 1.60f, 1.70f, 1.80f, 1.90f, 2.00f, 2.20f, 2.40f, 2.60f, 2.80f, 3.00f };
+__constant float rs_milne_tir_lambda[21] = { 0.71037f, 0.76692f, 0.85067f, 0.95270f, 1.06958f,
+  1.19929f, 1.34049f, 1.49223f, 1.65380f, 1.82465f, 2.00436f, 2.38909f, 2.80598f, 3.25367f,
+  3.73123f, 4.23795f, 5.33700f, 6.54806f, 7.86944f, 9.30010f, 10.83934f };
+
+inline float rs_milne_length(float n)
+{
+  if (!(n > 1.0f))
+  {
+    return rs_milne_tir_lambda[0];
+  }
+  if (n >= 3.0f)
+  {
+    const float q2 = 1.0f / (n * n), c2 = 1.0f - q2;
+    const float marshak = 2.0f * (1.0f + c2 * sqrt(c2)) / (3.0f * q2) + (0.7104f - 2.0f / 3.0f);
+    return marshak * (10.83934f / 11.07205f);
+  }
+  int i = 0;
+  while (i < 19 && n >= rs_milne_tir_n[i + 1])
+  {
+    ++i;
+  }
+  const float u = (n - rs_milne_tir_n[i]) / (rs_milne_tir_n[i + 1] - rs_milne_tir_n[i]);
+  return mix(rs_milne_tir_lambda[i], rs_milne_tir_lambda[i + 1], u);
+}
+
 /* Transmitted fraction T of a hop out of a medium of index n into vacuum,
  * where the surface's staircase factor is g; the rest, 1 - T, is reflected
  * back (a negative share for T > 1, owed: rs_pay_vacuum_debt).
@@ -167,21 +205,14 @@ inline float rs_staircase(__global const float4* fields, int4 r, rs_lattice_para
  * D = 1 / (3 sigma_t)) the lattice's steady state next to a flat face that
  * reflects the share R of each outgoing hop extrapolates to zero at
  * lambda = (1 + R) / ((1 - R) sigma_t) beyond the surface, exactly, for every
- * tau_t. The target is the transport length of the half-space: Milne's
- * 0.7104 / sigma_t at n = 1; with total internal reflection (q2 = 1/n^2,
- * m = (1 - q2)^(3/2)) Marshak's condition q2 phi/4 = (1 + m) J/2 gives
- * 2 (1 + m) / (3 q2 sigma_t), to which Milne's correction over Marshak's
- * 2/3 is added. A staircase of g axis faces per unit of true area conducts
- * g times as much, so each face gets
+ * tau_t. The target is the transport length of the half-space,
+ * rs_milne_length(n) / sigma_t (Milne's 0.7104 at n = 1). A staircase of g
+ * axis faces per unit of true area conducts g times as much, so each face gets
  *   kappa = (1 - R) / (1 + R) = 1 / (g sigma_t lambda),  T = 2 kappa / (1 + kappa).
  * (Flat face, n = 1: T = 1.169; g = 1.5: 0.968; g = sqrt 3: 0.897.) */
 inline float rs_vacuum_transmit(float n, float g)
 {
-  const float q2 = n > 1.0f ? 1.0f / (n * n) : 1.0f;
-  const float c2 = 1.0f - q2;
-  const float milne = 0.7104f - 2.0f / 3.0f;
-  const float lambda = 2.0f * (1.0f + c2 * sqrt(c2)) / (3.0f * q2) + milne;
-  const float kappa = 1.0f / (g * lambda);
+  const float kappa = 1.0f / (g * rs_milne_length(n));
   return 2.0f * kappa / (1.0f + kappa);
 }
 

@@ -7,15 +7,21 @@
 // surface lies half a spacing before the first site (z = -h/2), and the
 // extrapolation length is lambda = -h/2 - z0. Fitted by least squares over
 // the sites z in [max(4, 5 / tau_t), 50] (at least 5 mean free paths from the
-// face, 10 from the source), at tau_t = sigma_t h = 0.5, 1, 2 and 4.
-//  - Asserted: transport theory's length, Milne's 0.7104 / sigma_t for a
-//    conservative half-space, within the physics target of 8%. The vacuum
-//    rule (rs_vacuum_transmit) transmits T = 1.169 of each outgoing hop at a
-//    flat face and owes the negative reflected share, so that the lattice's
-//    closed form (1 + R) / ((1 - R) sigma_t), R = 1 - T, is Milne's length at
-//    every tau_t (measured 0.7107 to 0.7215: the rest is the fit's
-//    discretisation). The blocked lattice (the default) runs it; the fit's
-//    residuals stay below 1e-3 of the fluence (the profile is linear there).
+// face, 10 from the source), at tau_t = sigma_t h = 0.5, 1, 2 and 4 with n = 1,
+// and at tau_t = 1 (n = 1.3) and 1, 2 (n = 1.5) inside a refracting slab whose
+// face reflects totally inside the critical cone.
+//  - Asserted: transport theory's length within the physics target of 8%:
+//    Milne's 0.7104 / sigma_t for a conservative half-space at n = 1; 1.3405
+//    and 2.0044 / sigma_t at n = 1.3 and 1.5, from the discrete-ordinates
+//    solution of Reference/Testing/Validation/milne_tir.py (which shares
+//    nothing with the lattice). The vacuum rule (rs_vacuum_transmit) reflects
+//    the share R = 1 - T of each outgoing hop at a flat face (negative and owed
+//    where T > 1: 1.169 at n = 1) so that the lattice's closed form
+//    (1 + R) / ((1 - R) sigma_t) is that length; the fit measures it through
+//    the whole lattice (discretisation and float rounding; Marshak's rule plus
+//    Milne's correction, 9% long at n = 1.3, fails it). The
+//    blocked lattice (the default) runs it; the fit's residuals stay below 1e-3
+//    of the fluence (the profile is linear there).
 //  - A conservative sphere (radius 20 sites) around a point source, tau_t =
 //    0.5 and 1: phi = a / r + b fitted over 6 <= r <= R - 4 in all directions.
 //    Asserted: a within 5% of S / (4 pi D) (measured 1.014, 1.003). Printed:
@@ -100,13 +106,21 @@ int TestLatticeMilne(int, char*[])
     }
   }
   const int side = 4, depth = 80, sourceZ = 60;
-  for (double tau : { 0.5, 1.0, 2.0, 4.0 })
+  // (tau_t, n, transport's sigma_t lambda for that n; milne_tir.py)
+  const struct
   {
+    double tau, eta, lambda;
+  } slabs[] = { { 0.5, 1.0, 0.7104 }, { 1.0, 1.0, 0.7104 }, { 2.0, 1.0, 0.7104 },
+    { 4.0, 1.0, 0.7104 }, { 1.0, 1.3, 1.34049 }, { 1.0, 1.5, 2.00436 }, { 2.0, 1.5, 2.00436 } };
+  for (const auto& slab : slabs)
+  {
+    const double tau = slab.tau;
     const rslt::Medium m = rslt::MakeMedium(side, side, depth,
-      [&](int, int, int, float& s, float& a, float&)
+      [&](int, int, int, float& s, float& a, float& eta)
       {
         s = static_cast<float>(tau);
         a = 0.0f;
+        eta = static_cast<float>(slab.eta);
       });
     std::vector<float> src(m.ss.size(), 0.0f);
     for (int y = 0; y < side; ++y)
@@ -160,10 +174,12 @@ int TestLatticeMilne(int, char*[])
       worst = std::max(worst, std::abs(phi[z] - (icpt + slope * z)) / phi[z]);
     }
     const double lambda = -0.5 + icpt / slope; // -h/2 - z0 with z0 = -icpt / slope
-    std::printf("tau_t %.1f: %llu steps; fitted z in [%d, %d]: residuals %.1e of phi; "
-                "sigma_t lambda = %.4f (Milne 0.7104)\n",
-      tau, static_cast<unsigned long long>(r.lattice.iterations), z0, z1, worst, tau * lambda);
-    ok &= rslt::Check("extrapolation length sigma_t lambda vs Milne's", tau * lambda, 0.7104, 0.08);
+    std::printf("tau_t %.1f, n %.1f: %llu steps; fitted z in [%d, %d]: residuals %.1e of phi; "
+                "sigma_t lambda = %.4f (transport %.4f)\n",
+      tau, slab.eta, static_cast<unsigned long long>(r.lattice.iterations), z0, z1, worst,
+      tau * lambda, slab.lambda);
+    ok &= rslt::Check(
+      "extrapolation length sigma_t lambda vs transport's", tau * lambda, slab.lambda, 0.08);
     if (!(worst < 1e-3))
     {
       std::printf("FAIL: the fluence is not linear in the fitted region (%.2e)\n", worst);
