@@ -82,9 +82,10 @@ endforeach ()
 # validation scene: scene:samples per pixel:relative RMSE limit:energy limit.
 # Limits: the measured value (Documentation/validation.md) plus a margin of
 # about a third, within the validation targets (0.10 and 0.05). sphere_spot_n13's
-# energy limit follows the Milne-consistent vacuum rule (1.0211 -> 1.0419, its
-# sky-lit twin sphere_n13_sky 1.0195 within the 3% target): the measured deviation
-# plus four standard deviations of the image energy (about 0.3% at 16 spp). sphere_spot is the
+# limits follow its measured 0.0510 / 1.0062 (vacuum faces at transport's length
+# with total internal reflection): RMSE plus about a third, energy deviation plus
+# four standard deviations of the image energy (about 0.3% at 16 spp), rounded
+# up. sphere_spot is the
 # paper's Fig. 7; sphere_spot_n13 is the same sphere with n = 1.3 inside.
 # The index-matched scenes (slab to thin_point, sphere_spot) assert at most the
 # physics issue's accuracy targets against Mitsuba 3: relative RMSE <= 0.05 and
@@ -96,7 +97,7 @@ foreach (case IN ITEMS slab:16:0.01:0.005 sphere_a0500:16:0.045:0.02 sphere_a095
                        sphere_a0999:16:0.05:0.02 two_spheres:16:0.05:0.02
                        cloud_spot:16:0.035:0.01 thin_point:16:0.02:0.01
                        luneburg_lens:16:0.10:0.04 graded_sphere:16:0.075:0.05
-                       sphere_spot:16:0.05:0.02 sphere_spot_n13:16:0.09:0.055
+                       sphere_spot:16:0.05:0.02 sphere_spot_n13:16:0.07:0.02
                        luneburg_lens_sky:64:0.08:0.03 graded_sphere_sky:64:0.08:0.03
                        sphere_n13_sky:64:0.08:0.03)
   # ours
