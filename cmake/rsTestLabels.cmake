@@ -11,9 +11,11 @@
 # test is put in a set on purpose.
 set(rs_test_label_rules
   "-Test(Validation[A-Za-z]*|ReferenceMitsuba|ReferenceTruth)-" "validation"
-  # The lattice against diffusion theory on a 96^3 grid, and its steps to
-  # converge against the theory's decay rate: long physics validations too.
-  "^RefractiveScatteringDevice-TestLattice(Diffusion|Convergence)$" "validation"
+  # The lattice against diffusion theory on a 96^3 grid, its steps to converge
+  # against the theory's decay rate, and its extrapolation lengths against
+  # transport's (seven slabs converged to 1e-7, 23k to 211k steps each): long
+  # physics validations too.
+  "^RefractiveScatteringDevice-TestLattice(Diffusion|Convergence|Milne)$" "validation"
   # The reference renderer's own long Monte Carlo checks (energy balance, its
   # two methods against each other, single scattering against a quadrature):
   # test-oracle code, which ASan slows most.
