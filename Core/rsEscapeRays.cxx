@@ -93,9 +93,66 @@ glm::dvec3 MediumNormal(const MaterialVolume& m, int x, int y, int z, const Grid
 }
 
 //------------------------------------------------------------------------------
+glm::dvec3 TangentialFluxRatio(const MaterialVolume& m, const std::vector<double>& fluence, int x,
+  int y, int z, int c, const glm::dvec3& n, const GridPlaneHeight* cut)
+{
+  const Grid& g = m.grid;
+  const std::size_t i = static_cast<std::size_t>(x) +
+    static_cast<std::size_t>(g.dims[0]) * (y + static_cast<std::size_t>(g.dims[1]) * z);
+  const double phi = fluence[3 * i + c];
+  const double sigmaT = static_cast<double>(m.sigma_s[3 * i + c]) + m.sigma_a[3 * i + c];
+  if (!(phi > 0.0) || !(sigmaT > 0.0))
+  {
+    return glm::dvec3(0.0);
+  }
+  // The fluence gradient from the medium's points only: central where both
+  // neighbours along an axis are medium, one-sided where one is, 0 where none.
+  glm::dvec3 grad(0.0);
+  const int p[3] = { x, y, z };
+  for (int a = 0; a < 3; ++a)
+  {
+    double value[2] = { 0.0, 0.0 };
+    bool inside[2] = { false, false };
+    for (int side = 0; side < 2; ++side)
+    {
+      int q[3] = { p[0], p[1], p[2] };
+      q[a] += side ? 1 : -1;
+      if (SigmaT(m, q[0], q[1], q[2], cut) > 0.0)
+      {
+        const std::size_t j = static_cast<std::size_t>(q[0]) +
+          static_cast<std::size_t>(g.dims[0]) * (q[1] + static_cast<std::size_t>(g.dims[1]) * q[2]);
+        value[side] = fluence[3 * j + c];
+        inside[side] = true;
+      }
+    }
+    const double h = g.spacing[a];
+    if (inside[0] && inside[1])
+    {
+      grad[a] = (value[1] - value[0]) / (2.0 * h);
+    }
+    else if (inside[1])
+    {
+      grad[a] = (value[1] - phi) / h;
+    }
+    else if (inside[0])
+    {
+      grad[a] = (phi - value[0]) / h;
+    }
+  }
+  const glm::dvec3 tangential = grad - glm::dot(grad, n) * n;
+  glm::dvec3 ratio = -2.0 * tangential / (3.0 * sigmaT * phi);
+  const double length = glm::length(ratio);
+  if (length > 2.0 / 3.0)
+  {
+    ratio *= (2.0 / 3.0) / length;
+  }
+  return ratio;
+}
+
+//------------------------------------------------------------------------------
 RaySet GenerateEscapeRays(const MaterialVolume& m, const std::vector<double>& escaped,
   int raysPerSite, double haloSpacings, const Box& box, std::uint64_t seed,
-  const GroundPlane* plane)
+  const GroundPlane* plane, const std::vector<double>* fluence)
 {
   const GridPlaneHeight cut = plane ? GridPlaneHeight(*plane, m.grid) : GridPlaneHeight();
   const GridPlaneHeight* cutp = cut.enabled ? &cut : nullptr;
@@ -149,16 +206,47 @@ RaySet GenerateEscapeRays(const MaterialVolume& m, const std::vector<double>& es
             o += (least - above) * planeN;
           }
         }
+        // The tangential flux tilts the exit law (see the header); not at
+        // refracting sites, whose light the index step has already refracted.
+        glm::dvec3 ratio[3];
+        bool tilted = false;
+        for (int c = 0; c < 3; ++c)
+        {
+          ratio[c] = fluence && !refracting ? TangentialFluxRatio(m, *fluence, x, y, z, c, n, cutp)
+                                            : glm::dvec3(0.0);
+          tilted |= glm::length(ratio[c]) > 0.0;
+        }
+        const std::size_t first = rays.size();
+        glm::dvec3 weightSum(0.0);
         for (int k = 0; k < K; ++k)
         {
           const double u1 = ((k % side) + rng.uniform()) / side;
           const double u2 = ((k / side) + rng.uniform()) / side;
           const double cz = EddingtonCosine(u1), phi = 2.0 * 3.14159265358979323846 * u2;
           const double r = std::sqrt(std::max(0.0, 1.0 - cz * cz));
+          const glm::dvec3 w =
+            glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b + cz * n);
           rays.origins.push_back(o);
-          rays.directions.push_back(
-            glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b + cz * n));
-          rays.powers.push_back(E / static_cast<double>(K));
+          rays.directions.push_back(w);
+          glm::dvec3 weight(1.0);
+          if (tilted)
+          {
+            // L(w) ~ 2 + 3 mu + 3 rho . w against Eddington's 2 + 3 mu.
+            for (int c = 0; c < 3; ++c)
+            {
+              weight[c] = std::max(0.0, 1.0 + 3.0 * glm::dot(ratio[c], w) / (2.0 + 3.0 * cz));
+            }
+          }
+          weightSum += weight;
+          rays.powers.push_back(weight);
+        }
+        // Each site's rays carry exactly its escaped power, channel by channel.
+        for (std::size_t k = first; k < rays.size(); ++k)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            rays.powers[k][c] = weightSum[c] > 0.0 ? E[c] * rays.powers[k][c] / weightSum[c] : 0.0;
+          }
         }
       }
     }

@@ -10,7 +10,12 @@
  * radiance is (phi + 3 mu J) / 4 pi with Marshak's J = phi / 2, so
  * L(mu) ~ 1 + 3 mu / 2 (Eddington's law; Chandrasekhar's exact H(mu) of a
  * conservative half-space lies within 8% of it after normalisation), and
- * the power per unit mu ~ mu (1 + 3 mu / 2). Marched like light rays, they
+ * the power per unit mu ~ mu (1 + 3 mu / 2). Where the diffuse light also
+ * flows along the surface (J_t, e.g. down a wall from a lit top face), the
+ * same P1 radiance leans that way: L(w) ~ 2 + 3 mu + 3 rho . w with
+ * rho = J_t / J_n = -2 grad_t phi / (3 sigma_t phi) (Fick's J = -grad phi /
+ * (3 sigma_t)), |rho| <= 2/3 so that L >= 0 at grazing exit; the odd term
+ * leaves the escaped power unchanged. Marched like light rays, they
  * reach the ground plane, other objects and concave parts of the same object.
  */
 #ifndef rsEscapeRays_h
@@ -52,12 +57,25 @@ double EddingtonCosine(double u);
  * n != 1 `haloSpacings` further (past the smoothed index's halo), kept
  * inside `box`. With a ground plane (`plane`, enabled) the points behind it
  * are vacuum (GridPlaneHeight) and a start behind or on it moves just in front
- * of it along its normal. Deterministic for a given seed; the powers sum
- * exactly to those of `escaped`.
+ * of it along its normal. With `fluence` (3 per point: the multiply scattered
+ * fluence of the light that escaped) the rays' powers of a site with n = 1
+ * follow the tilted law (TangentialFluxRatio). Deterministic for a given
+ * seed; each site's powers sum exactly to its escaped power.
  */
 RaySet GenerateEscapeRays(const MaterialVolume& m, const std::vector<double>& escaped,
   int raysPerSite, double haloSpacings, const Box& box, std::uint64_t seed,
-  const GroundPlane* plane = nullptr);
+  const GroundPlane* plane = nullptr, const std::vector<double>* fluence = nullptr);
+
+/**
+ * rho = J_t / J_n of channel c at the surface point (x, y, z) with outward
+ * normal n (see the file comment): minus 2 / (3 sigma_t phi) times the part
+ * of the fluence gradient across n, the gradient taken from the medium's
+ * points only (central differences where both neighbours along an axis are
+ * medium, one-sided where one is), its length clamped to 2/3; 0 where phi or
+ * sigma_t is 0. `fluence` holds 3 values per grid point (any units).
+ */
+glm::dvec3 TangentialFluxRatio(const MaterialVolume& m, const std::vector<double>& fluence, int x,
+  int y, int z, int c, const glm::dvec3& n, const GridPlaneHeight* cut = nullptr);
 
 }
 

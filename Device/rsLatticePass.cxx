@@ -445,6 +445,36 @@ std::vector<double> LatticePass::TakeEscaped(double powerNorm)
 }
 
 //------------------------------------------------------------------------------
+std::vector<double> LatticePass::TakeFluence(const Grid& g)
+{
+  const std::size_t n = this->count;
+  std::vector<cl_float4> path(n);
+  this->phi.Read(this->Context.DiffusionQueue(), path.data(), n, true);
+  this->phiTaken.resize(3 * n, 0.0);
+  std::vector<double> out(3 * n, 0.0);
+  const double h = g.voxelSize();
+  std::size_t i = 0;
+  for (int z = 0; z < g.dims[2]; ++z)
+  {
+    for (int y = 0; y < g.dims[1]; ++y)
+    {
+      for (int x = 0; x < g.dims[0]; ++x, ++i)
+      {
+        const double volume = DualCellVolume(g, x, y, z);
+        for (int c = 0; c < 3; ++c)
+        {
+          const double total = path[i].s[c];
+          const double fresh = total - this->phiTaken[3 * i + c];
+          this->phiTaken[3 * i + c] = total;
+          out[3 * i + c] = fresh > 0.0 ? fresh * h / volume : 0.0;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+//------------------------------------------------------------------------------
 void LatticePass::Finish(const Grid& g, double powerNorm, TransportResult& result)
 {
   cl::CommandQueue& q = this->Context.DiffusionQueue();

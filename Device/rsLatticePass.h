@@ -74,6 +74,12 @@ public:
    * normalised units): what GenerateEscapeRays re-emits.
    */
   std::vector<double> TakeEscaped(double powerNorm);
+  /**
+   * The multiply scattered fluence gained since the last call (3 per point,
+   * in the lattice's normalised units per unit area): the shape of the light
+   * that TakeEscaped hands on, for its exit law.
+   */
+  std::vector<double> TakeFluence(const Grid& g);
 
 private:
   /** Element counts of every buffer, for Bytes() and Setup(). */
@@ -98,6 +104,7 @@ private:
 
   CLContext& Context;
   std::vector<double> escapedTaken; // escaped per site and channel handed on so far (normalised)
+  std::vector<double> phiTaken;     // path tally per site and channel handed on so far
   bool active = false;              // false: only the stage buffers (multiple scattering off)
   bool blocked = true;
   bool concurrent = true;

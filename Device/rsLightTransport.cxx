@@ -149,8 +149,10 @@ std::vector<float> CarryDiffuseLight(device::CLContext& ctx, const device::Prepa
   {
     const std::uint64_t seed = settings.seed + 7919u * (bounce + 1);
     const std::vector<double> escaped = lattice.TakeEscaped(powerNorm);
+    const std::vector<double> shape = lattice.TakeFluence(g);
     const RaySet fromMedium = GenerateEscapeRays(material, escaped, raysPerSite,
-      std::ceil(3.0 * settings.gradientSmoothing), box, seed, plane && gp.enabled ? &gp : nullptr);
+      std::ceil(3.0 * settings.gradientSmoothing), box, seed, plane && gp.enabled ? &gp : nullptr,
+      &shape);
     RaySet fromFloor;
     if (floor)
     {

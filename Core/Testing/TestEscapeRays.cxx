@@ -7,6 +7,11 @@
 //  - GenerateEscapeRays on a slab's face: the normal is the face's axis,
 //    every ray leaves into the face's half-space, they start one spacing out,
 //    and their powers sum to the escaped power (to 1e-12: nothing is lost);
+//  - the exit law tilted by the flux along the face (TangentialFluxRatio):
+//    rho from a linear fluence exactly, clamped at 2/3, and the rays'
+//    power-weighted mean tangential cosine 3 |rho| / 16 within 1% (4096
+//    stratified rays, less the same rays' mean without the tilt), each channel's powers summing to
+//    its escaped power;
 //  - GenerateFloorRays under a box: every ray points up and starts on the
 //    box, and a texel's rays carry albedo E texel^2 / K each.
 #include "rsEscapeRays.h"
@@ -105,6 +110,81 @@ int TestEscapeRays(int, char*[])
     std::snprintf(what, sizeof(what), "escape rays carry (%.12f, %.12f, %.12f) of (0.3, 0.2, 0.1)",
       total.x, total.y, total.z);
     ok &= Report(glm::length(total - glm::dvec3(0.3, 0.2, 0.1)) < 1e-12, what);
+
+    // 2b. The exit law tilted by the flux along the face. The fluence
+    // phi = (1 + 0.1 x) (1 + 0.3 (4 - z)) (x, z in spacings) grows along +x
+    // and into the medium; channel c has sigma_t = 1, 2, 4. At the face the
+    // normal part of the gradient is not flux along it, and the central
+    // difference of a linear phi is exact: rho = -2 (0.1 / h) / (3 sigma_t
+    // 1.4) x-hat.
+    std::vector<float> ssTilt(ss);
+    for (std::size_t i = 0; i < ssTilt.size(); i += 3)
+    {
+      ssTilt[i + 1] *= 2.0f;
+      ssTilt[i + 2] *= 4.0f;
+    }
+    rs::MaterialVolume tilt = m;
+    tilt.sigma_s = ssTilt.data();
+    std::vector<double> phi(ss.size(), 0.0);
+    for (int z = 0; z <= 4; ++z)
+      for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x)
+        {
+          const std::size_t i = x + n * (y + static_cast<std::size_t>(n) * z);
+          for (int c = 0; c < 3; ++c)
+          {
+            phi[3 * i + c] = (1.0 + 0.1 * x) * (1.0 + 0.3 * (4 - z));
+          }
+        }
+    const double sigmaT[3] = { 1.0, 2.0, 4.0 };
+    double worst = 0.0;
+    glm::dvec3 rho[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      rho[c] = rs::TangentialFluxRatio(tilt, phi, 4, 4, 4, c, normal);
+      const glm::dvec3 expected(-2.0 * (0.1 / 0.5) / (3.0 * sigmaT[c] * 1.4), 0.0, 0.0);
+      worst = std::max(worst, glm::length(rho[c] - expected));
+    }
+    std::snprintf(what, sizeof(what),
+      "tangential flux ratio rho = J_t / J_n: x components %.6f, %.6f, %.6f, worst error %.1e "
+      "(<= 1e-12)",
+      rho[0].x, rho[1].x, rho[2].x, worst);
+    ok &= Report(worst <= 1e-12, what);
+    // A steep gradient is clamped to |rho| = 2/3, where L stays >= 0 at grazing exit.
+    std::vector<double> steep(phi);
+    steep[3 * (5 + n * (4 + static_cast<std::size_t>(n) * 4))] *= 100.0;
+    const double clamped = glm::length(rs::TangentialFluxRatio(tilt, steep, 4, 4, 4, 0, normal));
+    std::snprintf(what, sizeof(what), "a steep gradient's |rho| %.12f is clamped to 2/3", clamped);
+    ok &= Report(std::abs(clamped - 2.0 / 3.0) < 1e-12, what);
+    // The rays' powers follow L ~ 2 + 3 mu + 3 rho . w: the power-weighted
+    // mean of w . rho-hat is int mu L (w . rho-hat) / int mu L = 3 |rho| / 16,
+    // and each channel's powers still sum to the escaped power.
+    const int K = 4096;
+    // The same seed without the fluence gives the same directions with equal
+    // powers: their mean w.x (the strata's residual, about 1e-4) is taken off.
+    const rs::RaySet tilted = rs::GenerateEscapeRays(tilt, escaped, K, 3.0, box, 11, nullptr, &phi);
+    const rs::RaySet plain = rs::GenerateEscapeRays(tilt, escaped, K, 3.0, box, 11);
+    glm::dvec3 sum(0.0), lean(0.0);
+    for (std::size_t k = 0; k < tilted.size() && k < plain.size(); ++k)
+    {
+      sum += tilted.powers[k];
+      lean += tilted.powers[k] * tilted.directions[k].x - plain.powers[k] * plain.directions[k].x;
+    }
+    double worstLean = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double expected = -3.0 * glm::length(rho[c]) / 16.0;
+      worstLean = std::max(worstLean, std::abs(lean[c] / sum[c] / expected - 1.0));
+    }
+    std::snprintf(what, sizeof(what),
+      "tilted exit law: mean w.x %.5f, %.5f, %.5f against -3 |rho| / 16 = %.5f, %.5f, %.5f "
+      "(worst %.2e, <= 1e-2); powers sum to the escaped power (%.1e)",
+      lean.x / sum.x, lean.y / sum.y, lean.z / sum.z, -3.0 * glm::length(rho[0]) / 16.0,
+      -3.0 * glm::length(rho[1]) / 16.0, -3.0 * glm::length(rho[2]) / 16.0, worstLean,
+      glm::length(sum - glm::dvec3(0.3, 0.2, 0.1)));
+    ok &= Report(tilted.size() == static_cast<std::size_t>(K) && worstLean <= 1e-2 &&
+        glm::length(sum - glm::dvec3(0.3, 0.2, 0.1)) < 1e-12,
+      what);
   }
   // 3. Floor rays: one lit texel under a box.
   {

@@ -9,9 +9,9 @@
 //    sigma_t h = 0.51 on 64^3 points over [-1, 1]^3) 4 spacings apart; a
 //    spot light from below lights only sphere A (its cone ends 0.1 short of
 //    sphere B). Asserted: the power scattered in sphere B, sum sigma_s phi V
-//    over its points, above half the reference photons' (the rays carry the
-//    light across; the physics issue's target of 10% is missed, 0.87, and
-//    printed as MISSED), sphere A's within 10%, the energy budget closes to
+//    over its points, within 10% of the reference photons' (the target;
+//    measured 0.965, 0.898 with the untilted exit law), sphere A's within
+//    10%, the energy budget closes to
 //    1e-5 (bookkeeping), and without the escape rays (DiffuseBounces 0)
 //    sphere B scatters less than a tenth of the reference's (what the
 //    lattice alone cannot carry).
@@ -180,18 +180,8 @@ int TestValidationEscape(int argc, char* argv[])
       truthA, truthB, 100.0 * truthB / truthA, static_cast<unsigned long long>(rs.photonsPerLight));
     std::printf("gap: without escape rays B scatters %.4g W (%.3f of the reference's)\n", noneB,
       noneB / truthB);
-    // The physics issue's target for B is 10%; it is missed (0.87: not
-    // asserted, printed as a MISSED line). Asserted: that the rays carry
-    // most of that light across the gap at all.
-    const double ratioB = oursB / truthB;
-    std::printf("%s power scattered in the unlit sphere B: ours %.6g, reference %.6g, ratio "
-                "%.4f (target +- 0.10)\n",
-      std::abs(ratioB - 1.0) <= 0.10 ? "ok   " : "MISSED", oursB, truthB, ratioB);
-    if (!(ratioB > 0.5))
-    {
-      std::printf("ERROR: the escape rays carry less than half the light across the gap\n");
-      ok = false;
-    }
+    // The physics issue's target for B: within 10% of the reference.
+    ok &= Check("power scattered in the unlit sphere B", oursB, truthB, 0.10);
     ok &= Check(
       "power scattered in the lit sphere A", ScatteredIn(m, total(ours), CentreA), truthA, 0.10);
     if (!(noneB < 0.1 * truthB))

@@ -34,9 +34,11 @@
 //    the floor (its diffuse light spread below the plane and came back).
 //    Printed, not asserted: the image against the reference renderer's path
 //    tracing and the floor in the cube's shadow (measured 0.061 / 1.009 and
-//    0.66: the lattice holds the light scattered near the cube's surface too
-//    long, Documentation/lattice-boltzmann.md, section Vacuum). The energy budget
-//    closes to 1e-5 (bookkeeping).
+//    0.72: low-order light leaves the unlit wall at grazing angles, more
+//    than the escape rays' P1 exit law gives, and the lattice holds the
+//    light scattered near the cube's surface too long,
+//    Documentation/lattice-boltzmann.md, section "Diffuse light that leaves
+//    the medium"). The energy budget closes to 1e-5 (bookkeeping).
 //  - "sparse": the plane map's noise where few light rays arrive. The cube
 //    with sigma_a = 10 over the floor at z = -1: the sun's rays through its
 //    core keep 1e-5 of their power, below the marching's Russian roulette
