@@ -2,12 +2,16 @@
 #include "rsRandom.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 namespace rs
 {
 namespace
 {
+const double Pi = 3.14159265358979323846;
+
 double SigmaT(const MaterialVolume& m, int x, int y, int z, const GridPlaneHeight* cut)
 {
   const Grid& g = m.grid;
@@ -93,60 +97,62 @@ glm::dvec3 MediumNormal(const MaterialVolume& m, int x, int y, int z, const Grid
 }
 
 //------------------------------------------------------------------------------
-glm::dvec3 TangentialFluxRatio(const MaterialVolume& m, const std::vector<double>& fluence, int x,
-  int y, int z, int c, const glm::dvec3& n, const GridPlaneHeight* cut)
+glm::dvec3 ExitRadiance(const MaterialVolume& m, const std::vector<double>& fluence,
+  const glm::dvec3& o, const glm::dvec3& w, const GridPlaneHeight* cut)
 {
   const Grid& g = m.grid;
-  const std::size_t i = static_cast<std::size_t>(x) +
-    static_cast<std::size_t>(g.dims[0]) * (y + static_cast<std::size_t>(g.dims[1]) * z);
-  const double phi = fluence[3 * i + c];
-  const double sigmaT = static_cast<double>(m.sigma_s[3 * i + c]) + m.sigma_a[3 * i + c];
-  if (!(phi > 0.0) || !(sigmaT > 0.0))
+  const double step = std::min(g.spacing.x, std::min(g.spacing.y, g.spacing.z));
+  const int steps = 4 * std::max(g.dims[0], std::max(g.dims[1], g.dims[2]));
+  glm::dvec3 tau(0.0), L(0.0);
+  for (int k = 0; k < steps; ++k)
   {
-    return glm::dvec3(0.0);
-  }
-  // The fluence gradient from the medium's points only: central where both
-  // neighbours along an axis are medium, one-sided where one is, 0 where none.
-  glm::dvec3 grad(0.0);
-  const int p[3] = { x, y, z };
-  for (int a = 0; a < 3; ++a)
-  {
-    double value[2] = { 0.0, 0.0 };
-    bool inside[2] = { false, false };
-    for (int side = 0; side < 2; ++side)
+    // Midpoint rule on segments of one spacing, back from o along -w.
+    const glm::dvec3 u = (o - (k + 0.5) * step * w - g.origin) / g.spacing;
+    if (!(u.x >= 0.0 && u.y >= 0.0 && u.z >= 0.0 && u.x <= g.dims[0] - 1 && u.y <= g.dims[1] - 1 &&
+          u.z <= g.dims[2] - 1))
     {
-      int q[3] = { p[0], p[1], p[2] };
-      q[a] += side ? 1 : -1;
-      if (SigmaT(m, q[0], q[1], q[2], cut) > 0.0)
+      break;
+    }
+    int i0[3];
+    double f[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      i0[a] = std::min(std::max(g.dims[a] - 2, 0), static_cast<int>(u[a]));
+      f[a] = g.dims[a] > 1 ? u[a] - i0[a] : 0.0;
+    }
+    glm::dvec3 sigmaS(0.0), sigmaT(0.0), phi(0.0);
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const int d[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
+      const int x = std::min(i0[0] + d[0], g.dims[0] - 1);
+      const int y = std::min(i0[1] + d[1], g.dims[1] - 1);
+      const int z = std::min(i0[2] + d[2], g.dims[2] - 1);
+      if (cut && cut->Behind(x, y, z))
       {
-        const std::size_t j = static_cast<std::size_t>(q[0]) +
-          static_cast<std::size_t>(g.dims[0]) * (q[1] + static_cast<std::size_t>(g.dims[1]) * q[2]);
-        value[side] = fluence[3 * j + c];
-        inside[side] = true;
+        continue;
+      }
+      const double weight =
+        (d[0] ? f[0] : 1.0 - f[0]) * (d[1] ? f[1] : 1.0 - f[1]) * (d[2] ? f[2] : 1.0 - f[2]);
+      const std::size_t i = static_cast<std::size_t>(x) +
+        static_cast<std::size_t>(g.dims[0]) * (y + static_cast<std::size_t>(g.dims[1]) * z);
+      for (int c = 0; c < 3; ++c)
+      {
+        sigmaS[c] += weight * m.sigma_s[3 * i + c];
+        sigmaT[c] += weight * (static_cast<double>(m.sigma_s[3 * i + c]) + m.sigma_a[3 * i + c]);
+        phi[c] += weight * fluence[3 * i + c];
       }
     }
-    const double h = g.spacing[a];
-    if (inside[0] && inside[1])
+    for (int c = 0; c < 3; ++c)
     {
-      grad[a] = (value[1] - value[0]) / (2.0 * h);
+      L[c] += sigmaS[c] * phi[c] / (4.0 * Pi) * std::exp(-(tau[c] + 0.5 * sigmaT[c] * step)) * step;
+      tau[c] += sigmaT[c] * step;
     }
-    else if (inside[1])
+    if (std::min(tau.x, std::min(tau.y, tau.z)) > 10.0)
     {
-      grad[a] = (value[1] - phi) / h;
-    }
-    else if (inside[0])
-    {
-      grad[a] = (phi - value[0]) / h;
+      break;
     }
   }
-  const glm::dvec3 tangential = grad - glm::dot(grad, n) * n;
-  glm::dvec3 ratio = -2.0 * tangential / (3.0 * sigmaT * phi);
-  const double length = glm::length(ratio);
-  if (length > 2.0 / 3.0)
-  {
-    ratio *= (2.0 / 3.0) / length;
-  }
-  return ratio;
+  return L;
 }
 
 //------------------------------------------------------------------------------
@@ -165,6 +171,14 @@ RaySet GenerateEscapeRays(const MaterialVolume& m, const std::vector<double>& es
   Random rng(seed ^ 0xE5CA9Eull);
   const double step = std::min(g.spacing.x, std::min(g.spacing.y, g.spacing.z));
   const glm::dvec3 lo = box.lo + 1e-9 * (box.hi - box.lo), hi = box.hi - 1e-9 * (box.hi - box.lo);
+  // The sites whose rays take the exit law from the fluence: their first ray, normal, power.
+  struct Site
+  {
+    std::size_t first;
+    glm::dvec3 n;
+    glm::dvec3 E;
+  };
+  std::vector<Site> sites;
   std::size_t i = 0;
   for (int z = 0; z < g.dims[2]; ++z)
   {
@@ -206,50 +220,70 @@ RaySet GenerateEscapeRays(const MaterialVolume& m, const std::vector<double>& es
             o += (least - above) * planeN;
           }
         }
-        // The tangential flux tilts the exit law (see the header); not at
-        // refracting sites, whose light the index step has already refracted.
-        glm::dvec3 ratio[3];
-        bool tilted = false;
-        for (int c = 0; c < 3; ++c)
-        {
-          ratio[c] = fluence && !refracting ? TangentialFluxRatio(m, *fluence, x, y, z, c, n, cutp)
-                                            : glm::dvec3(0.0);
-          tilted |= glm::length(ratio[c]) > 0.0;
-        }
         const std::size_t first = rays.size();
-        glm::dvec3 weightSum(0.0);
         for (int k = 0; k < K; ++k)
         {
           const double u1 = ((k % side) + rng.uniform()) / side;
           const double u2 = ((k / side) + rng.uniform()) / side;
-          const double cz = EddingtonCosine(u1), phi = 2.0 * 3.14159265358979323846 * u2;
+          const double cz = EddingtonCosine(u1), phi = 2.0 * Pi * u2;
           const double r = std::sqrt(std::max(0.0, 1.0 - cz * cz));
-          const glm::dvec3 w =
-            glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b + cz * n);
           rays.origins.push_back(o);
-          rays.directions.push_back(w);
-          glm::dvec3 weight(1.0);
-          if (tilted)
-          {
-            // L(w) ~ 2 + 3 mu + 3 rho . w against Eddington's 2 + 3 mu.
-            for (int c = 0; c < 3; ++c)
-            {
-              weight[c] = std::max(0.0, 1.0 + 3.0 * glm::dot(ratio[c], w) / (2.0 + 3.0 * cz));
-            }
-          }
-          weightSum += weight;
-          rays.powers.push_back(weight);
+          rays.directions.push_back(
+            glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b + cz * n));
+          rays.powers.push_back(E / static_cast<double>(K));
         }
-        // Each site's rays carry exactly its escaped power, channel by channel.
-        for (std::size_t k = first; k < rays.size(); ++k)
+        if (fluence && !refracting)
         {
-          for (int c = 0; c < 3; ++c)
-          {
-            rays.powers[k][c] = weightSum[c] > 0.0 ? E[c] * rays.powers[k][c] / weightSum[c] : 0.0;
-          }
+          sites.push_back({ first, n, E });
         }
       }
     }
+  }
+  if (!fluence || sites.empty())
+  {
+    return rays;
+  }
+  // The exit law from the fluence (see the header): each ray's power in
+  // proportion to ExitRadiance / (2 + 3 mu), its Eddington pdf's radiance, the
+  // site's powers normalised to its escaped power per channel (Eddington's
+  // equal shares where the fluence gives nothing). The sites are independent:
+  // shared among threads, the result does not depend on their number.
+  const unsigned threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  std::atomic<std::size_t> next(0);
+  auto work = [&]()
+  {
+    for (std::size_t s = next++; s < sites.size(); s = next++)
+    {
+      const Site& site = sites[s];
+      std::vector<glm::dvec3> weight(static_cast<std::size_t>(K));
+      glm::dvec3 sum(0.0);
+      for (int k = 0; k < K; ++k)
+      {
+        const std::size_t j = site.first + k;
+        const double mu = glm::dot(rays.directions[j], site.n);
+        weight[k] =
+          ExitRadiance(m, *fluence, rays.origins[j], rays.directions[j], cutp) / (2.0 + 3.0 * mu);
+        sum += weight[k];
+      }
+      for (int k = 0; k < K; ++k)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          rays.powers[site.first + k][c] =
+            sum[c] > 0.0 ? site.E[c] * weight[k][c] / sum[c] : site.E[c] / K;
+        }
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned k = 1; k < threads; ++k)
+  {
+    pool.emplace_back(work);
+  }
+  work();
+  for (auto& th : pool)
+  {
+    th.join();
   }
   return rays;
 }

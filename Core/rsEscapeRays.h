@@ -10,12 +10,17 @@
  * radiance is (phi + 3 mu J) / 4 pi with Marshak's J = phi / 2, so
  * L(mu) ~ 1 + 3 mu / 2 (Eddington's law; Chandrasekhar's exact H(mu) of a
  * conservative half-space lies within 8% of it after normalisation), and
- * the power per unit mu ~ mu (1 + 3 mu / 2). Where the diffuse light also
- * flows along the surface (J_t, e.g. down a wall from a lit top face), the
- * same P1 radiance leans that way: L(w) ~ 2 + 3 mu + 3 rho . w with
- * rho = J_t / J_n = -2 grad_t phi / (3 sigma_t phi) (Fick's J = -grad phi /
- * (3 sigma_t)), |rho| <= 2/3 so that L >= 0 at grazing exit; the odd term
- * leaves the escaped power unchanged. Marched like light rays, they
+ * the power per unit mu ~ mu (1 + 3 mu / 2): the directions' law. Where the
+ * fluence varies along the surface (down a wall from a lit top face, around
+ * a sphere from its lit side) the light leaves leaning that way, at grazing
+ * angles by more than P1's linear tilt 3 J_t . w can follow; so the rays'
+ * powers take the radiance the view pass would see leaving along each one,
+ * L(w) = int sigma_s phi / 4 pi exp(-tau) ds over the path back into the
+ * medium (ExitRadiance, with the fluence of the light that escaped), over
+ * its Eddington pdf, each site's powers normalised to its escaped power: the
+ * lattice says how much leaves where, the fluence which way. For the
+ * diffusion limit's phi ~ 1 + 3 sigma_t d / 2 (d the depth) that radiance is
+ * Eddington's law itself. Marched like light rays, they
  * reach the ground plane, other objects and concave parts of the same object.
  */
 #ifndef rsEscapeRays_h
@@ -58,24 +63,27 @@ double EddingtonCosine(double u);
  * inside `box`. With a ground plane (`plane`, enabled) the points behind it
  * are vacuum (GridPlaneHeight) and a start behind or on it moves just in front
  * of it along its normal. With `fluence` (3 per point: the multiply scattered
- * fluence of the light that escaped) the rays' powers of a site with n = 1
- * follow the tilted law (TangentialFluxRatio). Deterministic for a given
- * seed; each site's powers sum exactly to its escaped power.
+ * fluence of the light that escaped) the powers of a site with n = 1 follow
+ * ExitRadiance (see the file comment; a refracting site's light has been
+ * refracted by the lattice's index step and keeps equal shares).
+ * Deterministic for a given seed, whatever the number of threads; each site's
+ * powers sum exactly to its escaped power.
  */
 RaySet GenerateEscapeRays(const MaterialVolume& m, const std::vector<double>& escaped,
   int raysPerSite, double haloSpacings, const Box& box, std::uint64_t seed,
   const GroundPlane* plane = nullptr, const std::vector<double>* fluence = nullptr);
 
 /**
- * rho = J_t / J_n of channel c at the surface point (x, y, z) with outward
- * normal n (see the file comment): minus 2 / (3 sigma_t phi) times the part
- * of the fluence gradient across n, the gradient taken from the medium's
- * points only (central differences where both neighbours along an axis are
- * medium, one-sided where one is), its length clamped to 2/3; 0 where phi or
- * sigma_t is 0. `fluence` holds 3 values per grid point (any units).
+ * The radiance (per channel) leaving towards w from the point o outside the
+ * medium, as the view pass estimates it from a fluence: L = int sigma_s phi /
+ * 4 pi exp(-tau) ds along the ray from o back along -w, sigma_s, sigma_t and
+ * phi interpolated trilinearly (points behind `cut` count as vacuum), by the
+ * midpoint rule on steps of the smallest spacing, until the ray leaves the
+ * grid or tau > 10 in every channel. `fluence` holds 3 values per grid
+ * point; L is in its units times sigma_s per steradian.
  */
-glm::dvec3 TangentialFluxRatio(const MaterialVolume& m, const std::vector<double>& fluence, int x,
-  int y, int z, int c, const glm::dvec3& n, const GridPlaneHeight* cut = nullptr);
+glm::dvec3 ExitRadiance(const MaterialVolume& m, const std::vector<double>& fluence,
+  const glm::dvec3& o, const glm::dvec3& w, const GridPlaneHeight* cut = nullptr);
 
 }
 

@@ -110,80 +110,97 @@ int TestEscapeRays(int, char*[])
     std::snprintf(what, sizeof(what), "escape rays carry (%.12f, %.12f, %.12f) of (0.3, 0.2, 0.1)",
       total.x, total.y, total.z);
     ok &= Report(glm::length(total - glm::dvec3(0.3, 0.2, 0.1)) < 1e-12, what);
-
-    // 2b. The exit law tilted by the flux along the face. The fluence
-    // phi = (1 + 0.1 x) (1 + 0.3 (4 - z)) (x, z in spacings) grows along +x
-    // and into the medium; channel c has sigma_t = 1, 2, 4. At the face the
-    // normal part of the gradient is not flux along it, and the central
-    // difference of a linear phi is exact: rho = -2 (0.1 / h) / (3 sigma_t
-    // 1.4) x-hat.
-    std::vector<float> ssTilt(ss);
-    for (std::size_t i = 0; i < ssTilt.size(); i += 3)
+  }
+  // 2b. The exit law from the fluence (ExitRadiance) against its closed form.
+  // A half-space of sigma_s = sigma_t = 2 on a fine grid (h = 0.05, sigma_t h
+  // = 0.1; its points z <= zTop, the trilinear rim falls to vacuum at zTop + h,
+  // the surface at zs = zTop + h / 2) with the fluence phi = (1 + 3 sigma_t d
+  // / 2)(1 + kappa x) (d = zs - z, defined at every point). Along w =
+  // (sin t, 0, cos t) from o = (0, 0, zTop + h), the ray crosses the surface
+  // at xc = -(h / 2) tan t and
+  //   L = sigma_s / (4 pi sigma_t) [(1 + kappa xc)(1 + 3 mu / 2)
+  //       - kappa sin t (1 + 3 mu) / sigma_t],
+  // Eddington's law for kappa = 0. The rim and the midpoint steps differ from
+  // the sharp surface at second order, (sigma_t h)^2 = 1%: within 2%.
+  {
+    const double h = 0.05, sigma = 2.0;
+    const int nx = 241, ny = 3, nz = 121, zTop = 110;
+    const double zs = zTop * h + 0.5 * h;
+    std::vector<float> ss(3 * static_cast<std::size_t>(nx) * ny * nz, 0.0f), sa(ss.size(), 0.0f);
+    rs::MaterialVolume m;
+    m.grid.dims = { { nx, ny, nz } };
+    m.grid.spacing = glm::dvec3(h);
+    m.grid.origin = glm::dvec3(-(nx - 1) / 2 * h, -h, 0.0);
+    m.sigma_s = ss.data();
+    m.sigma_a = sa.data();
+    double worst = 0.0;
+    for (double kappa : { 0.0, 0.5 })
     {
-      ssTilt[i + 1] *= 2.0f;
-      ssTilt[i + 2] *= 4.0f;
+      std::vector<double> phi(ss.size(), 0.0);
+      for (int z = 0; z < nz; ++z)
+        for (int y = 0; y < ny; ++y)
+          for (int x = 0; x < nx; ++x)
+          {
+            const std::size_t i = x + nx * (y + static_cast<std::size_t>(ny) * z);
+            const glm::dvec3 p = m.grid.origin + glm::dvec3(x, y, z) * h;
+            for (int c = 0; c < 3; ++c)
+            {
+              ss[3 * i + c] = z <= zTop ? static_cast<float>(sigma) : 0.0f;
+              phi[3 * i + c] = (1.0 + 1.5 * sigma * (zs - p.z)) * (1.0 + kappa * p.x);
+            }
+          }
+      for (double degrees : { 0.0, 45.0, -45.0, 75.0, -75.0 })
+      {
+        const double t = degrees * 3.14159265358979323846 / 180.0, mu = std::cos(t);
+        const glm::dvec3 w(std::sin(t), 0.0, mu), o(0.0, 0.0, zTop * h + h);
+        const double xc = -0.5 * h * std::tan(t);
+        const double expected = sigma / (4.0 * 3.14159265358979323846 * sigma) *
+          ((1.0 + kappa * xc) * (1.0 + 1.5 * mu) - kappa * std::sin(t) * (1.0 + 3.0 * mu) / sigma);
+        const glm::dvec3 L = rs::ExitRadiance(m, phi, o, w);
+        const double err = std::abs(L.x / expected - 1.0);
+        worst = std::max(worst, err);
+        std::snprintf(what, sizeof(what),
+          "exit radiance, kappa %.1f, %+.0f degrees: %.6f, closed form %.6f (%.2e, <= 2e-2)", kappa,
+          degrees, L.x, expected, err);
+        ok &= Report(err <= 2e-2 && L.x == L.y && L.y == L.z, what);
+      }
     }
-    rs::MaterialVolume tilt = m;
-    tilt.sigma_s = ssTilt.data();
-    std::vector<double> phi(ss.size(), 0.0);
-    for (int z = 0; z <= 4; ++z)
-      for (int y = 0; y < n; ++y)
-        for (int x = 0; x < n; ++x)
+    // Rays from the face's site with that fluence (kappa = 0.5): they lean
+    // along the flux -grad phi (towards -x), and each channel's powers sum to
+    // the site's escaped power.
+    std::vector<double> phi(ss.size(), 0.0), escaped(ss.size(), 0.0);
+    for (int z = 0; z < nz; ++z)
+      for (int y = 0; y < ny; ++y)
+        for (int x = 0; x < nx; ++x)
         {
-          const std::size_t i = x + n * (y + static_cast<std::size_t>(n) * z);
+          const std::size_t i = x + nx * (y + static_cast<std::size_t>(ny) * z);
+          const glm::dvec3 p = m.grid.origin + glm::dvec3(x, y, z) * h;
           for (int c = 0; c < 3; ++c)
           {
-            phi[3 * i + c] = (1.0 + 0.1 * x) * (1.0 + 0.3 * (4 - z));
+            phi[3 * i + c] = (1.0 + 1.5 * sigma * (zs - p.z)) * (1.0 + 0.5 * p.x);
           }
         }
-    const double sigmaT[3] = { 1.0, 2.0, 4.0 };
-    double worst = 0.0;
-    glm::dvec3 rho[3];
-    for (int c = 0; c < 3; ++c)
+    const std::size_t site = (nx - 1) / 2 + nx * (1 + static_cast<std::size_t>(ny) * zTop);
+    escaped[3 * site] = 0.3;
+    escaped[3 * site + 1] = 0.2;
+    escaped[3 * site + 2] = 0.1;
+    rs::Box box{ glm::dvec3(-100.0), glm::dvec3(100.0) };
+    const rs::RaySet rays = rs::GenerateEscapeRays(m, escaped, 256, 3.0, box, 5, nullptr, &phi);
+    const rs::RaySet plain = rs::GenerateEscapeRays(m, escaped, 256, 3.0, box, 5);
+    glm::dvec3 sum(0.0);
+    double lean = 0.0;
+    for (std::size_t k = 0; k < rays.size() && k < plain.size(); ++k)
     {
-      rho[c] = rs::TangentialFluxRatio(tilt, phi, 4, 4, 4, c, normal);
-      const glm::dvec3 expected(-2.0 * (0.1 / 0.5) / (3.0 * sigmaT[c] * 1.4), 0.0, 0.0);
-      worst = std::max(worst, glm::length(rho[c] - expected));
+      sum += rays.powers[k];
+      lean += rays.powers[k].x * rays.directions[k].x - plain.powers[k].x * plain.directions[k].x;
     }
+    lean /= sum.x;
     std::snprintf(what, sizeof(what),
-      "tangential flux ratio rho = J_t / J_n: x components %.6f, %.6f, %.6f, worst error %.1e "
-      "(<= 1e-12)",
-      rho[0].x, rho[1].x, rho[2].x, worst);
-    ok &= Report(worst <= 1e-12, what);
-    // A steep gradient is clamped to |rho| = 2/3, where L stays >= 0 at grazing exit.
-    std::vector<double> steep(phi);
-    steep[3 * (5 + n * (4 + static_cast<std::size_t>(n) * 4))] *= 100.0;
-    const double clamped = glm::length(rs::TangentialFluxRatio(tilt, steep, 4, 4, 4, 0, normal));
-    std::snprintf(what, sizeof(what), "a steep gradient's |rho| %.12f is clamped to 2/3", clamped);
-    ok &= Report(std::abs(clamped - 2.0 / 3.0) < 1e-12, what);
-    // The rays' powers follow L ~ 2 + 3 mu + 3 rho . w: the power-weighted
-    // mean of w . rho-hat is int mu L (w . rho-hat) / int mu L = 3 |rho| / 16,
-    // and each channel's powers still sum to the escaped power.
-    const int K = 4096;
-    // The same seed without the fluence gives the same directions with equal
-    // powers: their mean w.x (the strata's residual, about 1e-4) is taken off.
-    const rs::RaySet tilted = rs::GenerateEscapeRays(tilt, escaped, K, 3.0, box, 11, nullptr, &phi);
-    const rs::RaySet plain = rs::GenerateEscapeRays(tilt, escaped, K, 3.0, box, 11);
-    glm::dvec3 sum(0.0), lean(0.0);
-    for (std::size_t k = 0; k < tilted.size() && k < plain.size(); ++k)
-    {
-      sum += tilted.powers[k];
-      lean += tilted.powers[k] * tilted.directions[k].x - plain.powers[k] * plain.directions[k].x;
-    }
-    double worstLean = 0.0;
-    for (int c = 0; c < 3; ++c)
-    {
-      const double expected = -3.0 * glm::length(rho[c]) / 16.0;
-      worstLean = std::max(worstLean, std::abs(lean[c] / sum[c] / expected - 1.0));
-    }
-    std::snprintf(what, sizeof(what),
-      "tilted exit law: mean w.x %.5f, %.5f, %.5f against -3 |rho| / 16 = %.5f, %.5f, %.5f "
-      "(worst %.2e, <= 1e-2); powers sum to the escaped power (%.1e)",
-      lean.x / sum.x, lean.y / sum.y, lean.z / sum.z, -3.0 * glm::length(rho[0]) / 16.0,
-      -3.0 * glm::length(rho[1]) / 16.0, -3.0 * glm::length(rho[2]) / 16.0, worstLean,
-      glm::length(sum - glm::dvec3(0.3, 0.2, 0.1)));
-    ok &= Report(tilted.size() == static_cast<std::size_t>(K) && worstLean <= 1e-2 &&
-        glm::length(sum - glm::dvec3(0.3, 0.2, 0.1)) < 1e-12,
+      "rays with the fluence's exit law: mean w.x %+.4f less the untilted rays' (< 0: along the "
+      "flux), powers sum to the escaped power (%.1e)",
+      lean, glm::length(sum - glm::dvec3(0.3, 0.2, 0.1)));
+    ok &= Report(
+      rays.size() == 256 && lean < 0.0 && glm::length(sum - glm::dvec3(0.3, 0.2, 0.1)) < 1e-12,
       what);
   }
   // 3. Floor rays: one lit texel under a box.

@@ -10,7 +10,7 @@
 //    spot light from below lights only sphere A (its cone ends 0.1 short of
 //    sphere B). Asserted: the power scattered in sphere B, sum sigma_s phi V
 //    over its points, within 10% of the reference photons' (the target;
-//    measured 0.965, 0.898 with the untilted exit law), sphere A's within
+//    measured 0.964, 0.898 with Eddington's exit law alone), sphere A's within
 //    10%, the energy budget closes to
 //    1e-5 (bookkeeping), and without the escape rays (DiffuseBounces 0)
 //    sphere B scatters less than a tenth of the reference's (what the

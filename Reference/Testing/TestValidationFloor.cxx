@@ -33,12 +33,12 @@
 //    the plane the cut cube read 1.5% more scattered power and 0.9% more on
 //    the floor (its diffuse light spread below the plane and came back).
 //    Printed, not asserted: the image against the reference renderer's path
-//    tracing and the floor in the cube's shadow (measured 0.061 / 1.009 and
-//    0.72: low-order light leaves the unlit wall at grazing angles, more
-//    than the escape rays' P1 exit law gives, and the lattice holds the
-//    light scattered near the cube's surface too long,
-//    Documentation/lattice-boltzmann.md, section "Diffuse light that leaves
-//    the medium"). The energy budget closes to 1e-5 (bookkeeping).
+//    tracing and the floor in the cube's shadow (measured 0.061 / 1.011 and
+//    0.82: the lattice lets too little of the low-order light near the lit
+//    face's edge out through the unlit wall, and holds the light scattered
+//    near the cube's surface too long, Documentation/lattice-boltzmann.md,
+//    section "Diffuse light that leaves the medium"). The energy budget
+//    closes to 1e-5 (bookkeeping).
 //  - "sparse": the plane map's noise where few light rays arrive. The cube
 //    with sigma_a = 10 over the floor at z = -1: the sun's rays through its
 //    core keep 1e-5 of their power, below the marching's Russian roulette
