@@ -133,10 +133,10 @@ int TestEscapeRays(int, char*[])
     m.grid.origin = glm::dvec3(-(nx - 1) / 2 * h, -h, 0.0);
     m.sigma_s = ss.data();
     m.sigma_a = sa.data();
-    double worst = 0.0;
-    for (double kappa : { 0.0, 0.5 })
+    // The medium's coefficients and phi for a given kappa, at every point.
+    auto fill = [&](double kappa, std::vector<double>& phi)
     {
-      std::vector<double> phi(ss.size(), 0.0);
+      phi.assign(ss.size(), 0.0);
       for (int z = 0; z < nz; ++z)
         for (int y = 0; y < ny; ++y)
           for (int x = 0; x < nx; ++x)
@@ -149,6 +149,11 @@ int TestEscapeRays(int, char*[])
               phi[3 * i + c] = (1.0 + 1.5 * sigma * (zs - p.z)) * (1.0 + kappa * p.x);
             }
           }
+    };
+    std::vector<double> phi;
+    for (double kappa : { 0.0, 0.5 })
+    {
+      fill(kappa, phi);
       for (double degrees : { 0.0, 45.0, -45.0, 75.0, -75.0 })
       {
         const double t = degrees * 3.14159265358979323846 / 180.0, mu = std::cos(t);
@@ -158,7 +163,6 @@ int TestEscapeRays(int, char*[])
           ((1.0 + kappa * xc) * (1.0 + 1.5 * mu) - kappa * std::sin(t) * (1.0 + 3.0 * mu) / sigma);
         const glm::dvec3 L = rs::ExitRadiance(m, phi, o, w);
         const double err = std::abs(L.x / expected - 1.0);
-        worst = std::max(worst, err);
         std::snprintf(what, sizeof(what),
           "exit radiance, kappa %.1f, %+.0f degrees: %.6f, closed form %.6f (%.2e, <= 2e-2)", kappa,
           degrees, L.x, expected, err);
@@ -168,18 +172,8 @@ int TestEscapeRays(int, char*[])
     // Rays from the face's site with that fluence (kappa = 0.5): they lean
     // along the flux -grad phi (towards -x), and each channel's powers sum to
     // the site's escaped power.
-    std::vector<double> phi(ss.size(), 0.0), escaped(ss.size(), 0.0);
-    for (int z = 0; z < nz; ++z)
-      for (int y = 0; y < ny; ++y)
-        for (int x = 0; x < nx; ++x)
-        {
-          const std::size_t i = x + nx * (y + static_cast<std::size_t>(ny) * z);
-          const glm::dvec3 p = m.grid.origin + glm::dvec3(x, y, z) * h;
-          for (int c = 0; c < 3; ++c)
-          {
-            phi[3 * i + c] = (1.0 + 1.5 * sigma * (zs - p.z)) * (1.0 + 0.5 * p.x);
-          }
-        }
+    std::vector<double> escaped(ss.size(), 0.0);
+    fill(0.5, phi);
     const std::size_t site = (nx - 1) / 2 + nx * (1 + static_cast<std::size_t>(ny) * zTop);
     escaped[3 * site] = 0.3;
     escaped[3 * site + 1] = 0.2;
