@@ -98,11 +98,11 @@ glm::dvec3 MediumNormal(const MaterialVolume& m, int x, int y, int z, const Grid
 
 //------------------------------------------------------------------------------
 glm::dvec3 ExitRadiance(const MaterialVolume& m, const std::vector<double>& fluence,
-  const glm::dvec3& o, const glm::dvec3& w, const GridPlaneHeight* cut)
+  const glm::dvec3& o, const glm::dvec3& w, const GridPlaneHeight* cut, int maxSteps)
 {
   const Grid& g = m.grid;
   const double step = std::min(g.spacing.x, std::min(g.spacing.y, g.spacing.z));
-  const int steps = 4 * std::max(g.dims[0], std::max(g.dims[1], g.dims[2]));
+  const int steps = std::min(maxSteps, 4 * std::max(g.dims[0], std::max(g.dims[1], g.dims[2])));
   glm::dvec3 tau(0.0), L(0.0);
   for (int k = 0; k < steps; ++k)
   {
@@ -262,7 +262,8 @@ RaySet GenerateEscapeRays(const MaterialVolume& m, const std::vector<double>& es
         const std::size_t j = site.first + k;
         const double mu = glm::dot(rays.directions[j], site.n);
         weight[k] =
-          ExitRadiance(m, *fluence, rays.origins[j], rays.directions[j], cutp) / (2.0 + 3.0 * mu);
+          ExitRadiance(m, *fluence, rays.origins[j], rays.directions[j], cutp, ExitRadianceSteps) /
+          (2.0 + 3.0 * mu);
         sum += weight[k];
       }
       for (int k = 0; k < K; ++k)

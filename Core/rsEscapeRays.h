@@ -79,11 +79,21 @@ RaySet GenerateEscapeRays(const MaterialVolume& m, const std::vector<double>& es
  * 4 pi exp(-tau) ds along the ray from o back along -w, sigma_s, sigma_t and
  * phi interpolated trilinearly (points behind `cut` count as vacuum), by the
  * midpoint rule on steps of the smallest spacing, until the ray leaves the
- * grid or tau > 10 in every channel. `fluence` holds 3 values per grid
- * point; L is in its units times sigma_s per steradian.
+ * grid, tau > 10 in every channel or after `maxSteps` steps. `fluence` holds
+ * 3 values per grid point; L is in its units times sigma_s per steradian.
  */
 glm::dvec3 ExitRadiance(const MaterialVolume& m, const std::vector<double>& fluence,
-  const glm::dvec3& o, const glm::dvec3& w, const GridPlaneHeight* cut = nullptr);
+  const glm::dvec3& o, const glm::dvec3& w, const GridPlaneHeight* cut = nullptr,
+  int maxSteps = 1 << 30);
+
+/**
+ * The steps of ExitRadiance for the escape rays' powers: 16 spacings, tau = 8
+ * at sigma_t h = 0.5 (e^-8 of the integral left out). In thinner media the
+ * powers follow the 16 spacings nearest the surface; the lattice's escaped
+ * power per site is kept either way. Uncapped, the 64^3 cloud_spot image
+ * took 1.8 times as long.
+ */
+constexpr int ExitRadianceSteps = 16;
 
 }
 
