@@ -45,6 +45,7 @@ struct LatticeStats
 {
   std::uint64_t iterations = 0;   //!< LBL steps run
   std::uint64_t launches = 0;     //!< convergence checks (one per launch of stepsPerLaunch steps)
+  std::uint64_t sites = 0;        //!< sites each step updates (the medium's, in front of the plane)
   double remainingFraction = 0.0; //!< estimated fluence still to come / accumulated
   bool converged = false;         //!< reached convergenceThreshold before maxIterations
   double seconds = 0.0;           //!< lattice kernels (device time)

@@ -8,7 +8,7 @@
 # rsDeviceTypes.h.
 include("${PROJECT_SOURCE_DIR}/cmake/rsEncodeKernel.cmake")
 set(rs_kernel_sources)
-foreach (file IN ITEMS rsDeviceTypes.h rsCommon.cl rsInit.cl rsMarch.cl rsView.cl rsLattice.cl)
+foreach (file IN ITEMS rsDeviceTypes.h rsCommon.cl rsInit.cl rsMarch.cl rsView.cl rsLattice.cl rsProbe.cl)
   get_filename_component(kernel "${file}" NAME_WE)
   rs_encode_kernel(
     INPUT         "Kernels/${file}"
@@ -22,6 +22,8 @@ target_include_directories(RefractiveScatteringKernels
   PUBLIC "${CMAKE_CURRENT_BINARY_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/Kernels")
 
 add_library(RefractiveScatteringDevice STATIC
+  rsBandwidthProbe.cxx
+  rsBandwidthProbe.h
   rsCLBuffer.h
   rsCLContext.cxx
   rsCLContext.h

@@ -240,6 +240,7 @@ void LatticePass::SetupMonitor(const MaterialVolume& m)
     }
   }
   this->nSites = static_cast<int>(monitored.size());
+  this->mediumSites = scattering;
   this->sites =
     CLBuffer<cl_int>(this->Context, "sites", std::max<std::size_t>(monitored.size(), 1));
   if (!monitored.empty())
@@ -481,6 +482,7 @@ void LatticePass::Finish(const Grid& g, double powerNorm, TransportResult& resul
   q.finish();
   const std::size_t n = this->count;
   result.lattice.iterations = this->steps;
+  result.lattice.sites = this->mediumSites;
   for (const auto& e : this->events)
   {
     result.lattice.seconds += EventSeconds(e);

@@ -127,6 +127,7 @@ private:
   cl::Event injectDone[2];
   std::vector<cl::Event> events; // for the device time
   int nSites = 0;
+  std::uint64_t mediumSites = 0; // sites the kernels update (sigma_t > 0, in front of the plane)
   static constexpr int MonitorGroups = 16;
   static constexpr int MonitorLocal = 64;
 };

@@ -75,6 +75,7 @@ void AddStatistics(vtkFieldData* fd, const rs::TransportResult& result)
   fd->AddArray(FieldScalar("LatticeConverged", result.lattice.converged ? 1.0 : 0.0));
   fd->AddArray(FieldScalar("DiffuseBounces", static_cast<double>(result.lattice.bounces)));
   fd->AddArray(FieldScalar("LatticeSeconds", result.lattice.seconds));
+  fd->AddArray(FieldScalar("LatticeSites", static_cast<double>(result.lattice.sites)));
 }
 
 /**

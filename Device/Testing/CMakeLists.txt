@@ -12,7 +12,8 @@ set(device_tests
   TestLatticeMilne.cxx
   TestViewPass.cxx
   TestRegressionBaseline.cxx
-  TestDeviceTypesLayout.cxx)
+  TestDeviceTypesLayout.cxx
+  TestBandwidthProbe.cxx)
 create_test_sourcelist(device_test_sources RefractiveScatteringDeviceTests.cxx ${device_tests})
 add_executable(RefractiveScatteringDeviceTests ${device_test_sources} rsLatticeTestUtilities.h)
 # The layout test builds its own kernel against rsDeviceTypes.h with CLContext.
