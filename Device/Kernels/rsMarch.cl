@@ -361,7 +361,8 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
     const float3 dir = normalize(v);
     float3 x1;
     int bend = 0;
-    if (!rs_skip_empty(x, dir, c, cd, bd, s, brick_occ, cell_occ, &x1))
+    const int empty = rs_skip_empty(x, dir, c, cd, bd, s, brick_occ, cell_occ, &x1);
+    if (!empty)
     {
       /* One step of the ray equation (Eq. 2-3, second order); |x1 - x| <=
        * delta bounds the pieces per step (RS_MAX_PIECES). */
@@ -384,8 +385,14 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
         meta.w |= RS_FLAG_ENTERED;
         entered += P;
       }
-      rs_deposit_pieces(x, x1, t0, fmin(t1, tcut), inv_s, pad, dims, pd, sigma_s, sigma_a, flag,
-        &P, &absorbed, &scattered, &e, hist, &nent);
+      /* An empty cell or brick has sigma_s = sigma_a = 0 at all its corners
+       * and no flagged voxel (the flags are dilated from the medium), so its
+       * pieces would deposit exactly nothing: they are not sampled. */
+      if (!empty)
+      {
+        rs_deposit_pieces(x, x1, t0, fmin(t1, tcut), inv_s, pad, dims, pd, sigma_s, sigma_a, flag,
+          &P, &absorbed, &scattered, &e, hist, &nent);
+      }
     }
     if (cut)
     {

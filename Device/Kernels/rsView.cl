@@ -338,7 +338,8 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
         const int3 c = clamp(convert_int3(floor(up)), (int3)(0), cd.xyz - 1);
         const float3 dir = normalize(v);
         float3 x1;
-        if (!rs_skip_empty(x, dir, c, cd, bd, s, brick_occ, cell_occ, &x1))
+        const int empty = rs_skip_empty(x, dir, c, cd, bd, s, brick_occ, cell_occ, &x1);
+        if (!empty)
         {
           x1 = rs_ray_step(x, &v, grad_n, inv_s, pd); /* as for the light rays */
           ++nsteps;
@@ -346,8 +347,11 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
         /* A ground plane inside the padded box: the ray ends on it. */
         float tcut = 1.0f;
         const int cut = rs_plane_cut(x, x1, view->plane_o, view->plane_n.xyz, &tcut);
+        /* An empty cell or brick has sigma_t = 0 and S = 0 at all its corners
+         * (the occupancy is dilated from the medium), so its pieces would add
+         * exactly nothing (T *= exp(0), Lb += T * 0): they are not sampled. */
         float t0, t1;
-        if (rs_clip(x, x1, mat_lo, mat_hi, &t0, &t1) && t0 < tcut)
+        if (!empty && rs_clip(x, x1, mat_lo, mat_hi, &t0, &t1) && t0 < tcut)
         {
           t1 = fmin(t1, tcut);
           /* Pieces between the grid planes, where the trilinear fields are
