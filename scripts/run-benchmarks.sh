@@ -6,7 +6,11 @@
 # with the build before, back to back, and prints one table of times,
 # speed-ups and output differences (out/benchmarks/benchmarks.json for plots).
 #
-#   scripts/run-benchmarks.sh [--quick] [--no-before] [--before COMMIT] [--sections a,b]
+#   scripts/run-benchmarks.sh [--quick] [--no-before] [--before COMMIT] [--sections "a b,c"]
+#
+# --sections: the pvpython calls, space-separated; each runs the comma-joined
+# sections of run_benchmarks.py (light and camera share their scenes' light
+# passes).
 #
 # --quick: 32^3 scenes and small images (a smoke run). RS_OPENCL_DEVICE picks
 # the device for the probe and the plugin alike.
@@ -15,13 +19,13 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 before_commit=ea796af # the last commit before the performance work
 quick=""
 with_before=1
-sections="lattice light camera view"
+sections="lattice light,camera view"
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick="--quick" ;;
     --no-before) with_before=0 ;;
     --before) before_commit="$2"; shift ;;
-    --sections) sections="${2//,/ }"; shift ;;
+    --sections) sections="$2"; shift ;;
     *) echo "unknown argument $1" >&2; exit 2 ;;
   esac
   shift
@@ -51,7 +55,7 @@ cat "$out/probe.json"
 bench="$root/Testing/Benchmarks/run_benchmarks.py"
 for section in $sections; do
   run=(pvpython)
-  if [ "$section" = view ]; then
+  if [[ "$section" == *view* ]]; then
     run=(xvfb-run -a -s "-screen 0 1280x1024x24" pvpython)
   fi
   echo "== $section (this build)"

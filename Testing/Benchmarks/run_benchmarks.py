@@ -11,11 +11,13 @@ DIR/<label>/<case>.npy, so that scripts/run-benchmarks.sh can compare two
 builds (the ratios and output differences) with compare_benchmarks.py.
 
 Sections:
-  lattice  the lattice at 128^3 on a dense sphere (mean free path 2 voxels):
-           each mode and block size at albedo 0.95 (site-steps/s, Sequential
-           schedule so that the lattice runs alone), then steps and time to
-           converge at albedo 0.5 / 0.9 / 0.99 / 0.999 (threshold 1e-3) and the
-           error against a run converged to 1e-6;
+  lattice  the lattice on a dense sphere (mean free path 2 voxels at 128^3):
+           each mode and block size at albedo 0.95 on 128^3 (site-steps/s over
+           64 steps, Sequential schedule so that the lattice runs alone), then
+           steps and time to converge at albedo 0.5 / 0.9 / 0.99 / 0.999
+           (threshold 1e-3) and the error against a run converged to 1e-6, on
+           --sweep-n^3 (default 64: at 128^3 the 1e-6 runs alone take longer
+           than the benchmark's 10 minutes today);
   light    the light pass after a light change (the key light moved by 2
            degrees), 64^3 and 128^3: translucent sphere (albedo 0.95, n = 1),
            the sphere holding a Luneburg lens, a noise cloud under a spot light;
@@ -52,6 +54,8 @@ args.add_argument("--out", required=True)
 args.add_argument("--label", default="current")
 args.add_argument("--quick", action="store_true")
 args.add_argument("--sections", default="lattice,light,camera,view")
+args.add_argument("--sweep-n", type=int, default=64,
+                  help="grid of the albedo sweep (the rates are measured at 128^3)")
 opts = args.parse_args()
 sections = set(opts.sections.split(","))
 simple.LoadPlugin(opts.plugin, remote=False, ns=globals())
@@ -59,6 +63,8 @@ os.makedirs(os.path.join(opts.out, opts.label), exist_ok=True)
 
 SIZES = [32] if opts.quick else [64, 128]
 LATTICE_N = 32 if opts.quick else 128
+SWEEP_N = 32 if opts.quick else opts.sweep_n
+RATE_STEPS = 64  # steps of the rate runs (a rate needs no convergence)
 IMAGES = [(64, 64), (96, 72)] if opts.quick else [(256, 256), (512, 512), (800, 600), (1024, 1024)]
 ALBEDOS = [0.5, 0.9, 0.99, 0.999]
 records = []
@@ -174,15 +180,15 @@ def lattice_run(N, albedo, threshold, lattice=0, block=4, save_as=None, max_iter
 
 if "lattice" in sections:
     for lattice, block in ((0, 2), (0, 4), (0, 8), (1, 4)):
-        rec, _ = lattice_run(LATTICE_N, 0.95, 1e-3, lattice, block)
+        rec, _ = lattice_run(LATTICE_N, 0.95, 1e-3, lattice, block, max_iterations=RATE_STEPS)
         rec["case"] = "lattice-%s-b%d" % (rec["mode"], block)
         records.append(rec)
         log("%-24s steps %5d  %.3e site-steps/s  lattice %.2f s" % (
             rec["case"], rec["steps"], rec["site_steps_per_second"], rec["lattice_seconds"]))
     for albedo in ALBEDOS:
         name = "lattice-albedo-%g" % albedo
-        rec, phi = lattice_run(LATTICE_N, albedo, 1e-3, save_as=name)
-        tight, phi_ref = lattice_run(LATTICE_N, albedo, 1e-6, max_iterations=100000)
+        rec, phi = lattice_run(SWEEP_N, albedo, 1e-3, save_as=name)
+        tight, phi_ref = lattice_run(SWEEP_N, albedo, 1e-6, max_iterations=100000)
         rec["case"] = name
         rec["reference_steps"] = tight["steps"]
         rec["reference_converged"] = tight["converged"]
