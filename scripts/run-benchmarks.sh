@@ -6,23 +6,26 @@
 # with the build before, back to back, and prints one table of times,
 # speed-ups and output differences (out/benchmarks/benchmarks.json for plots).
 #
-#   scripts/run-benchmarks.sh [--quick] [--no-before] [--before COMMIT] [--sections "a b,c"]
+#   scripts/run-benchmarks.sh [--quick | --full] [--no-before] [--before COMMIT] [--sections "a b,c"]
 #
 # --sections: the pvpython calls, space-separated; each runs the comma-joined
 # sections of run_benchmarks.py (light and camera share their scenes' light
 # passes).
 #
-# --quick: 32^3 scenes and small images (a smoke run). RS_OPENCL_DEVICE picks
+# --quick: 32^3 scenes and small images (a smoke run). --full: the lens and
+# the cloud at 128^3 too (about 30 minutes today). RS_OPENCL_DEVICE picks
 # the device for the probe and the plugin alike.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 before_commit=ea796af # the last commit before the performance work
 quick=""
+full=""
 with_before=1
 sections="lattice light,camera view"
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick="--quick" ;;
+    --full) full="--full" ;;
     --no-before) with_before=0 ;;
     --before) before_commit="$2"; shift ;;
     --sections) sections="$2"; shift ;;
@@ -59,10 +62,10 @@ for section in $sections; do
     run=(xvfb-run -a -s "-screen 0 1280x1024x24" pvpython)
   fi
   echo "== $section (this build)"
-  "${run[@]}" "$bench" --plugin "$current" --out "$out" --label current $quick --sections "$section"
+  "${run[@]}" "$bench" --plugin "$current" --out "$out" --label current $quick $full --sections "$section"
   if [ "$with_before" = 1 ]; then
     echo "== $section (before: $sha)"
-    "${run[@]}" "$bench" --plugin "$before" --out "$out" --label before $quick --sections "$section"
+    "${run[@]}" "$bench" --plugin "$before" --out "$out" --label before $quick $full --no-reference --sections "$section"
   fi
 done
 pvpython "$root/Testing/Benchmarks/compare_benchmarks.py" "$out"

@@ -15,7 +15,8 @@ Sections:
            each mode and block size at albedo 0.95 on 128^3 (site-steps/s over
            64 steps, Sequential schedule so that the lattice runs alone), then
            steps and time to converge at albedo 0.5 / 0.9 / 0.99 / 0.999
-           (threshold 1e-3) and the error against a run converged to 1e-6, on
+           (threshold 1e-3) and the error against a run converged to 1e-6
+           (DiffuseBounces 0: the lattice's own convergence), on
            --sweep-n^3 (default 64: at 128^3 the 1e-6 runs alone take longer
            than the benchmark's 10 minutes today);
   light    the light pass after a light change (the key light moved by 2
@@ -53,6 +54,10 @@ args.add_argument("--plugin", required=True)
 args.add_argument("--out", required=True)
 args.add_argument("--label", default="current")
 args.add_argument("--quick", action="store_true")
+args.add_argument("--full", action="store_true",
+                  help="the light and camera sections on all three scenes at 128^3 too")
+args.add_argument("--no-reference", action="store_true",
+                  help="no 1e-6 reference runs in the albedo sweep")
 args.add_argument("--sections", default="lattice,light,camera,view")
 args.add_argument("--sweep-n", type=int, default=64,
                   help="grid of the albedo sweep (the rates are measured at 128^3)")
@@ -62,6 +67,14 @@ simple.LoadPlugin(opts.plugin, remote=False, ns=globals())
 os.makedirs(os.path.join(opts.out, opts.label), exist_ok=True)
 
 SIZES = [32] if opts.quick else [64, 128]
+SCENES = ("sphere", "lens", "cloud")
+
+
+def scenes_at(N):
+    """The scenes of the light and camera sections at N^3: at 128^3 only the
+    sphere unless --full (the lens and the cloud at 128^3 alone take longer
+    than the benchmark's 10 minutes with the code before the performance work)."""
+    return SCENES if (N < 128 or opts.full) else SCENES[:1]
 LATTICE_N = 32 if opts.quick else 128
 SWEEP_N = 32 if opts.quick else opts.sweep_n
 RATE_STEPS = 64  # steps of the rate runs (a rate needs no convergence)
@@ -157,6 +170,9 @@ def lattice_run(N, albedo, threshold, lattice=0, block=4, save_as=None, max_iter
     f.GroundPlane = 0
     f.RenderImage = 0
     f.Schedule = 1  # Sequential: the lattice runs alone, so its kernel time is its own
+    # The lattice alone: the escape rays' bounces stop by the threshold too, and
+    # their Monte Carlo deposits would dominate the error against 1e-6.
+    f.DiffuseBounces = 0
     f.Lattice = lattice
     f.BlockSize = block
     f.ConvergenceThreshold = threshold
@@ -188,12 +204,15 @@ if "lattice" in sections:
     for albedo in ALBEDOS:
         name = "lattice-albedo-%g" % albedo
         rec, phi = lattice_run(SWEEP_N, albedo, 1e-3, save_as=name)
-        tight, phi_ref = lattice_run(SWEEP_N, albedo, 1e-6, max_iterations=100000)
         rec["case"] = name
+        records.append(rec)
+        if opts.no_reference:
+            log("%-24s steps %5d  lattice %.2f s" % (name, rec["steps"], rec["lattice_seconds"]))
+            continue
+        tight, phi_ref = lattice_run(SWEEP_N, albedo, 1e-6, max_iterations=100000)
         rec["reference_steps"] = tight["steps"]
         rec["reference_converged"] = tight["converged"]
         rec["error_vs_1e-6"] = float(np.linalg.norm(phi - phi_ref) / max(np.linalg.norm(phi_ref), 1e-30))
-        records.append(rec)
         log("%-24s steps %5d (1e-6: %5d)  lattice %.2f s  error vs 1e-6 %.2e" % (
             name, rec["steps"], tight["steps"], rec["lattice_seconds"], rec["error_vs_1e-6"]))
 
@@ -201,7 +220,7 @@ if "lattice" in sections:
 
 if sections & {"light", "camera"}:
     for N in SIZES:
-        for name in ("sphere", "lens", "cloud"):
+        for name in scenes_at(N):
             source, light = scene_input(name, N)
             f = RefractiveScattering(Input=source)
             for k, v in light.items():
