@@ -7,6 +7,7 @@
 #ifndef rsResults_h
 #define rsResults_h
 
+#include "rsSettings.h"
 #include "rsView.h"
 
 #include <cstdint>
@@ -73,6 +74,9 @@ struct TransportResult
   double raySetupSeconds = 0.0; //!< launching the rays on the host
   double totalSeconds = 0.0;    //!< wall clock of the run
   std::string deviceName;
+  //! the lattice mode and schedule that ran (TransportSettings' Automatic resolved)
+  TransportSettings::LatticeMode latticeMode = TransportSettings::LatticeMode::Blocked;
+  TransportSettings::Schedule schedule = TransportSettings::Schedule::Concurrent;
 };
 
 /** Progress in [0, 1]; return false to abort the run. */

@@ -26,6 +26,51 @@ int SmoothingPadding(double gradientSmoothing)
 }
 
 //------------------------------------------------------------------------------
+TransportSettings ResolveAutomatic(const TransportSettings& settings, bool cpuDevice)
+{
+  TransportSettings s = settings;
+  if (s.lattice == TransportSettings::LatticeMode::Automatic)
+  {
+    s.lattice =
+      cpuDevice ? TransportSettings::LatticeMode::Global : TransportSettings::LatticeMode::Blocked;
+  }
+  if (s.schedule == TransportSettings::Schedule::Automatic)
+  {
+    s.schedule =
+      cpuDevice ? TransportSettings::Schedule::Sequential : TransportSettings::Schedule::Concurrent;
+  }
+  return s;
+}
+
+//------------------------------------------------------------------------------
+const char* LatticeModeName(TransportSettings::LatticeMode mode)
+{
+  switch (mode)
+  {
+    case TransportSettings::LatticeMode::Blocked:
+      return "Blocked";
+    case TransportSettings::LatticeMode::Global:
+      return "Global";
+    default:
+      return "Automatic";
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* ScheduleName(TransportSettings::Schedule schedule)
+{
+  switch (schedule)
+  {
+    case TransportSettings::Schedule::Concurrent:
+      return "Concurrent";
+    case TransportSettings::Schedule::Sequential:
+      return "Sequential";
+    default:
+      return "Automatic";
+  }
+}
+
+//------------------------------------------------------------------------------
 std::string ValidateSettings(const TransportSettings& s)
 {
   if (s.rayHistoryLength < 1 || s.rayHistoryLength > 4096)

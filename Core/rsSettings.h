@@ -31,17 +31,19 @@ struct TransportSettings
   // Multiple scattering (lattice-Boltzmann lighting, Documentation/lattice-boltzmann.md).
   enum class LatticeMode
   {
-    Blocked, //!< b^3 blocks in local memory with interface buffers (the paper's)
-    Global   //!< one unblocked lattice over the volume (the reference)
+    Blocked,  //!< b^3 blocks in local memory with interface buffers (the paper's)
+    Global,   //!< one unblocked lattice over the volume (the reference)
+    Automatic //!< Global on CPU devices, Blocked elsewhere (ResolveAutomatic)
   };
   enum class Schedule
   {
     Concurrent, //!< diffuse each marching chunk while the next one marches
-    Sequential  //!< all marching, then all diffusion
+    Sequential, //!< all marching, then all diffusion
+    Automatic   //!< Sequential on CPU devices, Concurrent elsewhere (ResolveAutomatic)
   };
   bool multipleScattering = true;
-  LatticeMode lattice = LatticeMode::Blocked;
-  Schedule schedule = Schedule::Concurrent;
+  LatticeMode lattice = LatticeMode::Automatic;
+  Schedule schedule = Schedule::Automatic;
   int blockSize = 4;                  //!< b
   int stepsPerLaunch = 8;             //!< LBL steps per launch
   double convergenceThreshold = 1e-3; //!< estimated remaining / accumulated fluence
@@ -76,6 +78,22 @@ struct TransportSettings
  * marches through, the grid's bounds grown by this many spacings.
  */
 int SmoothingPadding(double gradientSmoothing);
+
+/**
+ * `settings` with an Automatic lattice mode and schedule resolved for the
+ * device that runs them: on a CPU device the global lattice (a barrier-free
+ * kernel, where the blocked one's work-group barriers are slow, and without
+ * the blocks' interface delay, so it needs about half the steps) and the
+ * sequential schedule (faster on CPU devices, where the marching and the
+ * lattice share the same cores); elsewhere the paper's blocked lattice, run
+ * concurrently with the marching. The modes converge to the same fluence.
+ */
+TransportSettings ResolveAutomatic(const TransportSettings& settings, bool cpuDevice);
+
+/** "Blocked", "Global" or "Automatic". */
+const char* LatticeModeName(TransportSettings::LatticeMode mode);
+/** "Concurrent", "Sequential" or "Automatic". */
+const char* ScheduleName(TransportSettings::Schedule schedule);
 
 /** Checks the settings' ranges (those of the filter's clamps). */
 std::string ValidateSettings(const TransportSettings& settings);

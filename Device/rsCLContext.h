@@ -77,6 +77,8 @@ public:
   cl::CommandQueue& Queue() { return this->MarchQueue; }
   cl::CommandQueue& DiffusionQueue() { return this->LatticeQueue; }
   const std::string& DeviceName() const { return this->Name; }
+  /** Whether the device in use is a CPU (CL_DEVICE_TYPE_CPU). */
+  bool IsCpu() const { return (this->Dev.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU) != 0; }
   const std::string& DeviceKey() const { return this->Key; }
   std::uint64_t MaxAlloc() const { return this->MaxAllocBytes; }
   std::size_t MaxWorkGroup() const { return this->MaxWorkGroupSize; }

@@ -102,7 +102,7 @@ bool RunLattice(LightTransport& transport, const MaterialVolume& material,
       }
       ctx.EnsureDevice(settings.device);
       result.deviceName = ctx.DeviceName();
-      TransportSettings s = settings;
+      TransportSettings s = ResolveAutomatic(settings, ctx.IsCpu());
       s.multipleScattering = true;
       const bool global = s.lattice == TransportSettings::LatticeMode::Global;
       device::PreparedVolume vol = device::InitPass(ctx).Run(material, s,

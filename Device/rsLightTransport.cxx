@@ -268,7 +268,7 @@ const std::string& LightTransport::LastError() const
 
 //------------------------------------------------------------------------------
 bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light>& lights,
-  const TransportSettings& settings, TransportResult& result, const ProgressCallback& progress,
+  const TransportSettings& requested, TransportResult& result, const ProgressCallback& progress,
   const ChunkCallback& chunk)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -278,7 +278,7 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
   const bool ok = ctx.Guard(I.Error,
     [&]
     {
-      I.Check(settings, material);
+      I.Check(requested, material);
       if (lights.empty())
       {
         throw Failure("there are no lights");
@@ -291,8 +291,11 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
           throw Failure(err);
         }
       }
-      ctx.EnsureDevice(settings.device);
+      ctx.EnsureDevice(requested.device);
       result.deviceName = ctx.DeviceName();
+      const TransportSettings settings = ResolveAutomatic(requested, ctx.IsCpu());
+      result.latticeMode = settings.lattice;
+      result.schedule = settings.schedule;
 
       // Launch the rays (host, GLM) into the box padded by the smoothing margin.
       const auto raysStart = std::chrono::steady_clock::now();

@@ -121,6 +121,15 @@ void vtkRSFilterOutputs::WriteVolume(vtkImageData* input, const rs::TransportRes
   device->SetName("Device");
   device->InsertNextValue(result.deviceName);
   fd->AddArray(device);
+  // The lattice mode and schedule that ran (Automatic resolved for the device).
+  vtkNew<vtkStringArray> lattice;
+  lattice->SetName("LatticeMode");
+  lattice->InsertNextValue(rs::LatticeModeName(result.latticeMode));
+  fd->AddArray(lattice);
+  vtkNew<vtkStringArray> schedule;
+  schedule->SetName("Schedule");
+  schedule->InsertNextValue(rs::ScheduleName(result.schedule));
+  fd->AddArray(schedule);
   record->Write(fd);
   output->SetFieldData(fd);
   // Time-dependent inputs: the output carries the input's time.

@@ -245,12 +245,28 @@ void vtkRSFilterScene::BuildSettings(vtkRefractiveScatteringFilter* filter)
   settings.device = filter->GetDevice() ? filter->GetDevice() : "auto";
   settings.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(filter->GetRandomSeed()));
   settings.multipleScattering = filter->GetMultipleScattering();
-  settings.lattice = filter->GetLattice() == vtkRefractiveScatteringFilter::GLOBAL
-    ? rs::TransportSettings::LatticeMode::Global
-    : rs::TransportSettings::LatticeMode::Blocked;
-  settings.schedule = filter->GetSchedule() == vtkRefractiveScatteringFilter::SEQUENTIAL
-    ? rs::TransportSettings::Schedule::Sequential
-    : rs::TransportSettings::Schedule::Concurrent;
+  switch (filter->GetLattice())
+  {
+    case vtkRefractiveScatteringFilter::BLOCKED:
+      settings.lattice = rs::TransportSettings::LatticeMode::Blocked;
+      break;
+    case vtkRefractiveScatteringFilter::GLOBAL:
+      settings.lattice = rs::TransportSettings::LatticeMode::Global;
+      break;
+    default:
+      settings.lattice = rs::TransportSettings::LatticeMode::Automatic;
+  }
+  switch (filter->GetSchedule())
+  {
+    case vtkRefractiveScatteringFilter::CONCURRENT:
+      settings.schedule = rs::TransportSettings::Schedule::Concurrent;
+      break;
+    case vtkRefractiveScatteringFilter::SEQUENTIAL:
+      settings.schedule = rs::TransportSettings::Schedule::Sequential;
+      break;
+    default:
+      settings.schedule = rs::TransportSettings::Schedule::Automatic;
+  }
   settings.blockSize = filter->GetBlockSize();
   settings.stepsPerLaunch = filter->GetStepsPerLaunch();
   settings.convergenceThreshold = filter->GetConvergenceThreshold();

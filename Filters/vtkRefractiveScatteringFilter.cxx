@@ -616,8 +616,12 @@ void vtkRefractiveScatteringFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LightConeAngle: " << this->LightConeAngle << "\n";
   os << indent << "RayHistoryLength: " << this->RayHistoryLength << "\n";
   os << indent << "MultipleScattering: " << (this->MultipleScattering ? "On" : "Off") << "\n";
-  os << indent << "Lattice: " << (this->Lattice == GLOBAL ? "Global" : "Blocked") << "\n";
-  os << indent << "Schedule: " << (this->Schedule == SEQUENTIAL ? "Sequential" : "Concurrent")
+  os << indent << "Lattice: "
+     << (this->Lattice == GLOBAL ? "Global" : (this->Lattice == BLOCKED ? "Blocked" : "Automatic"))
+     << "\n";
+  os << indent << "Schedule: "
+     << (this->Schedule == SEQUENTIAL ? "Sequential"
+                                      : (this->Schedule == CONCURRENT ? "Concurrent" : "Automatic"))
      << "\n";
   os << indent << "StepsPerLaunch: " << this->StepsPerLaunch << "\n";
   os << indent << "BlockSize: " << this->BlockSize << "\n";

@@ -263,32 +263,37 @@ public:
   enum LatticeModes
   {
     BLOCKED = 0,
-    GLOBAL = 1
+    GLOBAL = 1,
+    AUTOMATIC_LATTICE = 2
   };
   enum Schedules
   {
     CONCURRENT = 0,
-    SEQUENTIAL = 1
+    SEQUENTIAL = 1,
+    AUTOMATIC_SCHEDULE = 2
   };
 
   ///@{
   /**
-   * BLOCKED (default): blocks of BlockSize^3 voxels in local memory that
-   * exchange density through interface buffers (the paper's). GLOBAL: one
-   * unblocked lattice over the volume (the reference). Both converge to the
-   * same result.
+   * BLOCKED: blocks of BlockSize^3 voxels in local memory that exchange
+   * density through interface buffers (the paper's). GLOBAL: one unblocked
+   * lattice over the volume (barrier-free). AUTOMATIC_LATTICE (default):
+   * GLOBAL on a CPU device, BLOCKED elsewhere. All converge to the same
+   * result; the field data's LatticeMode says which ran.
    */
-  vtkSetClampMacro(Lattice, int, BLOCKED, GLOBAL);
+  vtkSetClampMacro(Lattice, int, BLOCKED, AUTOMATIC_LATTICE);
   vtkGetMacro(Lattice, int);
   ///@}
 
   ///@{
   /**
-   * CONCURRENT (default): each marching chunk's deposits are diffused while
-   * the next chunk marches (a second command queue). SEQUENTIAL: all
-   * marching, then all diffusion. Both give the same converged result.
+   * CONCURRENT: each marching chunk's deposits are diffused while the next
+   * chunk marches (a second command queue). SEQUENTIAL: all marching, then
+   * all diffusion. AUTOMATIC_SCHEDULE (default): SEQUENTIAL on a CPU device,
+   * CONCURRENT elsewhere. All give the same converged result; the field
+   * data's Schedule says which ran.
    */
-  vtkSetClampMacro(Schedule, int, CONCURRENT, SEQUENTIAL);
+  vtkSetClampMacro(Schedule, int, CONCURRENT, AUTOMATIC_SCHEDULE);
   vtkGetMacro(Schedule, int);
   ///@}
 
@@ -591,8 +596,8 @@ protected:
   double LightConeAngle = 30.0;
   int RayHistoryLength = 16;          // k
   bool MultipleScattering = true;     // lattice-Boltzmann diffusion
-  int Lattice = BLOCKED;              // lattice mode
-  int Schedule = CONCURRENT;          // marching / diffusion overlap
+  int Lattice = AUTOMATIC_LATTICE;    // lattice mode
+  int Schedule = AUTOMATIC_SCHEDULE;  // marching / diffusion overlap
   int StepsPerLaunch = 8;             // lattice steps per launch
   int BlockSize = 4;                  // b
   double ConvergenceThreshold = 1e-3; // diffusion stop criterion

@@ -423,18 +423,22 @@
                          label="Lattice"
                          command="SetLattice"
                          number_of_elements="1"
-                         default_values="0"
+                         default_values="2"
                          panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Blocked"/>
           <Entry value="1" text="Global"/>
+          <Entry value="2" text="Automatic"/>
         </EnumerationDomain>
         <Documentation>
-          Blocked (default): the volume is split into blocks of BlockSize^3
-          voxels, each diffused in the local memory of one work-group, which
-          exchange density through interface buffers (the paper's scheme).
-          Global: one unblocked lattice over the whole volume (the reference).
-          Both converge to the same irradiance.
+          Blocked: the volume is split into blocks of BlockSize^3 voxels, each
+          diffused in the local memory of one work-group, which exchange
+          density through interface buffers (the paper's scheme, for GPUs).
+          Global: one unblocked lattice over the whole volume, one step per
+          launch without work-group barriers. Automatic (default): Global on a
+          CPU device (faster there, and it needs about half the steps, having
+          no interface delay), Blocked elsewhere. All converge to the same
+          irradiance; the output's field data LatticeMode says which ran.
         </Documentation>
       </IntVectorProperty>
 
@@ -442,17 +446,21 @@
                          label="Schedule"
                          command="SetSchedule"
                          number_of_elements="1"
-                         default_values="0"
+                         default_values="2"
                          panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Concurrent"/>
           <Entry value="1" text="Sequential"/>
+          <Entry value="2" text="Automatic"/>
         </EnumerationDomain>
         <Documentation>
-          Concurrent (default): the deposits of each marching chunk are
-          diffused while the next chunk marches, on a second OpenCL command
-          queue. Sequential: all marching first, then all diffusion. Both give
-          the same converged irradiance.
+          Concurrent: the deposits of each marching chunk are diffused while
+          the next chunk marches, on a second OpenCL command queue.
+          Sequential: all marching first, then all diffusion. Automatic
+          (default): Sequential on a CPU device (where the two passes share
+          the same cores and the overlap only costs), Concurrent elsewhere.
+          All give the same converged irradiance; the output's field data
+          Schedule says which ran.
         </Documentation>
       </IntVectorProperty>
 

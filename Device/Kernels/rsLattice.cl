@@ -33,7 +33,8 @@
  *
  * Per-site parameters (rs_lbl_params): P0 = (s_r, s_g, s_b, n; 0 for vacuum),
  * P1 = (a_r, a_g, a_b, T) with T the transmission of a hop into vacuum
- * (rs_vacuum_transmit), P2 = (w_r, w_g, w_b, 0) with w in h units.
+ * (rs_vacuum_transmit), P2 = (w_r, w_g, w_b, interior) with w in h units and
+ * interior 1 where all 6 neighbours are medium sites of the same n.
  *
  * Every kernel takes the lattice's dimensions and scalars in one
  * rs_lattice_params (rsDeviceTypes.h). Compile-time constants (-D): RS_B
@@ -243,9 +244,19 @@ __kernel void rs_lbl_params(__global const float4* fields, __global const float*
   const float height = dot(lat.plane.xyz, convert_float3(r.xyz)) + lat.plane.w;
   const int behind = any(lat.plane != (float4)(0.0f)) && !(height > 0.0f);
   const int medium = (tau.x > 0.0f || tau.y > 0.0f || tau.z > 0.0f) && !behind;
+  /* An interior site: all 6 neighbours are medium sites inside the grid with
+   * the same n, so every hop into it transmits exactly (rs_transmit(n, n) = 1)
+   * and none owes; the global step then only gathers (P2.w = 1). */
+  int interior = medium;
+  for (int i = 0; i < 6 && interior; ++i)
+  {
+    const int4 q = r + rs_dir(i);
+    interior = rs_inside(q, lat.dims) && rs_occupied(fields, q, lat) &&
+      n[rs_lin(q.x, q.y, q.z, lat.dims)] == n[id];
+  }
   P0[id] = (float4)(s, medium ? n[id] : 0.0f);
   P1[id] = (float4)(a, medium ? rs_vacuum_transmit(n[id], rs_staircase(fields, r, lat)) : 0.0f);
-  P2[id] = (float4)(w, 0.0f);
+  P2[id] = (float4)(w, interior ? 1.0f : 0.0f);
 }
 
 inline float3 rs_staged(__global const ulong* stage, int id, float inv_scale)
@@ -441,18 +452,26 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
   const float4 p0 = P0[id];
   if (p0.w == 0.0f)
   {
-    for (int i = 0; i < 6; ++i)
-    {
-      f_out[(size_t)i * count + id] = (float4)(0.0f); /* vacuum: no density ever */
-    }
-    return;
+    return; /* vacuum: no density ever (both buffers start at zero) */
   }
   float4 fi[6];
   float4 owed[6]; /* by vacuum faces with T > 1 (rs_pay_vacuum_debt) */
   float4 esc = (float4)(0.0f);
   const float4 p1 = P1[id];
+  const float4 p2 = P2[id];
   int owes = 0; /* the directions that owe */
   for (int i = 0; i < 6; ++i)
+  {
+    owed[i] = (float4)(0.0f);
+  }
+  /* An interior site (p2.w): every hop transmits exactly and nothing owes,
+   * so streaming is a gather, with the same result as the general rule. */
+  for (int i = 0; i < 6 && p2.w != 0.0f; ++i)
+  {
+    const int4 src = r - rs_dir(i);
+    fi[i] = f_in[(size_t)i * count + rs_lin(src.x, src.y, src.z, dims)];
+  }
+  for (int i = 0; i < 6 && p2.w == 0.0f; ++i)
   {
     owed[i] = (float4)(0.0f);
     const int4 src = r - rs_dir(i);
@@ -490,7 +509,6 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
     }
   }
   float4 ph = (float4)(0.0f);
-  const float4 p2 = P2[id];
   const float4 s = rs_collide(fi, p0, p1, p2, &ph);
   rs_pay_vacuum_debt(fi, owed, s, p1, p2, &ph);
   for (int i = 0; i < 6; ++i)

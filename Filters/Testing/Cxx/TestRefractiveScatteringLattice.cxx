@@ -6,11 +6,18 @@
 // (1e-5, not physics): the marching's entered power = absorbed + escaped +
 // in flight + scattered; the lattice receives the scattered power; it equals
 // absorbed + escaped + remaining in the lattice; Irradiance =
-// DirectIrradiance + ScatteredIrradiance.
+// DirectIrradiance + ScatteredIrradiance. The Automatic lattice mode and
+// schedule (the defaults) run Global and Sequential on a CPU device (these
+// tests run on PoCL's): the field data LatticeMode and Schedule say so, and
+// the irradiance is bit for bit the explicit Global + Sequential run's;
+// explicit choices are reported as given.
 #include "rsTestUtilities.h"
 #include "vtkRefractiveScatteringFilter.h"
 
+#include <vtkStringArray.h>
+
 #include <algorithm>
+#include <string>
 
 namespace
 {
@@ -48,6 +55,12 @@ vtkSmartPointer<vtkImageData> Run(vtkImageData* volume, int lattice, int schedul
   auto out = vtkSmartPointer<vtkImageData>::New();
   out->ShallowCopy(f->GetOutput());
   return out;
+}
+
+std::string FieldString(vtkImageData* out, const char* name)
+{
+  auto* a = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray(name));
+  return a && a->GetNumberOfValues() == 1 ? a->GetValue(0) : std::string("(missing)");
 }
 
 double WorstRelative(vtkDataArray* a, vtkDataArray* b)
@@ -97,6 +110,31 @@ int TestRefractiveScatteringLattice(int, char*[])
     std::snprintf(what, sizeof(what), "albedo %.2f: Concurrent vs Sequential, worst voxel", albedo);
     ok &= rstest::Near(
       what, 1.0 + WorstRelative(ref, rstest::Array(sequential, "ScatteredIrradiance")), 1.0, 1e-4);
+    if (albedo == 0.5)
+    {
+      auto automatic = Run(volume, vtkRefractiveScatteringFilter::AUTOMATIC_LATTICE,
+        vtkRefractiveScatteringFilter::AUTOMATIC_SCHEDULE);
+      auto globalSequential = Run(
+        volume, vtkRefractiveScatteringFilter::GLOBAL, vtkRefractiveScatteringFilter::SEQUENTIAL);
+      const bool named = FieldString(automatic, "LatticeMode") == "Global" &&
+        FieldString(automatic, "Schedule") == "Sequential" &&
+        FieldString(blockedConcurrent, "LatticeMode") == "Blocked" &&
+        FieldString(blockedConcurrent, "Schedule") == "Concurrent" &&
+        FieldString(global, "LatticeMode") == "Global" &&
+        FieldString(sequential, "Schedule") == "Sequential";
+      std::printf("%s Automatic on a CPU device ran %s + %s (explicit: %s + %s, %s, %s)\n",
+        named ? "  ok " : "ERROR: ", FieldString(automatic, "LatticeMode").c_str(),
+        FieldString(automatic, "Schedule").c_str(),
+        FieldString(blockedConcurrent, "LatticeMode").c_str(),
+        FieldString(blockedConcurrent, "Schedule").c_str(),
+        FieldString(global, "LatticeMode").c_str(), FieldString(sequential, "Schedule").c_str());
+      ok &= named;
+      ok &= rstest::Near("Automatic = explicit Global + Sequential, worst voxel",
+        1.0 +
+          WorstRelative(
+            rstest::Array(globalSequential, "Irradiance"), rstest::Array(automatic, "Irradiance")),
+        1.0, 0.0);
+    }
     std::printf(
       "      lattice steps: blocked %.0f, global %.0f, sequential %.0f; converged %.0f %.0f %.0f\n",
       rstest::Field(blockedConcurrent, "LatticeIterations"),
