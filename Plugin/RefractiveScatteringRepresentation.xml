@@ -152,6 +152,17 @@
         <SimpleIntInformationHelper/>
         <Documentation>Diagnostics: view passes run so far.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RefractiveToneMaps"
+                         command="GetNumberOfToneMaps"
+                         information_only="1"
+                         number_of_elements="1"
+                         default_values="0">
+        <SimpleIntInformationHelper/>
+        <Documentation>
+          Diagnostics: frames that only tone-mapped the last image again (a
+          change of Exposure or Auto Exposure alone runs no view pass).
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RefractiveLastImageSize"
                          command="GetLastImageSize"
                          information_only="1"
@@ -189,6 +200,7 @@
             <Property name="RefractiveCheckerSize"/>
             <Property name="RefractiveDevice"/>
             <Property name="RefractiveViewPasses"/>
+            <Property name="RefractiveToneMaps"/>
             <Property name="RefractiveLastImageSize"/>
             <Property name="RefractiveLastViewSeconds"/>
             <Hints>

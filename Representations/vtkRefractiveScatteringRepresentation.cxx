@@ -179,6 +179,12 @@ int vtkRefractiveScatteringRepresentation::GetNumberOfViewPasses()
 }
 
 //------------------------------------------------------------------------------
+int vtkRefractiveScatteringRepresentation::GetNumberOfToneMaps()
+{
+  return this->Mapper->GetNumberOfToneMaps();
+}
+
+//------------------------------------------------------------------------------
 int* vtkRefractiveScatteringRepresentation::GetLastImageSize()
 {
   return this->Mapper->GetLastImageSize();

@@ -63,9 +63,11 @@ public:
   ///@{
   /**
    * Diagnostics of the mapper (information-only properties in ParaView):
-   * view passes run, size of the last image, its view-kernel seconds.
+   * view passes run, frames that only tone-mapped the last image again, size
+   * of the last image, its view-kernel seconds.
    */
   int GetNumberOfViewPasses();
+  int GetNumberOfToneMaps();
   int* GetLastImageSize() VTK_SIZEHINT(2);
   double GetLastViewSeconds();
   ///@}

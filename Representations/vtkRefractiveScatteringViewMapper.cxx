@@ -151,6 +151,7 @@ struct vtkRefractiveScatteringViewMapper::vtkInternals
 
   // The last frame.
   std::optional<FrameKey> Frame; // empty: no valid frame
+  std::vector<float> Radiance;   // its radiance, for a change of the tone mapping alone
   std::string RenderError;
   bool Valid = false;
   vtkNew<vtkImageData> Image;
@@ -277,6 +278,25 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
   {
     return true;
   }
+  // Only the exposure changed: tone-map the last frame's radiance again.
+  FrameKey sameTone = frame;
+  if (I.Valid && I.Frame)
+  {
+    sameTone.AutoExposure = I.Frame->AutoExposure;
+    sameTone.Exposure = I.Frame->Exposure;
+  }
+  if (I.Valid && I.Frame && *I.Frame == sameTone)
+  {
+    this->LastExposure = this->AutoExposure ? rs::AutoExposure(I.Radiance) : this->Exposure;
+    vtkUnsignedCharArray* color =
+      vtkUnsignedCharArray::SafeDownCast(I.Image->GetPointData()->GetScalars());
+    rs::ToneMap(I.Radiance, this->LastExposure, color->GetPointer(0));
+    color->Modified();
+    I.Image->Modified();
+    ++this->NumberOfToneMaps;
+    I.Frame = frame;
+    return true;
+  }
 
   rs::TransportSettings settings;
   settings.stepSize = scene.StepSize;
@@ -310,6 +330,7 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
   this->LastExposure = exposure;
 
   this->StoreImage(result, exposure, cam.width, cam.height, size);
+  I.Radiance = std::move(result.radiance);
   I.Frame = frame;
   I.Valid = true;
   return true;
@@ -432,6 +453,7 @@ void vtkRefractiveScatteringViewMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CheckerSize: " << this->CheckerSize << "\n";
   os << indent << "Device: " << (this->Device ? this->Device : "(none)") << "\n";
   os << indent << "NumberOfViewPasses: " << this->NumberOfViewPasses << "\n";
+  os << indent << "NumberOfToneMaps: " << this->NumberOfToneMaps << "\n";
   os << indent << "LastImageSize: " << this->LastImageSize[0] << " x " << this->LastImageSize[1]
      << "\n";
   os << indent << "LastViewSeconds: " << this->LastViewSeconds << "\n";

@@ -139,12 +139,15 @@ public:
 
   ///@{
   /**
-   * Diagnostics: the number of view passes run, the size of the last image,
+   * Diagnostics: the number of view passes run, the number of frames that
+   * only tone-mapped the last image again (an Exposure or AutoExposure
+   * change alone runs no view pass), the size of the last image,
    * its view-kernel and wall-clock seconds, the exposure used, and the last
    * image itself (point arrays Color, unsigned char RGB, and Radiance, float
    * RGB; null before the first successful pass).
    */
   vtkGetMacro(NumberOfViewPasses, int);
+  vtkGetMacro(NumberOfToneMaps, int);
   vtkGetVector2Macro(LastImageSize, int);
   vtkGetMacro(LastViewSeconds, double);
   vtkGetMacro(LastTotalSeconds, double);
@@ -178,6 +181,7 @@ protected:
   double CheckerSize = 0.0;   // its square size (0: automatic)
   char* Device = nullptr;     // OpenCL device choice
   int NumberOfViewPasses = 0; // diagnostics
+  int NumberOfToneMaps = 0;
   int LastImageSize[2] = { 0, 0 };
   double LastViewSeconds = 0.0;
   double LastTotalSeconds = 0.0;

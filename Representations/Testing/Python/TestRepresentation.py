@@ -93,11 +93,11 @@ def screenshot():
     return png.reshape(H, W, -1)[:, :, :3].astype(int)
 
 
-def reference(**extra):
+def reference(exposure=EXPOSURE, **extra):
     """The filter's own view pass with the view's current camera."""
     camera = view.GetActiveCamera()
     g = RefractiveScattering(Input=material, AutoCamera=0, ImageSize=[W, H], AutoExposure=0,
-                             Exposure=EXPOSURE, CameraPosition=list(camera.GetPosition()),
+                             Exposure=exposure, CameraPosition=list(camera.GetPosition()),
                              CameraFocalPoint=list(camera.GetFocalPoint()),
                              CameraViewUp=list(camera.GetViewUp()),
                              CameraViewAngle=camera.GetViewAngle(), **dict(common, **extra))
@@ -108,10 +108,10 @@ def reference(**extra):
     return color
 
 
-def compare(what, **extra):
+def compare(what, exposure=EXPOSURE, **extra):
     """The screenshot against the filter's image at the same camera, up to
     the GL resampling of sharp edges (rs_image_compare.view_pass_match)."""
-    shot, ref = screenshot(), reference(**extra)
+    shot, ref = screenshot(), reference(exposure, **extra)
     check(ref.max() > 50, what + ": a lit picture (brightest %d)" % ref.max())
     ok, how = view_pass_match(shot, ref)
     check(ok, what + ": screenshot = filter's view pass (" + how + ")")
@@ -137,6 +137,19 @@ changed = np.mean(np.abs(second - first).max(axis=2) > 8)
 check(changed > 0.03, "orbit: the picture changed (%.0f%% of the pixels)" % (100 * changed))
 Render(view)
 check(passes() == 2, "unchanged view: no view pass")
+
+# An exposure change alone tone-maps the last radiance again: no view pass,
+# and the picture is the filter's at the new exposure.
+display.RefractiveExposure = 2.0 * EXPOSURE
+Render(view)
+check(passes() == 2 and info("RefractiveToneMaps")[0] == 1,
+      "exposure change: no view pass, one tone mapping (%d passes, %d tone maps)" %
+      (passes(), info("RefractiveToneMaps")[0]))
+brighter = compare("exposure change", exposure=2.0 * EXPOSURE)
+check(brighter.sum() > second.sum(), "exposure change: a brighter picture")
+display.RefractiveExposure = EXPOSURE
+Render(view)
+check(passes() == 2, "exposure back: no view pass (%d)" % passes())
 
 # Interactive frames at InteractiveImageScale, still frames at full size.
 window = view.GetRenderWindow()
