@@ -217,6 +217,8 @@ bool Collect(Records& out)
   s.seed = 7;
   s.materialVersion = 1;
   s.plane = Plane(sphere.grid);
+  s.lattice = rs::TransportSettings::LatticeMode::Blocked;
+  s.schedule = rs::TransportSettings::Schedule::Concurrent;
   if (!RunCase(t, "blocked-concurrent", sphere, s, true, out))
   {
     return false;
@@ -234,6 +236,7 @@ bool Collect(Records& out)
   // The lattice alone from a point source, reflecting walls and fixed steps.
   const rslt::Medium cube = rslt::HomogeneousCube(12, 0.9);
   rs::TransportSettings ls;
+  ls.lattice = rs::TransportSettings::LatticeMode::Blocked;
   rs::testing::LatticeControls lsControls;
   lsControls.reflectingBoundary = true;
   lsControls.fixedSteps = 40;

@@ -561,7 +561,8 @@ bool Threshold(bool full)
   {
     const Render& r = renders[k];
     const double thr = thresholds[k];
-    const double deficit = row("blocked", thr, r);
+    // The default lattice mode (Automatic: Global on CPU devices), as it ran.
+    const double deficit = row(rs::LatticeModeName(r.light.latticeMode), thr, r);
     if (k + 1 == thresholds.size())
     {
       continue;

@@ -25,9 +25,9 @@ Sections:
   camera   a camera-only frame (the camera moved, the irradiance reused) at
            256^2, 512^2, 800x600 and 1024^2 on the same scenes;
   view     the render view (needs an X server, e.g. xvfb-run): a still
-           800x600 frame and an interactive frame (Interactive Image Scale
-           0.25) of the 128^3 sphere through the Refractive Scattering
-           representation.
+           800x600 frame, an interactive frame (Interactive Image Scale
+           0.25) and a still frame after an exposure change alone, of the
+           128^3 sphere through the Refractive Scattering representation.
 --quick runs every section at 32^3 and small images (a smoke run for CI).
 """
 import argparse
@@ -301,6 +301,20 @@ if "view" in sections:
         records.append(rec)
         log("%-24s %s frame %.3f s (%.1f fps), image %s" % (rec["case"], kind, rec["wall_seconds"],
                                                            rec["fps"], size))
+    # An exposure change alone (still frames).
+    display.RefractiveAutoExposure = 0
+    view.StillRender()
+    times = []
+    for i in range(3):
+        display.RefractiveExposure = 1.0 + 0.5 * (i + 1)
+        t0 = time.perf_counter()
+        view.StillRender()
+        times.append(time.perf_counter() - t0)
+    rec = dict(section="view", case="view-exposure-%d" % N, N=N, wall_seconds=min(times),
+               median_seconds=sorted(times)[1], image_size=[800, 600],
+               fps=1.0 / max(min(times), 1e-9))
+    records.append(rec)
+    log("%-24s exposure-only frame %.3f s" % (rec["case"], rec["wall_seconds"]))
 
 path = os.path.join(opts.out, "%s-%s.json" % (opts.label, "+".join(sorted(sections))))
 with open(path, "w") as fp:

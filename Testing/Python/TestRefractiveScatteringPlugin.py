@@ -164,7 +164,7 @@ def test_defaults_and_no_fallback():
         "LightColor": [1.0, 1.0, 1.0], "LightIntensity": 1.0, "LightConeAngle": 30.0,
         "AdditionalLights": [], "RayHistoryLength": 16, "BlockSize": 4,
         "ConvergenceThreshold": 1e-3, "MaxIterations": 10000, "StepSize": 0.5,
-        "MultipleScattering": 1, "Lattice": "Blocked", "Schedule": "Concurrent",
+        "MultipleScattering": 1, "Lattice": "Automatic", "Schedule": "Automatic",
         "StepsPerLaunch": 8,
         "GradientSmoothing": 0.0, "RaysPerVoxel": 4.0, "Device": "auto", "RandomSeed": 0,
         "MemoryBudget": 0.0,
