@@ -86,8 +86,10 @@ for r in current["records"]:
     if r["section"] == "lattice":
         bps = r["site_steps_per_second"] * BYTES_PER_SITE_STEP[r["mode"]]
         r["fraction_of_probe"] = bps / bandwidth
-        details = "%d steps, %.2e site-steps/s, %.1f%% of probe" % (
-            r["steps"], r["site_steps_per_second"], 100.0 * r["fraction_of_probe"])
+        details = "%s, %d steps, %.2e site-steps/s, %.1f%% of probe" % (
+            r["mode"], r["steps"], r["site_steps_per_second"], 100.0 * r["fraction_of_probe"])
+        if b and b.get("mode") != r["mode"]:
+            details += " (before: %s, %d steps)" % (b.get("mode"), b.get("steps"))
         if "error_vs_1e-6" in r:
             details += ", error vs 1e-6 %.1e (%d steps)" % (r["error_vs_1e-6"], r["reference_steps"])
     elif r["section"] == "light":

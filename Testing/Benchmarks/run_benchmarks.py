@@ -14,7 +14,8 @@ Sections:
   lattice  the lattice on a dense sphere (mean free path 2 voxels at 128^3):
            each mode and block size at albedo 0.95 on 128^3 (site-steps/s over
            64 steps, Sequential schedule so that the lattice runs alone), then
-           steps and time to converge at albedo 0.5 / 0.9 / 0.99 / 0.999
+           steps and time to converge with the default mode at albedo 0.5 /
+           0.9 / 0.99 / 0.999
            (threshold 1e-3) and the error against a run converged to 1e-6
            (DiffuseBounces 0: the lattice's own convergence), on
            --sweep-n^3 (default 64: at 128^3 the 1e-6 runs alone take longer
@@ -160,7 +161,8 @@ def point_array(data, name):
 
 # --- lattice ------------------------------------------------------------------
 
-def lattice_run(N, albedo, threshold, lattice=0, block=4, save_as=None, max_iterations=None):
+def lattice_run(N, albedo, threshold, lattice=None, block=4, save_as=None, max_iterations=None):
+    """lattice None: the filter's default mode (the field data LatticeMode says which ran)."""
     image = dense_sphere(N, albedo)
     f = RefractiveScattering(Input=rs_scenes.producer(image))
     f.AutoLight = 0
@@ -173,15 +175,18 @@ def lattice_run(N, albedo, threshold, lattice=0, block=4, save_as=None, max_iter
     # The lattice alone: the escape rays' bounces stop by the threshold too, and
     # their Monte Carlo deposits would dominate the error against 1e-6.
     f.DiffuseBounces = 0
-    f.Lattice = lattice
+    if lattice is not None:
+        f.Lattice = lattice
     f.BlockSize = block
     f.ConvergenceThreshold = threshold
     if max_iterations:
         f.MaxIterations = max_iterations
     wall = timed_update(f)
     out, _ = outputs(f)
+    ran = out.GetFieldData().GetAbstractArray("LatticeMode")
+    mode = ran.GetValue(0) if ran is not None else ("Global" if lattice == 1 else "Blocked")
     rec = dict(section="lattice", N=N, albedo=albedo, threshold=threshold,
-               mode="Blocked" if lattice == 0 else "Global", block=block, wall_seconds=wall,
+               mode=mode, block=block, wall_seconds=wall,
                steps=field(out, "LatticeIterations"), lattice_seconds=field(out, "LatticeSeconds"),
                converged=field(out, "LatticeConverged"),
                sites=field(out, "LatticeSites", medium_sites(image)),
@@ -213,8 +218,9 @@ if "lattice" in sections:
         rec["reference_steps"] = tight["steps"]
         rec["reference_converged"] = tight["converged"]
         rec["error_vs_1e-6"] = float(np.linalg.norm(phi - phi_ref) / max(np.linalg.norm(phi_ref), 1e-30))
-        log("%-24s steps %5d (1e-6: %5d)  lattice %.2f s  error vs 1e-6 %.2e" % (
-            name, rec["steps"], tight["steps"], rec["lattice_seconds"], rec["error_vs_1e-6"]))
+        log("%-24s %s steps %5d (1e-6: %5d)  lattice %.2f s  error vs 1e-6 %.2e" % (
+            name, rec["mode"], rec["steps"], tight["steps"], rec["lattice_seconds"],
+            rec["error_vs_1e-6"]))
 
 # --- light pass after a light change, camera-only frames -----------------------
 
