@@ -57,6 +57,8 @@ args.add_argument("--label", default="current")
 args.add_argument("--quick", action="store_true")
 args.add_argument("--full", action="store_true",
                   help="the light and camera sections on all three scenes at 128^3 too")
+args.add_argument("--check", action="store_true",
+                  help="assert that each case measured what it names (the smoke test)")
 args.add_argument("--no-reference", action="store_true",
                   help="no 1e-6 reference runs in the albedo sweep")
 args.add_argument("--sections", default="lattice,light,camera,view")
@@ -322,6 +324,17 @@ if "view" in sections:
     records.append(rec)
     log("%-24s exposure-only frame %.3f s" % (rec["case"], rec["wall_seconds"]))
 
+if opts.check:
+    # Each case measured what it names: a light change recomputed the
+    # irradiance, a camera-only frame reused it, every time is positive.
+    bad = [r["case"] for r in records if not r["wall_seconds"] > 0.0 or
+           (r["section"] == "light" and r["reused"] != 0.0) or
+           (r["section"] == "camera" and r["reused"] != 1.0) or
+           (r["section"] == "lattice" and not r["site_steps_per_second"] > 0.0)]
+    wanted = {"lattice", "light", "camera", "view"} & sections
+    missing = wanted - {r["section"] for r in records}
+    print("benchmark: %s" % ("OK" if records and not bad and not missing else
+                              "FAILED %s %s" % (bad, sorted(missing))))
 path = os.path.join(opts.out, "%s-%s.json" % (opts.label, "+".join(sorted(sections))))
 with open(path, "w") as fp:
     json.dump(dict(label=opts.label, plugin=opts.plugin, quick=opts.quick, records=records), fp, indent=1)

@@ -26,6 +26,20 @@ set_tests_properties(RefractiveScattering-Python-ViewSingleScattering PROPERTIES
   PASS_REGULAR_EXPRESSION "view single scattering: OK"
   FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
 
+# The benchmark's script (Testing/Benchmarks/run_benchmarks.py) at its
+# --quick size: every case runs and measures what it names (a light change
+# recomputes the irradiance, a camera-only frame reuses it). Its times are
+# not asserted: speed is measured by scripts/run-benchmarks.sh.
+add_test(NAME RefractiveScattering-Python-BenchmarkSmoke
+  COMMAND "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+    "${PROJECT_SOURCE_DIR}/Testing/Benchmarks/run_benchmarks.py"
+    --plugin "$<TARGET_FILE:RefractiveScattering>" --out "${CMAKE_CURRENT_BINARY_DIR}/benchmark"
+    --quick --check --no-reference --sections lattice,light,camera)
+set_tests_properties(RefractiveScattering-Python-BenchmarkSmoke PROPERTIES
+  TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "benchmark: OK"
+  FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|benchmark: FAILED")
+
 # Image regression of the view pass against the committed baselines.
 add_test(NAME RefractiveScattering-Python-ImageBaselines
   COMMAND "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
