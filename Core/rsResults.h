@@ -73,7 +73,11 @@ struct TransportResult
   double transferSeconds = 0.0; //!< transfer kernels (device time)
   double raySetupSeconds = 0.0; //!< launching the rays on the host
   double totalSeconds = 0.0;    //!< wall clock of the run
+  //! device time during which the light rays' marching and the lattice ran at
+  //! once (the Concurrent schedule's overlap, from the profiling events)
+  double concurrentSeconds = 0.0;
   std::string deviceName;
+  std::string platformName; //!< the OpenCL platform (driver) of the device
   //! the lattice mode and schedule that ran (TransportSettings' Automatic resolved)
   TransportSettings::LatticeMode latticeMode = TransportSettings::LatticeMode::Blocked;
   TransportSettings::Schedule schedule = TransportSettings::Schedule::Concurrent;

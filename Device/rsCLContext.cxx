@@ -219,6 +219,66 @@ Candidate Select(const std::string& requested)
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+using Interval = std::pair<cl_ulong, cl_ulong>;
+
+/** The profiled intervals of `events`, merged into disjoint sorted intervals. */
+std::vector<Interval> Union(const std::vector<cl::Event>& events)
+{
+  std::vector<Interval> all;
+  for (const auto& e : events)
+  {
+    try
+    {
+      const cl_ulong a = e.getProfilingInfo<CL_PROFILING_COMMAND_START>();
+      const cl_ulong b = e.getProfilingInfo<CL_PROFILING_COMMAND_END>();
+      if (b > a)
+      {
+        all.emplace_back(a, b);
+      }
+    }
+    catch (const cl::Error&)
+    {
+    }
+  }
+  std::sort(all.begin(), all.end());
+  std::vector<Interval> merged;
+  for (const auto& i : all)
+  {
+    if (!merged.empty() && i.first <= merged.back().second)
+    {
+      merged.back().second = std::max(merged.back().second, i.second);
+    }
+    else
+    {
+      merged.push_back(i);
+    }
+  }
+  return merged;
+}
+}
+
+//------------------------------------------------------------------------------
+double OverlapSeconds(const std::vector<cl::Event>& a, const std::vector<cl::Event>& b)
+{
+  const std::vector<Interval> ua = Union(a), ub = Union(b);
+  cl_ulong both = 0;
+  std::size_t i = 0, j = 0;
+  while (i < ua.size() && j < ub.size())
+  {
+    const cl_ulong lo = std::max(ua[i].first, ub[j].first);
+    const cl_ulong hi = std::min(ua[i].second, ub[j].second);
+    if (hi > lo)
+    {
+      both += hi - lo;
+    }
+    (ua[i].second < ub[j].second ? i : j)++;
+  }
+  return static_cast<double>(both) * 1e-9;
+}
+
+//------------------------------------------------------------------------------
 double EventSeconds(const cl::Event& e)
 {
   try
@@ -263,6 +323,7 @@ void CLContext::EnsureDevice(const std::string& spec)
   this->MaxWorkGroupSize = c.device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
   this->LocalMemoryBytes = c.device.getInfo<CL_DEVICE_LOCAL_MEM_SIZE>();
   this->Name = c.name;
+  this->Platform = cl::Platform(c.device.getInfo<CL_DEVICE_PLATFORM>()).getInfo<CL_PLATFORM_NAME>();
   this->DeviceMemory = c.device.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
   this->MaxAllocBytes = c.device.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>();
   this->Key = key;

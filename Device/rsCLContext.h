@@ -23,6 +23,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace rs
 {
@@ -77,6 +78,8 @@ public:
   cl::CommandQueue& Queue() { return this->MarchQueue; }
   cl::CommandQueue& DiffusionQueue() { return this->LatticeQueue; }
   const std::string& DeviceName() const { return this->Name; }
+  /** CL_PLATFORM_NAME of the device in use (its driver). */
+  const std::string& PlatformName() const { return this->Platform; }
   /** Whether the device in use is a CPU (CL_DEVICE_TYPE_CPU). */
   bool IsCpu() const { return (this->Dev.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU) != 0; }
   const std::string& DeviceKey() const { return this->Key; }
@@ -98,6 +101,7 @@ private:
   cl::CommandQueue MarchQueue;   // marching (and everything else)
   cl::CommandQueue LatticeQueue; // diffusion, concurrent with the marching
   std::string Name;
+  std::string Platform;
   std::uint64_t DeviceMemory = 0;
   std::uint64_t MaxAllocBytes = 0;
   std::size_t MaxWorkGroupSize = 0;
@@ -107,6 +111,13 @@ private:
 
 /** Device time of a profiled command, in s (0 when unavailable). */
 double EventSeconds(const cl::Event& e);
+
+/**
+ * Device time during which a command of `a` and a command of `b` ran at once
+ * (the union of a's intervals intersected with b's, from the profiling start
+ * and end of each; commands without profiling information are left out).
+ */
+double OverlapSeconds(const std::vector<cl::Event>& a, const std::vector<cl::Event>& b);
 
 }
 }

@@ -102,6 +102,7 @@ bool RunLattice(LightTransport& transport, const MaterialVolume& material,
       }
       ctx.EnsureDevice(settings.device);
       result.deviceName = ctx.DeviceName();
+      result.platformName = ctx.PlatformName();
       TransportSettings s = ResolveAutomatic(settings, ctx.IsCpu());
       s.multipleScattering = true;
       const bool global = s.lattice == TransportSettings::LatticeMode::Global;

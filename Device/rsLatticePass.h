@@ -46,6 +46,8 @@ public:
     const testing::LatticeControls* controls = nullptr);
 
   bool Active() const { return this->active; }
+  /** The events of the lattice's commands so far (profiled). */
+  const std::vector<cl::Event>& Events() const { return this->events; }
 
   /** The stage buffer the transfer of `chunk` writes, and what it must wait for. */
   CLBuffer<cl_ulong>& StageFor(std::uint64_t chunk, std::vector<cl::Event>& waits);

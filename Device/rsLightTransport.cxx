@@ -293,6 +293,7 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
       }
       ctx.EnsureDevice(requested.device);
       result.deviceName = ctx.DeviceName();
+      result.platformName = ctx.PlatformName();
       const TransportSettings settings = ResolveAutomatic(requested, ctx.IsCpu());
       result.latticeMode = settings.lattice;
       result.schedule = settings.schedule;
@@ -352,6 +353,8 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
       targets.fluence = &accPhi;
       targets.lattice = &lattice;
       targets.plane = plane.get();
+      std::vector<cl::Event> marchEvents;
+      targets.marchEvents = &marchEvents;
       device::MarchPass(ctx).Run(
         vol, rays, powerNorm, settings, left, targets, result, marchProgress, chunk);
       std::vector<cl_ulong> phi(3 * n);
@@ -367,6 +370,7 @@ bool LightTransport::Run(const MaterialVolume& material, const std::vector<Light
         escapeFluence = CarryDiffuseLight(
           ctx, vol, material, lights, box, powerNorm, settings, left, lattice, plane.get(), result);
         lattice.Finish(g, powerNorm, result);
+        result.concurrentSeconds = device::OverlapSeconds(marchEvents, lattice.Events());
         for (std::size_t i = 0; i < escapeFluence.size(); ++i)
         {
           result.scatteredIrradiance[i] += escapeFluence[i];

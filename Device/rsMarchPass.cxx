@@ -263,6 +263,10 @@ void MarchPass::Chunks(Batch& b, const MarchTargets& targets, std::size_t bi, st
     }
     b.alive.Read(q, &nAlive, 1);
     result.marchSeconds += EventSeconds(em);
+    if (targets.marchEvents)
+    {
+      targets.marchEvents->push_back(em);
+    }
     if (transfer)
     {
       result.transferSeconds += EventSeconds(et);

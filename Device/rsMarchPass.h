@@ -49,6 +49,7 @@ struct MarchTargets
   const PlaneDeposits* plane = nullptr;  // deposits on the ground plane
   int pathMax = 0;                       // > 0: record up to this many positions per ray
   std::vector<std::vector<glm::dvec3>>* paths = nullptr; // the recorded positions (world)
+  std::vector<cl::Event>* marchEvents = nullptr;         // the marching kernels' events, appended
 };
 
 class MarchPass
