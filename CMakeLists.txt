@@ -20,6 +20,10 @@ option(RS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" 
 # The sanitized CI pass does not run the validation tests (cmake/rsTestLabels.cmake):
 # it need not build them either.
 option(RS_VALIDATION_TESTS "Build the validation tests (comparisons with the reference renderer and Mitsuba)" ON)
+# The device bundle (scripts/device-check.sh): the layers without VTK (Core,
+# Device, Reference), their tests and the device benchmark, for machines
+# without ParaView (GPU compute nodes).
+option(RS_CORE_ONLY "Build only the VTK-free layers, their tests and the device benchmark (no ParaView)" OFF)
 
 # Sanitizers (Documentation/hardening.md): every target of this project
 # (core, kernels library, VTK module, plugin and its wrapping, tests, examples)
@@ -37,11 +41,15 @@ if (RS_SANITIZE)
   string(APPEND CMAKE_MODULE_LINKER_FLAGS " ${rs_sanitize_flags}")
 endif ()
 
-find_package(ParaView 5.11 REQUIRED
-  COMPONENTS RemotingCore RemotingServerManager RemotingViews VTKExtensionsCore)
+if (NOT RS_CORE_ONLY)
+  find_package(ParaView 5.11 REQUIRED
+    COMPONENTS RemotingCore RemotingServerManager RemotingViews VTKExtensionsCore)
+endif ()
 find_package(OpenCL REQUIRED)
 include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/rsFindGLM.cmake")
-include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/rsFindOpenVDB.cmake")
+if (NOT RS_CORE_ONLY)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/rsFindOpenVDB.cmake")
+endif ()
 
 include(CTest)
 enable_testing()
@@ -58,6 +66,12 @@ add_subdirectory(Core)
 add_subdirectory(Device)
 # Test oracles (reference renderer, closed forms), linked only by tests.
 add_subdirectory(Reference)
+
+if (RS_CORE_ONLY)
+  add_subdirectory(Testing/Benchmarks)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/rsTestLabels.cmake")
+  return ()
+endif ()
 
 # The programs and paths the Python and GUI tests use, found before the plugin
 # build configures the modules' Testing folders.

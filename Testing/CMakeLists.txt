@@ -3,6 +3,20 @@
 add_subdirectory(Python)
 add_subdirectory(Benchmarks)
 
+# The device bundle (scripts/device-check.sh): the VTK-free layers built
+# without ParaView, packed with the ICD loader, then run from the bundle on
+# PoCL (its quick tests and the benchmark at 32^3), as on a GPU node.
+find_program(RS_BASH bash)
+if (RS_BASH)
+  add_test(NAME RefractiveScattering-DeviceBundle
+    COMMAND "${RS_BASH}" "${PROJECT_SOURCE_DIR}/scripts/device-check.sh" --local
+      --bundle "${CMAKE_CURRENT_BINARY_DIR}/device-bundle")
+  set_tests_properties(RefractiveScattering-DeviceBundle PROPERTIES
+    TIMEOUT 900
+    PASS_REGULAR_EXPRESSION "tests: [0-9]+ passed, 0 failed"
+    FAIL_REGULAR_EXPRESSION "ERROR")
+endif ()
+
 # The plugin in the real ParaView GUI, under Xvfb (RS_XVFB_RUN, RS_PARAVIEW_GUI:
 # cmake/rsTestPrograms.cmake).
 if (RS_XVFB_RUN AND RS_PARAVIEW_GUI)

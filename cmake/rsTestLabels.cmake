@@ -6,6 +6,7 @@
 #               and convergence studies (not repeated under the sanitizers)
 #   python      run in pvpython (the ASan runtime must be preloaded there)
 #   gui         need an X server (xvfb-run) or the ParaView GUI
+#   bundle      the device bundle, built and run from its own folder
 # The first rule whose regular expression matches a test's name gives its
 # labels; a test that matches no rule is a configuration error, so that a new
 # test is put in a set on purpose.
@@ -21,6 +22,8 @@ set(rs_test_label_rules
   # test-oracle code, which ASan slows most.
   "^RefractiveScatteringCore-TestReference(Energy|Modes|SingleScattering)$" "validation"
   "^RefractiveScattering-GUI" "gui"
+  # Builds its own, uninstrumented copy of the VTK-free layers.
+  "^RefractiveScattering-DeviceBundle$" "bundle"
   "-Python-(Representation|TraceReplay|StateReplay)$" "python,gui"
   "-Python-|-Example-pvpython" "python"
   "^RefractiveScattering[A-Za-z]*-(Test[A-Za-z0-9_]+|NoVTK|Format|Example-Cxx)$" "quick")

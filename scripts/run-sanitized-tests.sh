@@ -71,7 +71,7 @@ lsan_only_failures() {
   fi
   echo "run-sanitized-tests: LeakSanitizer's tracer failed in: $lsan; running it again"
 }
-if ! run_instrumented -LE "validation|python|gui" -E "$normal_build_only"; then
+if ! run_instrumented -LE "validation|python|gui|bundle" -E "$normal_build_only"; then
   lsan_only_failures
   if ! run_instrumented --rerun-failed; then
     lsan_only_failures
