@@ -145,9 +145,12 @@ PreparedVolume InitPass::Run(const MaterialVolume& m, const TransportSettings& s
   CLContext& ctx = this->Context;
   const std::uint64_t need = InitPass::Bytes(g, vol.pad) + reserveBytes;
   const std::uint64_t limit = ctx.MemoryLimit();
-  // The largest single buffers: grad n (padded), the lattice densities f.
-  const std::uint64_t largest = std::max<std::uint64_t>(Payload<cl_float4>(c.np),
-    settings.multipleScattering ? Payload<cl_float4>(6 * n) : Payload<cl_ulong>(3 * n));
+  // The largest single buffers: the material fields' planes, grad n (padded),
+  // the lattice densities f.
+  const std::uint64_t largest = std::max<std::uint64_t>(
+    { Payload<cl_float4>(static_cast<std::size_t>(MaterialFieldPlanes()) * n),
+      Payload<cl_float4>(c.np),
+      settings.multipleScattering ? Payload<cl_float4>(6 * n) : Payload<cl_ulong>(3 * n) });
   if (need > limit || largest > ctx.MaxAlloc())
   {
     std::ostringstream os;

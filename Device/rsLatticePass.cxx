@@ -181,7 +181,10 @@ void LatticePass::Build(const TransportSettings& settings, int walls)
     throw Failure(os.str());
   }
   const Defines defines = { { "RS_BRICK", std::to_string(BrickSize) },
-    { "RS_B", std::to_string(this->blockEdge) },
+    // The global mode never launches rs_lbl_block, but its local arrays are
+    // sized by RS_B: the smallest size keeps the program within every GPU's
+    // local memory whatever BlockSize says.
+    { "RS_B", std::to_string(this->blocked ? this->blockEdge : 2) },
     { "RS_STEPS", std::to_string(settings.stepsPerLaunch) },
     { "RS_REFLECT", std::to_string(walls) } };
   cl::Program& program = ctx.Program("rsLattice.cl", rsLatticeKernel, defines);

@@ -41,7 +41,7 @@ file(GLOB_RECURSE all_files "${ROOT}/*.h" "${ROOT}/*.cxx" "${ROOT}/*.hpp" "${ROO
 set(outside)
 foreach (f IN LISTS all_files)
   file(RELATIVE_PATH rel "${ROOT}" "${f}")
-  if (NOT rel MATCHES "^(Device/|build[^/]*/|\\.)")
+  if (NOT rel MATCHES "^(Device/|build[^/]*/|out/|\\.)")
     list(APPEND outside "${f}")
   endif ()
 endforeach ()

@@ -27,32 +27,32 @@
 #define RS_SKIP_EPS 1e-3f
 
 /* Linear index of point (i, j, k) of a grid of d.xyz points, x fastest. */
-inline int rs_lin(int i, int j, int k, int4 d)
+static inline int rs_lin(int i, int j, int k, int4 d)
 {
   return i + d.x * (j + d.y * k);
 }
 
 /* Points of the padded grid: the material grid with `pad` vacuum points on each side. */
-inline int4 rs_padded_dims(int4 dims, int pad)
+static inline int4 rs_padded_dims(int4 dims, int pad)
 {
   return (int4)(dims.x + 2 * pad, dims.y + 2 * pad, dims.z + 2 * pad, 0);
 }
 
 /* Cells of a grid of pd.xyz points. */
-inline int4 rs_cell_dims(int4 pd)
+static inline int4 rs_cell_dims(int4 pd)
 {
   return (int4)(pd.x - 1, pd.y - 1, pd.z - 1, 0);
 }
 
 /* Bricks of RS_BRICK^3 cells covering a grid of cd.xyz cells. */
-inline int4 rs_brick_dims(int4 cd)
+static inline int4 rs_brick_dims(int4 cd)
 {
   return (int4)((cd.x + RS_BRICK - 1) / RS_BRICK, (cd.y + RS_BRICK - 1) / RS_BRICK,
     (cd.z + RS_BRICK - 1) / RS_BRICK, 0);
 }
 
 
-inline int rs_lin3(int3 i, int4 d)
+static inline int rs_lin3(int3 i, int4 d)
 {
   return i.x + d.x * (i.y + d.y * i.z);
 }
@@ -62,12 +62,12 @@ inline int rs_lin3(int3 i, int4 d)
  * float4 per material point (dims) per field, planes in the order of the
  * RS_FIELD_<NAME> defines (rs::MaterialFieldPlane, generated from
  * rs::MaterialFields by the program cache). */
-inline __global const float4* rs_field(__global const float4* fields, int plane, int4 dims)
+static inline __global const float4* rs_field(__global const float4* fields, int plane, int4 dims)
 {
   return fields + (size_t)plane * (size_t)dims.x * (size_t)dims.y * (size_t)dims.z;
 }
 
-inline float4 rs_trilinear(__global const float4* f, float3 u, int4 d)
+static inline float4 rs_trilinear(__global const float4* f, float3 u, int4 d)
 {
   const float3 hi = (float3)((float)(d.x - 1), (float)(d.y - 1), (float)(d.z - 1));
   u = clamp(u, (float3)(0.0f), hi);
@@ -91,7 +91,7 @@ inline float4 rs_trilinear(__global const float4* f, float3 u, int4 d)
  * paper's Eq. 2-3, which is first order: it bends rays too little, a 5% energy
  * error in the graded-index validation scenes, halving with the step. |v| is
  * set to n at the new point, to first order n(x_m) + grad n . (x1 - x_m). */
-inline float3 rs_ray_step(float3 x, float3* v, __global const float4* grad_n, float3 inv_s, int4 pd)
+static inline float3 rs_ray_step(float3 x, float3* v, __global const float4* grad_n, float3 inv_s, int4 pd)
 {
   const float3 xm = x + (0.5f * RS_STEP) * normalize(*v);
   const float4 g = rs_trilinear(grad_n, xm * inv_s, pd);
@@ -102,7 +102,7 @@ inline float3 rs_ray_step(float3 x, float3* v, __global const float4* grad_n, fl
 }
 
 /* Parameter t in [0, 1] where x + t d leaves the box [lo, hi]. */
-inline float rs_exit_t(float3 x, float3 d, float3 lo, float3 hi)
+static inline float rs_exit_t(float3 x, float3 d, float3 lo, float3 hi)
 {
   float t = FLT_MAX;
   if (d.x > 0.0f) t = fmin(t, (hi.x - x.x) / d.x);
@@ -116,7 +116,7 @@ inline float rs_exit_t(float3 x, float3 d, float3 lo, float3 hi)
 
 /* Slab method: narrows [s0, s1] to the parameters t where a + t d lies in
  * the box [lo, hi]; 0 when that is empty (the outputs are then not set). */
-inline int rs_slab_range(
+static inline int rs_slab_range(
   float3 a, float3 d, float3 lo, float3 hi, float s0, float s1, float* t0, float* t1)
 {
   for (int c = 0; c < 3; ++c)
@@ -154,7 +154,7 @@ inline int rs_slab_range(
 /* Whether the segment a -> b crosses a ground plane (origin o, o.w > 0: on;
  * normal n) from its front side to its back, and where (*t in (0, 1]). The
  * plane is opaque: a ray that reaches it inside the padded box stops there. */
-inline int rs_plane_cut(float3 a, float3 b, float4 o, float3 n, float* t)
+static inline int rs_plane_cut(float3 a, float3 b, float4 o, float3 n, float* t)
 {
   if (o.w <= 0.0f)
   {
@@ -169,7 +169,7 @@ inline int rs_plane_cut(float3 a, float3 b, float4 o, float3 n, float* t)
   return 1;
 }
 
-inline int rs_clip(float3 a, float3 b, float3 lo, float3 hi, float* t0, float* t1)
+static inline int rs_clip(float3 a, float3 b, float3 lo, float3 hi, float* t0, float* t1)
 {
   return rs_slab_range(a, b - a, lo, hi, 0.0f, 1.0f, t0, t1);
 }
@@ -180,7 +180,7 @@ inline int rs_clip(float3 a, float3 b, float3 lo, float3 hi, float* t0, float* t
  * light rays' deposit voxels); 0: the grid planes, between which the
  * trilinear fields are smooth (the view rays). The start is nudged past the
  * plane just crossed, by more than the float spacing. */
-inline float rs_piece_end(float3 ua, float3 du, float t, float t1, float offset)
+static inline float rs_piece_end(float3 ua, float3 du, float t, float t1, float offset)
 {
   const float3 base = ua + du * t;
   const float3 p = base + sign(du) * (1e-5f + 5e-7f * fabs(base)) + offset;
@@ -194,7 +194,7 @@ inline float rs_piece_end(float3 ua, float3 du, float t, float t1, float offset)
 /* The piece of the march segment u(t) = ua + du t (length L in h) that
  * starts at t: its end *tn (rs_piece_end; the last piece a step may have
  * keeps the rest of it, up to t1), its length *l and its midpoint *um. */
-inline void rs_piece(float3 ua, float3 du, float t, float t1, float L, float offset, int last,
+static inline void rs_piece(float3 ua, float3 du, float t, float t1, float L, float offset, int last,
   float* tn, float* l, float3* um)
 {
   *tn = last ? t1 : rs_piece_end(ua, du, t, t1, offset);
@@ -205,7 +205,7 @@ inline void rs_piece(float3 ua, float3 du, float t, float t1, float L, float off
 /* Path weight of a piece of length l with constant sigma_t and
  * transmittance T = exp(-sigma_t l): w = int_0^l exp(-sigma_t s) ds, with its
  * series for small optical depth. */
-inline float3 rs_piece_path(float3 st, float l, float3 T)
+static inline float3 rs_piece_path(float3 st, float l, float3 T)
 {
   const float3 tau = st * l;
   float3 w;
@@ -219,7 +219,7 @@ inline float3 rs_piece_path(float3 st, float l, float3 T)
  * brick (c: the cell of x; cd, bd: cell and brick counts; s: spacing), sets x1
  * to where the straight ray along dir leaves it, just past the face, and
  * returns 1; returns 0 in an occupied cell. */
-inline int rs_skip_empty(float3 x, float3 dir, int3 c, int4 cd, int4 bd, float3 s,
+static inline int rs_skip_empty(float3 x, float3 dir, int3 c, int4 cd, int4 bd, float3 s,
   __global const uchar* brick_occ, __global const uchar* cell_occ, float3* x1)
 {
   const int3 b = c / RS_BRICK;

@@ -55,14 +55,14 @@
 
 #define RS_B3 (RS_B * RS_B * RS_B)
 
-inline int4 rs_dir(int i)
+static inline int4 rs_dir(int i)
 {
   const int s = (i & 1) ? -1 : 1;
   return (int4)(i / 2 == 0 ? s : 0, i / 2 == 1 ? s : 0, i / 2 == 2 ? s : 0, 0);
 }
 
 /* Index of a block's face site (two coordinates other than direction i's axis). */
-inline int rs_face_site(int i, int4 l)
+static inline int rs_face_site(int i, int4 l)
 {
   const int ax = i / 2;
   const int u = ax == 0 ? l.y : l.x;
@@ -70,14 +70,14 @@ inline int rs_face_site(int i, int4 l)
   return u + RS_B * v;
 }
 
-inline int rs_inside(int4 p, int4 d)
+static inline int rs_inside(int4 p, int4 d)
 {
   return p.x >= 0 && p.y >= 0 && p.z >= 0 && p.x < d.x && p.y < d.y && p.z < d.z;
 }
 
 /* Whether a hop in direction i from vacuum at src is a reflection off a
  * test-only wall (RS_REFLECT) rather than an escape. */
-inline int rs_wall(int i, int4 src, int4 d)
+static inline int rs_wall(int i, int4 src, int4 d)
 {
   return RS_REFLECT == 1 || (RS_REFLECT == 2 && i / 2 < 2 && !rs_inside(src, d));
 }
@@ -103,7 +103,7 @@ inline int rs_wall(int i, int4 src, int4 d)
  * m = O(dn^(3/2)) per hop, so the lattice's diffusion coefficient stays
  * 1 / (3 sigma_t), as in the diffusion equation of a graded index,
  * J = -D (grad phi - phi grad ln n^2). */
-inline float rs_transmit(float n0, float n1)
+static inline float rs_transmit(float n0, float n1)
 {
   const float lo = fmin(n0, n1), hi = fmax(n0, n1);
   const float q2 = (lo / hi) * (lo / hi);
@@ -114,7 +114,7 @@ inline float rs_transmit(float n0, float n1)
 
 /* Whether point q is a medium site (sigma_t > 0, in front of the plane); the
  * test-only reflecting walls (RS_REFLECT) mirror the medium across them. */
-inline int rs_occupied(__global const float4* fields, int4 q, rs_lattice_params lat)
+static inline int rs_occupied(__global const float4* fields, int4 q, rs_lattice_params lat)
 {
   const int4 d = lat.dims;
   if (RS_REFLECT == 1)
@@ -142,7 +142,7 @@ inline int rs_occupied(__global const float4* fields, int4 q, rs_lattice_params 
  * surface with unit normal nu. nu is the occupancy gradient over the 26
  * neighbours (weights 1/d^2); where it vanishes (a sheet or a lone site, whose
  * faces are flat) g = 1. */
-inline float rs_staircase(__global const float4* fields, int4 r, rs_lattice_params lat)
+static inline float rs_staircase(__global const float4* fields, int4 r, rs_lattice_params lat)
 {
   float3 grad = (float3)(0.0f);
   for (int dz = -1; dz <= 1; ++dz)
@@ -178,7 +178,7 @@ __constant float rs_milne_tir_lambda[21] = { 0.71037f, 0.76692f, 0.85067f, 0.952
   1.19929f, 1.34049f, 1.49223f, 1.65380f, 1.82465f, 2.00436f, 2.38909f, 2.80598f, 3.25367f,
   3.73123f, 4.23795f, 5.33700f, 6.54806f, 7.86944f, 9.30010f, 10.83934f };
 
-inline float rs_milne_length(float n)
+static inline float rs_milne_length(float n)
 {
   if (!(n > 1.0f))
   {
@@ -211,7 +211,7 @@ inline float rs_milne_length(float n)
  * axis faces per unit of true area conducts g times as much, so each face gets
  *   kappa = (1 - R) / (1 + R) = 1 / (g sigma_t lambda),  T = 2 kappa / (1 + kappa).
  * (Flat face, n = 1: T = 1.169; g = 1.5: 0.968; g = sqrt 3: 0.897.) */
-inline float rs_vacuum_transmit(float n, float g)
+static inline float rs_vacuum_transmit(float n, float g)
 {
   const float kappa = 1.0f / (g * rs_milne_length(n));
   return 2.0f * kappa / (1.0f + kappa);
@@ -259,10 +259,10 @@ __kernel void rs_lbl_params(__global const float4* fields, __global const float*
   P2[id] = (float4)(w, interior ? 1.0f : 0.0f);
 }
 
-inline float3 rs_staged(__global const ulong* stage, int id, float inv_scale)
+static inline float3 rs_staged(__global const ulong* stage, int id, float inv_scale)
 {
-  return (float3)((float)stage[3 * id], (float)stage[3 * id + 1], (float)stage[3 * id + 2]) *
-    inv_scale;
+  const size_t k = 3 * (size_t)id;
+  return (float3)((float)stage[k], (float)stage[k + 1], (float)stage[k + 2]) * inv_scale;
 }
 
 /* Spill weights: the marching deposits scattered power into the voxels of
@@ -360,8 +360,8 @@ __kernel void rs_lbl_inject(__global const ulong* stage, __global float4* f,
 
 __kernel void rs_lbl_clear(__global ulong* stage, rs_lattice_params lat)
 {
-  const int id = get_global_id(0);
-  if (id < 3 * lat.count)
+  const size_t id = get_global_id(0);
+  if (id < 3 * (size_t)lat.count)
   {
     stage[id] = 0;
   }
@@ -369,7 +369,7 @@ __kernel void rs_lbl_clear(__global ulong* stage, rs_lattice_params lat)
 
 /* Compensated (Kahan) addition of x into sum with compensation c: the
  * fluence of a site adds up many small increments over thousands of steps. */
-inline void rs_kahan_add(__global float4* sum, __global float4* c, int id, float4 x)
+static inline void rs_kahan_add(__global float4* sum, __global float4* c, int id, float4 x)
 {
   const float4 y = x - c[id];
   const float4 t = sum[id] + y;
@@ -383,7 +383,7 @@ inline void rs_kahan_add(__global float4* sum, __global float4* c, int id, float
  * largest value that keeps every density non-negative,
  * s <= f_max / (f_max - F / 6). The collision conserves sum_i f_i for any s;
  * the limit only acts on strongly directional densities. Returns the s used. */
-inline float4 rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi)
+static inline float4 rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* phi)
 {
   const float4 sum = fi[0] + fi[1] + fi[2] + fi[3] + fi[4] + fi[5];
   const float4 fmaxi = fmax(fmax(fmax(fi[0], fi[1]), fmax(fi[2], fi[3])), fmax(fi[4], fi[5]));
@@ -411,7 +411,7 @@ inline float4 rs_collide(float4* fi, float4 p0, float4 p1, float4 p2, float4* ph
  * the linear lattice with the negative reflection; a part paid later is the
  * same packet delayed, which does not change the time-integrated fluence of
  * the linear, time-invariant lattice. */
-inline void rs_pay_vacuum_debt(float4* fi, float4* owed, float4 s, float4 p1, float4 p2, float4* phi)
+static inline void rs_pay_vacuum_debt(float4* fi, float4* owed, float4 s, float4 p1, float4 p2, float4* phi)
 {
   const float4 D = owed[0] + owed[1] + owed[2] + owed[3] + owed[4] + owed[5];
   if (all(D == (float4)(0.0f)))
@@ -473,7 +473,6 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
   }
   for (int i = 0; i < 6 && p2.w == 0.0f; ++i)
   {
-    owed[i] = (float4)(0.0f);
     const int4 src = r - rs_dir(i);
     const float4 own = f_in[(size_t)(i ^ 1) * count + id]; /* heading to src */
     const int sid = rs_inside(src, dims) ? rs_lin(src.x, src.y, src.z, dims) : 0;
@@ -540,7 +539,7 @@ __kernel void rs_lbl_global_step(__global const float4* f_in, __global float4* f
  * Interface layout: [block][face i = direction leaving][b^2 face sites].
  */
 /* Whether the local coordinates q lie inside a block of RS_B^3 sites. */
-inline int rs_in_block(int4 q)
+static inline int rs_in_block(int4 q)
 {
   return q.x >= 0 && q.y >= 0 && q.z >= 0 && q.x < RS_B && q.y < RS_B && q.z < RS_B;
 }
@@ -548,7 +547,7 @@ inline int rs_in_block(int4 q)
 /* The density that block site l sent across the block's faces during the
  * launch (out, per direction; only face sites have any), into the
  * interface buffer. */
-inline void rs_store_face_sums(__global float4* iface_out, int block, int4 l, const float4* out)
+static inline void rs_store_face_sums(__global float4* iface_out, int block, int4 l, const float4* out)
 {
   for (int j = 0; j < 6; ++j)
   {
@@ -593,10 +592,11 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
     p0 = P0[id];
     p1 = P1[id];
     p2 = P2[id];
-    for (int i = 0; i < 6; ++i)
-    {
-      fl[i * RS_B3 + lid] = f[(size_t)i * count + id];
-    }
+  }
+  /* Inactive sites hold zero densities, so that no lane reads undefined local memory. */
+  for (int i = 0; i < 6; ++i)
+  {
+    fl[i * RS_B3 + lid] = active ? f[(size_t)i * count + id] : (float4)(0.0f);
   }
   for (int i = 0; i < 6; ++i)
   {

@@ -68,7 +68,7 @@
 #endif
 
 /* PCG-style generator, one 32-bit state per ray. */
-inline float rs_uniform(uint* state)
+static inline float rs_uniform(uint* state)
 {
   *state = *state * 747796405u + 2891336453u;
   uint w = ((*state >> ((*state >> 28u) + 4u)) ^ *state) * 277803737u;
@@ -78,7 +78,7 @@ inline float rs_uniform(uint* state)
 
 #ifdef cl_khr_int64_base_atomics
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
-inline void rs_add_fixed(__global ulong* acc, float value, float scale)
+static inline void rs_add_fixed(__global ulong* acc, float value, float scale)
 {
   const ulong q = convert_ulong_sat_rte(value * scale);
   if (q)
@@ -89,7 +89,7 @@ inline void rs_add_fixed(__global ulong* acc, float value, float scale)
 #else
 /* 64-bit add from two 32-bit atomics (little-endian words): exact, and the
  * carries make the total independent of the order of the additions. */
-inline void rs_add_fixed(__global ulong* acc, float value, float scale)
+static inline void rs_add_fixed(__global ulong* acc, float value, float scale)
 {
   const ulong q = convert_ulong_sat_rte(value * scale);
   if (q)
@@ -118,7 +118,7 @@ inline void rs_add_fixed(__global ulong* acc, float value, float scale)
  * per texel: the 3 channels and the hits' square roots. plane_o.w
  * > 0 enables it; plane_map = (corner along U, corner along V, texel, 0), all
  * in h units. */
-inline void rs_plane_deposit(float3 x, float3 d, float3 P, __global ulong* plane_acc,
+static inline void rs_plane_deposit(float3 x, float3 d, float3 P, __global ulong* plane_acc,
   float4 plane_o, float4 plane_n, float4 plane_u, float4 plane_v, float4 plane_map,
   int2 plane_dims, float scale)
 {
@@ -166,7 +166,7 @@ typedef struct
   float3 sc;  /* scattered power, sigma_s w P */
 } rs_entry;
 
-inline void rs_flush(rs_entry* e, __global float4* hist, int* nent)
+static inline void rs_flush(rs_entry* e, __global float4* hist, int* nent)
 {
   if (e->voxel >= 0)
   {
@@ -183,7 +183,7 @@ inline void rs_flush(rs_entry* e, __global float4* hist, int* nent)
  * [t0, t1] of it (the part inside the material box), piece by piece between
  * the dual-cell faces: Beer-Lambert per piece, the absorbed and scattered
  * tallies, and the history entry of each flagged voxel visited. */
-inline void rs_deposit_pieces(float3 x, float3 x1, float t0, float t1, float3 inv_s, int pad,
+static inline void rs_deposit_pieces(float3 x, float3 x1, float t0, float t1, float3 inv_s, int pad,
   int4 dims, int4 pd, __global const float4* sigma_s, __global const float4* sigma_a,
   __global const uchar* flag, float3* P, float3* absorbed, float3* scattered, rs_entry* e,
   __global float4* hist, int* nent)
@@ -236,7 +236,7 @@ inline void rs_deposit_pieces(float3 x, float3 x1, float t0, float t1, float3 in
  * the box, heading away from its front, came through the plane: it ended on
  * the plane outside the box, where the view pass adds the lights'
  * unobstructed irradiance (rs_plane_direct), so it is dropped here. */
-inline void rs_start_ray(float3 x, float3* v, float3* P, uint4* meta, rs_plane_map plane,
+static inline void rs_start_ray(float3 x, float3* v, float3* P, uint4* meta, rs_plane_map plane,
   __global const float4* grad_n, float3 inv_s, int4 pd)
 {
   *v = normalize(*v) * rs_trilinear(grad_n, x * inv_s, pd).w;
@@ -251,7 +251,7 @@ inline void rs_start_ray(float3 x, float3* v, float3* P, uint4* meta, rs_plane_m
 
 /* Russian roulette on a weak ray: below RS_ROULETTE of its initial power P0
  * it survives with probability q, its power divided by q, or ends (killed). */
-inline void rs_roulette(float3* P, float P0, uint* rng, float3* roulette, uint4* meta)
+static inline void rs_roulette(float3* P, float P0, uint* rng, float3* roulette, uint4* meta)
 {
   const float pm = fmax(P->x, fmax(P->y, P->z));
   if (pm < RS_ROULETTE * P0)

@@ -34,13 +34,13 @@
 #define RS_PI 3.14159265358979f
 
 /* Entry and exit parameters of the line o + t d through the box [lo, hi]. */
-inline int rs_slab(float3 o, float3 d, float3 lo, float3 hi, float* t0, float* t1)
+static inline int rs_slab(float3 o, float3 d, float3 lo, float3 hi, float* t0, float* t1)
 {
   return rs_slab_range(o, d, lo, hi, -FLT_MAX, FLT_MAX, t0, t1);
 }
 
 /* Distance along (o, d) to the plane's front side, or -1 (none, or its back). */
-inline float rs_plane_hit(float3 o, float3 d, __global const rs_view_params* view, int* front)
+static inline float rs_plane_hit(float3 o, float3 d, __global const rs_view_params* view, int* front)
 {
   const float4 po = view->plane_o;
   const float3 n = view->plane_n.xyz;
@@ -65,7 +65,7 @@ inline float rs_plane_hit(float3 o, float3 d, __global const rs_view_params* vie
 
 /* Unobstructed irradiance of the ground plane at p (W / world unit^2): the
  * lights whose straight path to p misses the launch box. */
-inline float3 rs_plane_direct(float3 p, __global const rs_view_params* view,
+static inline float3 rs_plane_direct(float3 p, __global const rs_view_params* view,
   __global const rs_light* lights, int count, float3 box_hi)
 {
   const float3 n = view->plane_n.xyz;
@@ -112,7 +112,7 @@ inline float3 rs_plane_direct(float3 p, __global const rs_view_params* view,
  * rays' deposits plus the unobstructed light blurred by the same bilinear
  * kernel (rs_plane_direct_map), so that the two add up without a seam where
  * the launch box's shadow ends; outside the map it is the unobstructed light. */
-inline float3 rs_plane_irradiance(float3 p, __global const rs_view_params* view,
+static inline float3 rs_plane_irradiance(float3 p, __global const rs_view_params* view,
   __global const rs_light* lights, __global const float4* plane_E, int4 counts, float3 box_hi)
 {
   const float3 rel = p - view->plane_o.xyz;
@@ -164,7 +164,7 @@ __kernel void rs_plane_direct_map(__global float4* plane_E, __global const rs_vi
 }
 
 /* Radiance of the environment towards d (bilinear, wrapping in u). */
-inline float3 rs_environment(float3 d, __global const rs_view_params* view, __global const float4* env,
+static inline float3 rs_environment(float3 d, __global const rs_view_params* view, __global const float4* env,
   int2 env_dims)
 {
   if (view->env_up.w <= 0.0f)
@@ -190,7 +190,7 @@ inline float3 rs_environment(float3 d, __global const rs_view_params* view, __gl
 }
 
 /* Hash of a pixel and sample for the sample offsets. */
-inline uint rs_hash(uint x)
+static inline uint rs_hash(uint x)
 {
   x ^= x >> 16;
   x *= 0x7feb352du;
@@ -203,7 +203,7 @@ inline uint rs_hash(uint x)
 /* What a camera ray leaving the volume at o along d with transmittance T
  * sees, added to Lb: the ground plane's front at distance tp (> 0; front: its
  * lit side), Lambertian and checkered, or else the environment. */
-inline void rs_shade_exit(float3 o, float3 d, float tp, int front, float3 T, float3* Lb,
+static inline void rs_shade_exit(float3 o, float3 d, float tp, int front, float3 T, float3* Lb,
   __global const rs_view_params* view, __global const rs_light* lights,
   __global const float4* plane_E, int4 counts, float3 pad_hi, __global const float4* env,
   int2 env_dims)
@@ -240,7 +240,7 @@ inline void rs_shade_exit(float3 o, float3 d, float tp, int front, float3 T, flo
 
 /* Camera ray of sample k of pixel (i, j): through the pixel's centre with one
  * sample, else at an R2 sequence offset rotated per pixel by (r1, r2). */
-inline void rs_camera_ray(__global const rs_view_params* view, int4 image, int i, int j, int k,
+static inline void rs_camera_ray(__global const rs_view_params* view, int4 image, int i, int j, int k,
   float r1, float r2, float3* o, float3* d)
 {
   const float4 cp = view->cam_pos, cf = view->cam_fwd;

@@ -194,7 +194,7 @@ public:
     for (const Case c : { Case{ LatticeMode::Global, 4 }, Case{ LatticeMode::Blocked, 4 },
            Case{ LatticeMode::Blocked, 8 } })
     {
-      rs::TransportSettings settings = this->Settings(1);
+      rs::TransportSettings settings = this->Settings(s);
       settings.lattice = c.mode;
       settings.blockSize = c.block;
       settings.schedule = Schedule::Sequential;
@@ -237,7 +237,7 @@ public:
            Case{ LatticeMode::Blocked, Schedule::Concurrent },
            Case{ LatticeMode::Blocked, Schedule::Sequential } })
     {
-      rs::TransportSettings settings = this->Settings(1);
+      rs::TransportSettings settings = this->Settings(s);
       settings.lattice = c.mode;
       settings.schedule = c.schedule;
       rs::TransportResult r;
@@ -282,7 +282,7 @@ public:
     {
       irradiance[i] += automatic.scatteredIrradiance[i];
     }
-    const rs::TransportSettings settings = this->Settings(1);
+    const rs::TransportSettings settings = this->Settings(s);
     int turn = 0;
     for (int pixels : { 512, 1024 })
     {
@@ -353,11 +353,13 @@ private:
     return out;
   }
 
-  rs::TransportSettings Settings(std::uint64_t version) const
+  /** The settings of a case on `scene` (its own material version: the volume is reused per scene).
+   */
+  rs::TransportSettings Settings(const Scene& scene) const
   {
     rs::TransportSettings s;
     s.device = this->Device;
-    s.materialVersion = version;
+    s.materialVersion = scene.hasIndex ? 2 : 1;
     s.plane.enabled = true;
     s.plane.origin = glm::dvec3(0.0, 0.0, -1.1);
     return s;
