@@ -40,6 +40,34 @@ inline std::size_t RoundUp(std::size_t n, std::size_t m)
   return (n + m - 1) / m * m;
 }
 
+// Every kernel is launched with an explicit work-group size and a global
+// size rounded up to it (the kernels bounds-check). Left to the driver, the
+// size can follow the global size, and a driver that compiles a variant per
+// work-group size (PoCL does) compiles again whenever a ray count or a grid
+// changes.
+// Work-group of the 1-D kernels without local memory.
+constexpr std::size_t LinearLocal = 64;
+// Work-group of the 3-D grid kernels without local memory: rows of 16 points.
+constexpr std::size_t GridLocal[3] = { 16, 4, 1 };
+
+inline cl::NDRange LinearRange(std::size_t n)
+{
+  return cl::NDRange(RoundUp(n, LinearLocal));
+}
+
+/** The range of a grid kernel over x * y * z points, rounded up to GridLocal. */
+inline cl::NDRange GridRange(int x, int y, int z)
+{
+  return cl::NDRange(RoundUp(static_cast<std::size_t>(x), GridLocal[0]),
+    RoundUp(static_cast<std::size_t>(y), GridLocal[1]),
+    RoundUp(static_cast<std::size_t>(z), GridLocal[2]));
+}
+
+inline cl::NDRange GridWorkGroup()
+{
+  return cl::NDRange(GridLocal[0], GridLocal[1], GridLocal[2]);
+}
+
 inline cl_int4 Int4(int x, int y, int z, int w = 0)
 {
   cl_int4 v;

@@ -214,12 +214,12 @@ void InitPass::Launch(PreparedVolume& vol, const std::vector<float>& weights, do
   p.inv_2h = Float4(0.5 / vol.spacingK.x, 0.5 / vol.spacingK.y, 0.5 / vol.spacingK.z);
   p.radius = radius;
   p.eps = 1e-6f;
-  const cl::NDRange padRange = Range3(vol.pd[0], vol.pd[1], vol.pd[2]);
+  const cl::NDRange padRange = GridRange(vol.pd[0], vol.pd[1], vol.pd[2]);
   std::vector<cl::Event> events;
   auto run = [&](cl::Kernel& k, const cl::NDRange& range)
   {
     cl::Event e;
-    q.enqueueNDRangeKernel(k, cl::NullRange, range, cl::NullRange, nullptr, &e);
+    q.enqueueNDRangeKernel(k, cl::NullRange, range, GridWorkGroup(), nullptr, &e);
     events.push_back(e);
   };
 
@@ -252,11 +252,11 @@ void InitPass::Launch(PreparedVolume& vol, const std::vector<float>& weights, do
 
   cl::Kernel cells(program, "rs_cell_occupancy");
   SetArgs(cells, vol.flag, vol.cellOcc, p);
-  run(cells, Range3(vol.cd[0], vol.cd[1], vol.cd[2]));
+  run(cells, GridRange(vol.cd[0], vol.cd[1], vol.cd[2]));
 
   cl::Kernel bricks(program, "rs_brick_occupancy");
   SetArgs(bricks, vol.cellOcc, vol.brickOcc, p);
-  run(bricks, Range3(vol.bd[0], vol.bd[1], vol.bd[2]));
+  run(bricks, GridRange(vol.bd[0], vol.bd[1], vol.bd[2]));
 
   q.finish();
   seconds = 0.0;

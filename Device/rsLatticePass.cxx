@@ -143,10 +143,10 @@ void LatticePass::Setup(const PreparedVolume& vol, const MaterialVolume& m,
   }
   const std::size_t n = this->count;
   SetArgs(this->kParams, vol.fields, vol.nRaw, this->P0, this->P1, this->P2, this->Params());
-  q.enqueueNDRangeKernel(this->kParams, cl::NullRange, cl::NDRange(RoundUp(n, 64)));
+  q.enqueueNDRangeKernel(this->kParams, cl::NullRange, LinearRange(n), cl::NDRange(LinearLocal));
   SetArgs(this->kSpill, this->P0, this->fields, this->spill, this->Params());
-  q.enqueueNDRangeKernel(
-    this->kSpill, cl::NullRange, Range3(this->dims[0], this->dims[1], this->dims[2]));
+  q.enqueueNDRangeKernel(this->kSpill, cl::NullRange,
+    GridRange(this->dims[0], this->dims[1], this->dims[2]), GridWorkGroup());
   this->SetupMonitor(m);
   q.finish();
 }
@@ -290,11 +290,11 @@ cl::Event LatticePass::Inject(CLBuffer<cl_ulong>& source, std::vector<cl::Event>
     this->kInject, source, this->f, this->injected, this->P0, this->fields, this->spill, params);
   cl::Event e, c;
   q.enqueueNDRangeKernel(this->kInject, cl::NullRange,
-    Range3(this->dims[0], this->dims[1], this->dims[2]), cl::NullRange,
+    GridRange(this->dims[0], this->dims[1], this->dims[2]), GridWorkGroup(),
     waits.empty() ? nullptr : &waits, &e);
   SetArgs(this->kClear, source, params);
-  q.enqueueNDRangeKernel(this->kClear, cl::NullRange, cl::NDRange(RoundUp(3 * this->count, 64)),
-    cl::NullRange, nullptr, &c);
+  q.enqueueNDRangeKernel(this->kClear, cl::NullRange, LinearRange(3 * this->count),
+    cl::NDRange(LinearLocal), nullptr, &c);
   this->events.push_back(e);
   this->events.push_back(c);
   return c;

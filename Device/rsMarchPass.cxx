@@ -237,14 +237,15 @@ void MarchPass::Chunks(Batch& b, const MarchTargets& targets, std::size_t bi, st
   tp.with_scatter = lattice && lattice->Active() ? 1 : 0;
   SetArgs(b.transfer, b.hist, b.count, transfer ? *targets.fluence : b.dummyAcc, b.dummyAcc, tp);
 
-  const cl::NDRange rayRange(RoundUp(nb, 64));
-  const cl::NDRange slotRange(RoundUp(nb * static_cast<std::size_t>(b.hcap), 256));
+  const cl::NDRange rayRange = LinearRange(nb);
+  const cl::NDRange slotRange = LinearRange(nb * static_cast<std::size_t>(b.hcap));
+  const cl::NDRange local(LinearLocal);
   cl_int nAlive = static_cast<cl_int>(nb);
   while (nAlive > 0)
   {
     b.alive.Fill(q, cl_int(0));
     cl::Event em, et;
-    q.enqueueNDRangeKernel(b.march, cl::NullRange, rayRange, cl::NullRange, nullptr, &em);
+    q.enqueueNDRangeKernel(b.march, cl::NullRange, rayRange, local, nullptr, &em);
     if (transfer)
     {
       std::vector<cl::Event> waits;
@@ -253,7 +254,7 @@ void MarchPass::Chunks(Batch& b, const MarchTargets& targets, std::size_t bi, st
         SetArg(b.transfer, RS_TRANSFER_ARG_ACC_SC, lattice->StageFor(result.chunks, waits));
       }
       q.enqueueNDRangeKernel(
-        b.transfer, cl::NullRange, slotRange, cl::NullRange, waits.empty() ? nullptr : &waits, &et);
+        b.transfer, cl::NullRange, slotRange, local, waits.empty() ? nullptr : &waits, &et);
       q.flush();
       if (lattice)
       {
