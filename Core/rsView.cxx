@@ -188,6 +188,13 @@ std::string ValidateView(const ViewSettings& view)
   {
     return "SamplesPerPixel must lie in [1, 4096]";
   }
+  if (view.firstSample < 0 || view.totalSamples < 0 || view.totalSamples > 4096 ||
+    (view.totalSamples > 0 && view.firstSample + c.samplesPerPixel > view.totalSamples))
+  {
+    os << "the samples [" << view.firstSample << ", " << view.firstSample + c.samplesPerPixel
+       << ") do not lie within the image's " << view.totalSamples << " samples per pixel";
+    return os.str();
+  }
   const GroundPlane& p = view.plane;
   if (p.enabled)
   {

@@ -131,6 +131,16 @@ struct ViewSettings
   GroundPlane plane;
   const EnvironmentMap* environment = nullptr; //!< null or empty: black background
   bool exitDirections = false;                 //!< test support: fill ViewResult::exitDirection
+  /**
+   * Progressive rendering: this render computes samples [firstSample,
+   * firstSample + camera.samplesPerPixel) of an image of totalSamples samples
+   * per pixel (0: camera.samplesPerPixel) and returns their mean. The sample
+   * positions depend only on the pixel, the seed, the sample's index and
+   * totalSamples, so the count-weighted mean of the renders of a split equals
+   * one render of all the samples.
+   */
+  int firstSample = 0;
+  int totalSamples = 0;
 };
 
 /** The rendered image, row by row from the bottom (pixel (i, j) at i + width j). */

@@ -206,6 +206,8 @@ void ViewPass::Run(const PreparedVolume& vol, const MaterialVolume& material,
   img.env_dims.s[0] = env ? env->width : 1;
   img.env_dims.s[1] = env ? env->height : 1;
   img.want_exit = view.exitDirections ? 1 : 0;
+  img.first_sample = view.firstSample;
+  img.total_samples = view.totalSamples > 0 ? view.totalSamples : cam.samplesPerPixel;
   cl::Kernel kv(program, "rs_view");
   SetArgs(kv, vol.gradN, bSt, bSrc, vol.cellOcc, vol.brickOcc, bPlane, bEnv, bP, bLights,
     this->radiance, this->transmittance, this->exitDirection, this->steps,

@@ -149,7 +149,9 @@ typedef struct
   rs_int row0;      /* the band's first row */
   rs_int rows;      /* rows in the band */
   rs_int want_exit; /* 1: write the exit directions */
-  rs_int pad_[3];
+  rs_int first_sample;  /* index of this launch's first sample of each pixel */
+  rs_int total_samples; /* samples of the whole image (> 1: spread over the pixel) */
+  rs_int pad_;
 } rs_view_image;
 
 /* A light of the view pass, in kernel units. */

@@ -240,13 +240,17 @@ static inline void rs_shade_exit(float3 o, float3 d, float tp, int front, float3
 
 /* Camera ray of sample k of pixel (i, j): through the pixel's centre with one
  * sample, else at an R2 sequence offset rotated per pixel by (r1, r2). */
-static inline void rs_camera_ray(__global const rs_view_params* view, int4 image, int i, int j, int k,
-  float r1, float r2, float3* o, float3* d)
+/* Sample k of pixel (i, j) of an image of `total` samples per pixel: the
+ * pixel's centre for one sample, else an R2 sequence over the pixel from the
+ * pixel's random offset (r1, r2), so that samples [a, b) of one launch are
+ * the same rays in any split into launches. */
+static inline void rs_camera_ray(__global const rs_view_params* view, int4 image, int total, int i,
+  int j, int k, float r1, float r2, float3* o, float3* d)
 {
   const float4 cp = view->cam_pos, cf = view->cam_fwd;
   const float4 cr = view->cam_right, cu = view->cam_up;
   float ox = 0.5f, oy = 0.5f;
-  if (image.z > 1)
+  if (total > 1)
   {
     ox = r1 + 0.7548776662f * (float)k;
     oy = r2 + 0.5698402910f * (float)k;
@@ -306,7 +310,7 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
   for (int k = 0; k < spp; ++k)
   {
     float3 o, d;
-    rs_camera_ray(view, image, i, j, k, r1, r2, &o, &d);
+    rs_camera_ray(view, image, img.total_samples, i, j, img.first_sample + k, r1, r2, &o, &d);
 
     float3 Lb = (float3)(0.0f); /* basic radiance L / n^2 gathered so far */
     float3 T = (float3)(1.0f);

@@ -29,6 +29,10 @@
 //     on the ray equation with the analytic index) within 1 voxel.
 //  6. The environment sampled into directional lights keeps its power and
 //     directions (see TestEnvironmentLights).
+//  7. Progressive rendering: four renders of one sample each (firstSample
+//     0..3 of totalSamples 4), averaged, equal one render of four samples
+//     (within float rounding, 1e-6 of the peak), while one sample alone
+//     differs from it; a sample range outside the image's samples is refused.
 #include "rsLatticeTestUtilities.h"
 #include "rsLightTransport.h"
 
@@ -509,6 +513,96 @@ bool TestEnvironmentLights()
   return ok;
 }
 
+bool TestProgressive(rs::LightTransport& t)
+{
+  bool ok = true;
+  // A scattering sphere with a graded index over the floor, lit obliquely.
+  rslt::Medium m = rslt::MakeMedium(24, 24, 24,
+    [&](int x, int y, int z, float& s, float& a, float& n)
+    {
+      const double r =
+        std::sqrt((x - 11.5) * (x - 11.5) + (y - 11.5) * (y - 11.5) + (z - 11.5) * (z - 11.5));
+      if (r <= 10.0)
+      {
+        s = 0.15f;
+        a = 0.02f;
+        n = static_cast<float>(1.0 + 0.4 * (1.0 - r / 10.0));
+      }
+    });
+  rs::Light light;
+  light.position = glm::dvec3(40, 30, 80);
+  light.focalPoint = glm::dvec3(11.5);
+  rs::TransportSettings settings;
+  settings.plane = Floor();
+  settings.multipleScattering = false;
+  settings.materialVersion = 11;
+  rs::TransportResult tr;
+  if (!t.Run(m.volume(), { light }, settings, tr))
+  {
+    std::printf("ERROR: Run failed: %s\n", t.LastError().c_str());
+    return false;
+  }
+  rs::ViewSettings vs;
+  vs.camera.position = glm::dvec3(11.5, -50, 35);
+  vs.camera.focalPoint = glm::dvec3(11.5, 11.5, 5);
+  vs.camera.viewUp = glm::dvec3(0, 0, 1);
+  vs.camera.width = 40;
+  vs.camera.height = 32;
+  vs.camera.samplesPerPixel = 4;
+  vs.plane = settings.plane;
+  rs::ViewResult all;
+  if (!t.Render(m.volume(), tr.directIrradiance, { light }, tr.plane, settings, vs, all))
+  {
+    std::printf("ERROR: Render failed: %s\n", t.LastError().c_str());
+    return false;
+  }
+  std::vector<double> mean(all.radiance.size(), 0.0);
+  std::vector<float> first;
+  vs.camera.samplesPerPixel = 1;
+  vs.totalSamples = 4;
+  for (int k = 0; k < 4; ++k)
+  {
+    vs.firstSample = k;
+    rs::ViewResult one;
+    if (!t.Render(m.volume(), tr.directIrradiance, { light }, tr.plane, settings, vs, one))
+    {
+      std::printf("ERROR: Render of sample %d failed: %s\n", k, t.LastError().c_str());
+      return false;
+    }
+    for (std::size_t i = 0; i < mean.size(); ++i)
+    {
+      mean[i] += 0.25 * one.radiance[i];
+    }
+    if (k == 0)
+    {
+      first = one.radiance;
+    }
+  }
+  double peak = 0.0, split = 0.0, single = 0.0;
+  for (std::size_t i = 0; i < mean.size(); ++i)
+  {
+    peak = std::max(peak, static_cast<double>(all.radiance[i]));
+  }
+  for (std::size_t i = 0; i < mean.size(); ++i)
+  {
+    split = std::max(split, std::abs(mean[i] - all.radiance[i]) / peak);
+    single = std::max(single, std::abs(static_cast<double>(first[i]) - all.radiance[i]) / peak);
+  }
+  std::printf("Progressive: 4 renders of 1 sample against 1 of 4: largest difference %.2e of the "
+              "peak; one sample alone %.2e\n",
+    split, single);
+  ok &= Check(split <= 1e-6, "four progressive samples differ from one render of four");
+  ok &= Check(single > 1e-3, "one sample alone equals the four-sample image: the test is blind");
+  vs.firstSample = 3;
+  vs.camera.samplesPerPixel = 2;
+  rs::ViewResult bad;
+  const bool refused =
+    !t.Render(m.volume(), tr.directIrradiance, { light }, tr.plane, settings, vs, bad);
+  std::printf("  samples [3, 5) of 4: %s\n", refused ? t.LastError().c_str() : "accepted");
+  ok &= Check(refused, "a sample range beyond totalSamples was accepted");
+  return ok;
+}
+
 int TestViewPass(int, char*[])
 {
   rs::LightTransport t;
@@ -518,5 +612,6 @@ int TestViewPass(int, char*[])
   ok &= TestPlane(t);
   ok &= TestCaustic(t);
   ok &= TestEnvironmentLights();
+  ok &= TestProgressive(t);
   return ok ? 0 : 1;
 }
