@@ -69,6 +69,22 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="RefractiveProgressiveSamples"
+                         label="Progressive Samples"
+                         command="SetProgressiveSamples"
+                         default_values="0"
+                         number_of_elements="1">
+        <IntRangeDomain name="range" min="0" max="16"/>
+        <Documentation>
+          Progressive refinement: 0 renders each frame with all Samples Per
+          Pixel. k > 0: a frame with a new camera or scene renders k samples
+          per pixel, and each further render of the same frame adds k more
+          and shows the running mean until Samples Per Pixel are reached (the
+          mean equals one render of all the samples); any change restarts
+          it. Default: 0.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="RefractiveAutoExposure"
                          label="Auto Exposure"
                          command="SetAutoExposure"
@@ -152,6 +168,25 @@
         <SimpleIntInformationHelper/>
         <Documentation>Diagnostics: view passes run so far.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RefractiveAccumulatedSamples"
+                         command="GetAccumulatedSamples"
+                         information_only="1"
+                         number_of_elements="1"
+                         default_values="0">
+        <SimpleIntInformationHelper/>
+        <Documentation>Diagnostics: samples per pixel of the image shown.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RefractiveProgressivePending"
+                         command="GetProgressivePending"
+                         information_only="1"
+                         number_of_elements="1"
+                         default_values="0">
+        <SimpleIntInformationHelper/>
+        <Documentation>
+          Diagnostics: 1 while a further render of the same frame would add
+          samples (Progressive Samples above 0).
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RefractiveToneMaps"
                          command="GetNumberOfToneMaps"
                          information_only="1"
@@ -193,6 +228,7 @@
             <Property name="RefractiveImageScale"/>
             <Property name="RefractiveInteractiveImageScale"/>
             <Property name="RefractiveSamplesPerPixel"/>
+            <Property name="RefractiveProgressiveSamples"/>
             <Property name="RefractiveAutoExposure"/>
             <Property name="RefractiveExposure"/>
             <Property name="RefractiveGroundPlaneAlbedo"/>
@@ -201,6 +237,8 @@
             <Property name="RefractiveDevice"/>
             <Property name="RefractiveViewPasses"/>
             <Property name="RefractiveToneMaps"/>
+            <Property name="RefractiveAccumulatedSamples"/>
+            <Property name="RefractiveProgressivePending"/>
             <Property name="RefractiveLastImageSize"/>
             <Property name="RefractiveLastViewSeconds"/>
             <Hints>

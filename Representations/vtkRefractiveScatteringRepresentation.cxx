@@ -185,6 +185,18 @@ int vtkRefractiveScatteringRepresentation::GetNumberOfToneMaps()
 }
 
 //------------------------------------------------------------------------------
+int vtkRefractiveScatteringRepresentation::GetAccumulatedSamples()
+{
+  return this->Mapper->GetAccumulatedSamples();
+}
+
+//------------------------------------------------------------------------------
+int vtkRefractiveScatteringRepresentation::GetProgressivePending()
+{
+  return this->Mapper->GetProgressivePending() ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
 int* vtkRefractiveScatteringRepresentation::GetLastImageSize()
 {
   return this->Mapper->GetLastImageSize();
@@ -212,6 +224,12 @@ void vtkRefractiveScatteringRepresentation::SetInteractiveImageScale(double scal
 void vtkRefractiveScatteringRepresentation::SetSamplesPerPixel(int samples)
 {
   this->Mapper->SetSamplesPerPixel(samples);
+}
+
+//------------------------------------------------------------------------------
+void vtkRefractiveScatteringRepresentation::SetProgressiveSamples(int samples)
+{
+  this->Mapper->SetProgressiveSamples(samples);
 }
 
 //------------------------------------------------------------------------------

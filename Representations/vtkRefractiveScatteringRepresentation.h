@@ -52,6 +52,7 @@ public:
   void SetImageScale(double scale);
   void SetInteractiveImageScale(double scale);
   void SetSamplesPerPixel(int samples);
+  void SetProgressiveSamples(int samples);
   void SetAutoExposure(bool on);
   void SetExposure(double exposure);
   void SetGroundPlaneAlbedo(double r, double g, double b);
@@ -64,10 +65,13 @@ public:
   /**
    * Diagnostics of the mapper (information-only properties in ParaView):
    * view passes run, frames that only tone-mapped the last image again, size
-   * of the last image, its view-kernel seconds.
+   * of the last image, its view-kernel seconds, the samples per pixel of the
+   * image shown and whether a further render would add samples (progressive).
    */
   int GetNumberOfViewPasses();
   int GetNumberOfToneMaps();
+  int GetAccumulatedSamples();
+  int GetProgressivePending();
   int* GetLastImageSize() VTK_SIZEHINT(2);
   double GetLastViewSeconds();
   ///@}

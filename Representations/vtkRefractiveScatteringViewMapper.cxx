@@ -274,7 +274,9 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
 
   const FrameKey frame{ cam, { size[0], size[1] }, this->AutoExposure, this->Exposure,
     view.plane.albedo, this->Checkerboard, this->CheckerSize, I.MaterialVersion };
-  if (I.Valid && I.Frame && *I.Frame == frame)
+  const bool sameFrame = I.Valid && I.Frame && *I.Frame == frame;
+  if (sameFrame &&
+    (this->ProgressiveSamples == 0 || this->AccumulatedSamples >= cam.samplesPerPixel))
   {
     return true;
   }
@@ -285,7 +287,7 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
     sameTone.AutoExposure = I.Frame->AutoExposure;
     sameTone.Exposure = I.Frame->Exposure;
   }
-  if (I.Valid && I.Frame && *I.Frame == sameTone)
+  if (!sameFrame && I.Valid && I.Frame && *I.Frame == sameTone)
   {
     this->LastExposure = this->AutoExposure ? rs::AutoExposure(I.Radiance) : this->Exposure;
     vtkUnsignedCharArray* color =
@@ -304,6 +306,14 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
   settings.device = this->Device ? this->Device : "auto";
   settings.plane = view.plane;
   settings.materialVersion = I.MaterialVersion;
+  // Progressive: the same frame adds samples to those shown, a new one starts again.
+  const int total = cam.samplesPerPixel;
+  const int first = sameFrame ? this->AccumulatedSamples : 0;
+  const int count =
+    this->ProgressiveSamples > 0 ? std::min(this->ProgressiveSamples, total - first) : total;
+  view.firstSample = first;
+  view.totalSamples = total;
+  view.camera.samplesPerPixel = count;
   rs::ViewResult result;
   if (!I.Transport.Render(
         I.Material, I.Irradiance, scene.Lights, scene.PlaneMap, settings, view, result))
@@ -319,6 +329,16 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
   }
   I.RenderError.clear();
   ++this->NumberOfViewPasses;
+  if (first > 0)
+  {
+    // The running mean over the samples so far.
+    const double a = static_cast<double>(first) / (first + count), b = 1.0 - a;
+    for (std::size_t i = 0; i < result.radiance.size(); ++i)
+    {
+      result.radiance[i] = static_cast<float>(a * I.Radiance[i] + b * result.radiance[i]);
+    }
+  }
+  this->AccumulatedSamples = first + count;
   this->LastViewSeconds = result.seconds;
   this->LastTotalSeconds = result.totalSeconds;
 
@@ -334,6 +354,14 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
   I.Frame = frame;
   I.Valid = true;
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRefractiveScatteringViewMapper::GetProgressivePending()
+{
+  const vtkInternals& I = *this->Internals;
+  return I.Valid && I.Frame && this->ProgressiveSamples > 0 &&
+    this->AccumulatedSamples < I.Frame->Camera.samplesPerPixel;
 }
 
 //------------------------------------------------------------------------------
@@ -445,6 +473,8 @@ void vtkRefractiveScatteringViewMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
   os << indent << "Interacting: " << (this->Interacting ? "On" : "Off") << "\n";
   os << indent << "SamplesPerPixel: " << this->SamplesPerPixel << "\n";
+  os << indent << "ProgressiveSamples: " << this->ProgressiveSamples << "\n";
+  os << indent << "AccumulatedSamples: " << this->AccumulatedSamples << "\n";
   os << indent << "AutoExposure: " << (this->AutoExposure ? "On" : "Off") << "\n";
   os << indent << "Exposure: " << this->Exposure << "\n";
   os << indent << "GroundPlaneAlbedo: (" << this->GroundPlaneAlbedo[0] << ", "

@@ -104,6 +104,23 @@ public:
 
   ///@{
   /**
+   * Progressive refinement: 0 (default) renders every frame with all
+   * SamplesPerPixel samples. k > 0: a frame with a new camera, image or
+   * scene renders k samples per pixel, and each following render of the same
+   * frame adds k more (new sample positions) and shows the running mean,
+   * until SamplesPerPixel are reached; any change restarts it. The mean of
+   * the renders equals one render of all the samples. AccumulatedSamples is
+   * the samples per pixel of the image shown; ProgressivePending whether a
+   * further render of the same frame would add samples.
+   */
+  vtkSetClampMacro(ProgressiveSamples, int, 0, 256);
+  vtkGetMacro(ProgressiveSamples, int);
+  vtkGetMacro(AccumulatedSamples, int);
+  bool GetProgressivePending();
+  ///@}
+
+  ///@{
+  /**
    * Tone mapping, as the filter's Color array: 255 sRGB(1 - exp(-Exposure L))
    * per channel. AutoExposure (default on) picks Exposure = ln 10 / L_99.5 per
    * image; off, Exposure (default 1) is used.
@@ -174,6 +191,8 @@ protected:
   double InteractiveUpdateRate = 1.0;  // frames per second that mean "interactive"
   bool Interacting = false;            // the camera is being dragged
   int SamplesPerPixel = 1;             // camera rays per pixel
+  int ProgressiveSamples = 0;          // samples each progressive render adds (0: off)
+  int AccumulatedSamples = 0;          // samples per pixel of the image shown
   bool AutoExposure = true;            // exposure from the 99.5th percentile
   double Exposure = 1.0;               // used when AutoExposure is off
   double GroundPlaneAlbedo[3] = { 0.8, 0.8, 0.8 };

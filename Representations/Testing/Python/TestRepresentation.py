@@ -27,7 +27,11 @@ port 1, Color) run with the view's camera and size. Checks:
    the light widget does).
 5. a screenshot at twice the view's size (rendered by VTK in tiles) runs one
    pass at that size and matches the filter's image at that size;
-6. a cell-data material (averaged to the points, as the filter does) gives
+6. progressive refinement (Progressive Samples 1, Samples Per Pixel 4): each
+   render of the same frame runs one pass adding one sample until four are
+   shown, then none; the picture is then the four-sample render's (within 1
+   of 255), while one sample alone differs; a camera change starts again;
+7. a cell-data material (averaged to the points, as the filter does) gives
    the filter's picture too.
 Prints "representation: OK" on success, "FAILED" lines otherwise.
 """
@@ -237,6 +241,43 @@ compare("light moved", LightIntensity=0.5, LightColor=[1.0, 0.6, 0.3], AutoLight
 # A cell-data material (the filter averages cells to points; so does the
 # representation): the picture matches the filter's own pass again.
 from paraview.simple import PointDatatoCellData  # noqa: E402
+# Progressive refinement: with Progressive Samples 1 and Samples Per Pixel 4,
+# each render of the same frame adds one sample until four are shown, and
+# the picture is then the four-sample one; a camera change starts again.
+window.SetDesiredUpdateRate(0.0001)
+display.RefractiveSamplesPerPixel = 4
+Render(view)
+four = screenshot()
+display.RefractiveSamplesPerPixel = 1
+Render(view)
+one = screenshot()
+# Supersampling changes the silhouettes' pixels (a few of them).
+single_off = np.mean(np.abs(one - four).max(axis=2) > 8)
+check(single_off > 0.0, "one sample per pixel differs from four (%.2f%% of the pixels by > 8)" %
+      (100 * single_off))
+display.RefractiveProgressiveSamples = 1
+display.RefractiveSamplesPerPixel = 4
+steps = []
+for i in range(5):
+    before = passes()
+    Render(view)
+    steps.append((passes() - before, info("RefractiveAccumulatedSamples")[0],
+                  info("RefractiveProgressivePending")[0]))
+check(steps == [(1, 1, 1), (1, 2, 1), (1, 3, 1), (1, 4, 0), (0, 4, 0)],
+      "progressive: one pass per render adding one sample each, none once four are shown "
+      "((passes, samples, pending) per render: %s)" % steps)
+progressive = screenshot()
+worst = np.abs(progressive - four).max()
+check(worst <= 1, "progressive: four one-sample renders = one four-sample render "
+      "(largest difference %d of 255)" % worst)
+view.GetActiveCamera().Azimuth(5.0)
+Render(view)
+check(info("RefractiveAccumulatedSamples")[0] == 1 and info("RefractiveProgressivePending")[0] == 1,
+      "progressive: a camera change starts again from one sample (%d)" %
+      info("RefractiveAccumulatedSamples")[0])
+display.RefractiveProgressiveSamples = 0
+display.RefractiveSamplesPerPixel = 1
+
 cellular = PointDatatoCellData(Input=material)
 cellular.PassPointData = 0
 h = RefractiveScattering(Input=cellular, RenderImage=0, **common)
