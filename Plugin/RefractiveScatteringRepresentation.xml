@@ -183,8 +183,10 @@
                          default_values="0">
         <SimpleIntInformationHelper/>
         <Documentation>
-          Diagnostics: 1 while a further render of the same frame would add
-          samples (Progressive Samples above 0).
+          Diagnostics: 1 while a further still render of the same frame
+          would add samples (Progressive Samples above 0; 0 after an
+          interactive frame, whose next still frame starts again). Scripts
+          render again while it is 1; the GUI does not yet render by itself.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RefractiveToneMaps"

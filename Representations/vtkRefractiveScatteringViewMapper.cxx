@@ -151,6 +151,7 @@ struct vtkRefractiveScatteringViewMapper::vtkInternals
 
   // The last frame.
   std::optional<FrameKey> Frame; // empty: no valid frame
+  bool LastInteractive = false;  // the frame was an interactive one
   std::vector<float> Radiance;   // its radiance, for a change of the tone mapping alone
   std::string RenderError;
   bool Valid = false;
@@ -259,6 +260,7 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
   const bool interactive =
     this->Interacting || (window && window->GetDesiredUpdateRate() >= this->InteractiveUpdateRate);
   const double scale = interactive ? this->InteractiveImageScale : this->ImageScale;
+  I.LastInteractive = interactive;
   rs::ViewSettings view;
   view.camera = LiveCamera(renderer, window, size, scale, this->SamplesPerPixel);
   const rs::Camera& cam = view.camera;
@@ -360,7 +362,9 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
 bool vtkRefractiveScatteringViewMapper::GetProgressivePending()
 {
   const vtkInternals& I = *this->Internals;
-  return I.Valid && I.Frame && this->ProgressiveSamples > 0 &&
+  // Not after an interactive frame: the still frame that ends the
+  // interaction starts the refinement.
+  return I.Valid && I.Frame && !I.LastInteractive && this->ProgressiveSamples > 0 &&
     this->AccumulatedSamples < I.Frame->Camera.samplesPerPixel;
 }
 

@@ -111,7 +111,8 @@ public:
    * until SamplesPerPixel are reached; any change restarts it. The mean of
    * the renders equals one render of all the samples. AccumulatedSamples is
    * the samples per pixel of the image shown; ProgressivePending whether a
-   * further render of the same frame would add samples.
+   * further still render of the same frame would add samples (false after
+   * an interactive frame: the still frame that follows starts again).
    */
   vtkSetClampMacro(ProgressiveSamples, int, 0, 256);
   vtkGetMacro(ProgressiveSamples, int);
