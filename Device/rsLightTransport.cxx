@@ -455,8 +455,8 @@ bool LightTransport::Render(const MaterialVolume& material, const std::vector<fl
           I.CachedSignature = signature;
         }
       }
-      device::ViewPass(ctx).Run(
-        vol, material, irradiance, lights, plane, settings, view, result, progress);
+      device::ViewPass(ctx, I.View)
+        .Run(vol, material, irradiance, lights, plane, settings, view, result, progress);
     });
   if (!ok)
   {

@@ -9,6 +9,7 @@
 #include "rsDeviceTesting.h"
 #include "rsInitPass.h"
 #include "rsLightTransport.h"
+#include "rsViewPass.h"
 
 #include <memory>
 #include <string>
@@ -24,6 +25,7 @@ struct LightTransport::Internals
   // when TransportSettings::materialVersion and the signature match.
   std::unique_ptr<device::PreparedVolume> Cached;
   std::string CachedSignature;
+  device::ViewBuffers View;          // the view pass's buffers, kept between renders
   testing::LatticeControls Controls; // tests only (rsDeviceTesting.h)
 
   /** Checks the settings and the material; throws a Failure. */

@@ -5,6 +5,7 @@
 #include "rsViewKernel.h"
 
 #include <algorithm>
+#include <cstring>
 #include <sstream>
 
 namespace rs
@@ -25,6 +26,36 @@ static_assert(static_cast<int>(Light::Type::Directional) == RS_LIGHT_DIRECTIONAL
 rs_int LightType(Light::Type t)
 {
   return Light::Code(t);
+}
+
+/** `b` with `count` elements: the one it is when it has them, else a new buffer. */
+template<class T>
+void Ensure(CLBuffer<T>& b, CLContext& ctx, const char* name, std::size_t count,
+  cl_mem_flags flags = CL_MEM_READ_WRITE)
+{
+  if (b.Size() != count)
+  {
+    b = CLBuffer<T>();
+    b = CLBuffer<T>(ctx, name, count, flags);
+  }
+}
+
+/** FNV-1a over 64-bit words (and the tail bytes) of `n` bytes at `p`, continuing `h`. */
+std::uint64_t HashBytes(const void* p, std::size_t n, std::uint64_t h)
+{
+  const unsigned char* c = static_cast<const unsigned char*>(p);
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8)
+  {
+    std::uint64_t w;
+    std::memcpy(&w, c + i, 8);
+    h = (h ^ w) * 0x100000001b3ull;
+  }
+  for (; i < n; ++i)
+  {
+    h = (h ^ c[i]) * 0x100000001b3ull;
+  }
+  return h;
 }
 }
 
@@ -98,12 +129,13 @@ std::vector<rs_light> ViewPass::Lights(const PreparedVolume& vol, const std::vec
 std::uint64_t ViewPass::Bytes(
   std::size_t points, std::size_t pixels, std::size_t texels, bool exitDirections)
 {
-  // sigma_t and the source per point; radiance, transmittance, steps (and the
-  // exit direction) per pixel; the plane's irradiance per texel.
+  // sigma_t and the source per point, and the irradiance they are built from;
+  // radiance, transmittance, steps (and the exit direction) per pixel; the
+  // plane's irradiance per texel.
   const std::uint64_t perPixel =
     (exitDirections ? 3 : 2) * sizeof(cl_float4) + static_cast<std::uint64_t>(sizeof(cl_uint));
-  return static_cast<std::uint64_t>(points) * 2 * sizeof(cl_float4) + pixels * perPixel +
-    static_cast<std::uint64_t>(texels) * sizeof(cl_float4);
+  return static_cast<std::uint64_t>(points) * (2 * sizeof(cl_float4) + 3 * sizeof(cl_float)) +
+    pixels * perPixel + static_cast<std::uint64_t>(texels) * sizeof(cl_float4);
 }
 
 //------------------------------------------------------------------------------
@@ -120,20 +152,6 @@ void ViewPass::Run(const PreparedVolume& vol, const MaterialVolume& material,
   const std::size_t texels =
     static_cast<std::size_t>(std::max(plane.nu, 0)) * std::max(plane.nv, 0);
 
-  // sigma_t and the in-scattering source S = sigma_s phi / (4 pi n^2), per h.
-  const double h = vol.h;
-  std::vector<cl_float4> st(n), src(n);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    const double ni = material.n ? material.n[i] : 1.0;
-    const double k = h / (4.0 * Pi * ni * ni);
-    st[i] = Float4(h * (material.sigma_s[3 * i] + material.sigma_a[3 * i]),
-      h * (material.sigma_s[3 * i + 1] + material.sigma_a[3 * i + 1]),
-      h * (material.sigma_s[3 * i + 2] + material.sigma_a[3 * i + 2]));
-    src[i] = Float4(k * material.sigma_s[3 * i] * irradiance[3 * i],
-      k * material.sigma_s[3 * i + 1] * irradiance[3 * i + 1],
-      k * material.sigma_s[3 * i + 2] * irradiance[3 * i + 2]);
-  }
   const Camera& cam = view.camera;
   const int W = cam.width, H = cam.height;
   const std::size_t pixels = static_cast<std::size_t>(W) * H;
@@ -147,10 +165,22 @@ void ViewPass::Run(const PreparedVolume& vol, const MaterialVolume& material,
        << ctx.DeviceName() << ", which offers " << limit / 1048576.0 << " MiB";
     throw Failure(os.str());
   }
-  CLBuffer<cl_float4> bSt(ctx, "sigma_t", n, CL_MEM_READ_ONLY);
-  CLBuffer<cl_float4> bSrc(ctx, "source", n, CL_MEM_READ_ONLY);
-  bSt.Write(q, st);
-  bSrc.Write(q, src);
+  ViewBuffers& B = this->Buffers;
+  if (B.context != ctx.Context()())
+  {
+    B = ViewBuffers();
+    B.context = ctx.Context()();
+  }
+  cl::Program& program = ctx.Program("rsView.cl", rsViewKernel, MarchPass::KernelDefines(settings));
+  // sigma_t and the in-scattering source, per h, built on the device from the
+  // prepared material fields and the irradiance (rs_view_fields).
+  Ensure(B.sigmaT, ctx, "sigma_t", n);
+  Ensure(B.source, ctx, "source", n);
+  Ensure(B.irradiance, ctx, "irradiance", 3 * n, CL_MEM_READ_ONLY);
+  B.irradiance.Write(q, irradiance.data(), 3 * n, false);
+  cl::Kernel kf(program, "rs_view_fields");
+  SetArgs(kf, vol.fields, vol.nRaw, B.irradiance, B.sigmaT, B.source, vol.Dims());
+  q.enqueueNDRangeKernel(kf, cl::NullRange, LinearRange(n), cl::NDRange(LinearLocal));
 
   const rs_view_params params = ViewPass::ViewParams(vol, plane, view);
   CLBuffer<rs_view_params> bP(ctx, "view", 1, CL_MEM_READ_ONLY);
@@ -159,14 +189,39 @@ void ViewPass::Run(const PreparedVolume& vol, const MaterialVolume& material,
   CLBuffer<rs_light> bLights(ctx, "lights", lightData.size(), CL_MEM_READ_ONLY);
   bLights.Write(q, lightData);
 
-  std::vector<cl_float4> planeE(std::max<std::size_t>(texels, 1), Float4(0, 0, 0));
-  for (std::size_t t = 0; gp.enabled && t < texels; ++t)
+  // The plane's map: the deposits, plus the unobstructed light below
+  // (rs_plane_direct_map), rebuilt when the plane, its deposits, the lights or
+  // the volume's geometry change.
+  const rs_volume geometry = vol.Geometry(settings.stepSize);
+  rs_view_params planeParams = params;
+  planeParams.cam_pos = planeParams.cam_fwd = planeParams.cam_right = planeParams.cam_up =
+    Float4(0, 0, 0);
+  std::uint64_t planeKey = 0xcbf29ce484222325ull;
+  const int planeDims[3] = { gp.enabled ? 1 : 0, plane.nu, plane.nv };
+  planeKey = HashBytes(planeDims, sizeof(planeDims), planeKey);
+  planeKey = HashBytes(&planeParams, sizeof(planeParams), planeKey);
+  planeKey = HashBytes(&geometry, sizeof(geometry), planeKey);
+  planeKey = HashBytes(lightData.data(), lightData.size() * sizeof(rs_light), planeKey);
+  if (gp.enabled)
   {
-    planeE[t] =
-      Float4(plane.irradiance[3 * t], plane.irradiance[3 * t + 1], plane.irradiance[3 * t + 2]);
+    planeKey =
+      HashBytes(plane.irradiance.data(), plane.irradiance.size() * sizeof(float), planeKey);
   }
-  CLBuffer<cl_float4> bPlane(ctx, "plane_E", planeE.size(), CL_MEM_READ_ONLY);
-  bPlane.Write(q, planeE);
+  planeKey |= 1; // never 0
+  const bool planeFresh = B.planeKey != planeKey || B.planeE.Size() == 0;
+  if (planeFresh)
+  {
+    std::vector<cl_float4> planeE(std::max<std::size_t>(texels, 1), Float4(0, 0, 0));
+    for (std::size_t t = 0; gp.enabled && t < texels; ++t)
+    {
+      planeE[t] =
+        Float4(plane.irradiance[3 * t], plane.irradiance[3 * t + 1], plane.irradiance[3 * t + 2]);
+    }
+    B.planeKey = 0;
+    Ensure(B.planeE, ctx, "plane_E", planeE.size());
+    B.planeE.Write(q, planeE, true);
+  }
+  CLBuffer<cl_float4>& bPlane = B.planeE;
   const EnvironmentMap* env =
     view.environment && !view.environment->empty() ? view.environment : nullptr;
   const std::size_t envPixels = env ? static_cast<std::size_t>(env->width) * env->height : 1;
@@ -178,19 +233,18 @@ void ViewPass::Run(const PreparedVolume& vol, const MaterialVolume& material,
   CLBuffer<cl_float4> bEnv(ctx, "environment", envPixels, CL_MEM_READ_ONLY);
   bEnv.Write(q, envData);
 
-  this->radiance = CLBuffer<cl_float4>(ctx, "radiance", pixels);
-  this->transmittance = CLBuffer<cl_float4>(ctx, "transmittance", pixels);
-  this->exitDirection = CLBuffer<cl_float4>(ctx, "exit_dir", view.exitDirections ? pixels : 1);
-  this->steps = CLBuffer<cl_uint>(ctx, "steps", pixels);
+  Ensure(B.radiance, ctx, "radiance", pixels);
+  Ensure(B.transmittance, ctx, "transmittance", pixels);
+  Ensure(B.exitDirection, ctx, "exit_dir", view.exitDirections ? pixels : 1);
+  Ensure(B.steps, ctx, "steps", pixels);
 
-  cl::Program& program = ctx.Program("rsView.cl", rsViewKernel, MarchPass::KernelDefines(settings));
-  if (gp.enabled && texels > 0)
+  if (gp.enabled && texels > 0 && planeFresh)
   {
     // The unobstructed light, blurred like the deposits, into the map.
     cl::Kernel kd(program, "rs_plane_direct_map");
     rs_view_image direct{};
     direct.counts = Int4(plane.nu, plane.nv, static_cast<int>(lights.size()));
-    SetArgs(kd, bPlane, bP, bLights, direct, vol.Geometry(settings.stepSize));
+    SetArgs(kd, bPlane, bP, bLights, direct, geometry);
     cl::Event e;
     q.enqueueNDRangeKernel(kd, cl::NullRange,
       cl::NDRange(RoundUp(static_cast<std::size_t>(plane.nu), 8),
@@ -198,6 +252,10 @@ void ViewPass::Run(const PreparedVolume& vol, const MaterialVolume& material,
       cl::NDRange(8, 8), nullptr, &e);
     e.wait();
     result.seconds += EventSeconds(e);
+  }
+  if (planeFresh)
+  {
+    B.planeKey = planeKey;
   }
   rs_view_image img{};
   img.image = Int4(W, H, cam.samplesPerPixel, static_cast<cl_int>(Hash32(settings.seed)));
@@ -209,9 +267,8 @@ void ViewPass::Run(const PreparedVolume& vol, const MaterialVolume& material,
   img.first_sample = view.firstSample;
   img.total_samples = view.totalSamples > 0 ? view.totalSamples : cam.samplesPerPixel;
   cl::Kernel kv(program, "rs_view");
-  SetArgs(kv, vol.gradN, bSt, bSrc, vol.cellOcc, vol.brickOcc, bPlane, bEnv, bP, bLights,
-    this->radiance, this->transmittance, this->exitDirection, this->steps,
-    vol.Geometry(settings.stepSize));
+  SetArgs(kv, vol.gradN, B.sigmaT, B.source, vol.cellOcc, vol.brickOcc, bPlane, bEnv, bP, bLights,
+    B.radiance, B.transmittance, B.exitDirection, B.steps, geometry);
   // Bands of rows, so that progress is reported and an abort stops promptly.
   const int rows = std::max(1, std::min(H, static_cast<int>(65536 / std::max(W, 1))));
   for (int row0 = 0; row0 < H; row0 += rows)
@@ -240,13 +297,14 @@ void ViewPass::ReadImage(const ViewSettings& view, std::size_t pixels, ViewResul
   cl::CommandQueue& q = this->Context.Queue();
   std::vector<cl_float4> rad(pixels), tr(pixels), ex(view.exitDirections ? pixels : 0);
   std::vector<cl_uint> steps(pixels);
-  this->radiance.Read(q, rad.data(), pixels, false);
-  this->transmittance.Read(q, tr.data(), pixels, false);
+  const ViewBuffers& B = this->Buffers;
+  B.radiance.Read(q, rad.data(), pixels, false);
+  B.transmittance.Read(q, tr.data(), pixels, false);
   if (view.exitDirections)
   {
-    this->exitDirection.Read(q, ex.data(), pixels, false);
+    B.exitDirection.Read(q, ex.data(), pixels, false);
   }
-  this->steps.Read(q, steps.data(), pixels, true);
+  B.steps.Read(q, steps.data(), pixels, true);
   result.radiance.resize(3 * pixels);
   result.transmittance.resize(3 * pixels);
   result.exitDirection.resize(view.exitDirections ? 3 * pixels : 0);

@@ -22,11 +22,28 @@ namespace rs
 namespace device
 {
 
+/**
+ * The device buffers the view pass keeps from one render to the next (a
+ * LightTransport holds them): reallocated only when a size or the OpenCL
+ * context changes, so that a camera-only frame allocates (and the driver
+ * zeroes) nothing; the plane's map with the unobstructed light is rebuilt
+ * only when its inputs change.
+ */
+struct ViewBuffers
+{
+  cl_context context = nullptr; // the context the buffers belong to
+  CLBuffer<cl_float4> sigmaT, source, radiance, transmittance, exitDirection, planeE;
+  CLBuffer<cl_float> irradiance;
+  CLBuffer<cl_uint> steps;
+  std::uint64_t planeKey = 0; // hash of what planeE was built from (0: nothing yet)
+};
+
 class ViewPass
 {
 public:
-  explicit ViewPass(CLContext& context)
+  ViewPass(CLContext& context, ViewBuffers& buffers)
     : Context(context)
+    , Buffers(buffers)
   {
   }
 
@@ -49,8 +66,7 @@ private:
   void ReadImage(const ViewSettings& view, std::size_t pixels, ViewResult& result);
 
   CLContext& Context;
-  CLBuffer<cl_float4> radiance, transmittance, exitDirection;
-  CLBuffer<cl_uint> steps;
+  ViewBuffers& Buffers;
 };
 
 }

@@ -143,12 +143,12 @@ typedef struct
  * reads counts only. */
 typedef struct
 {
-  rs_int4 image;    /* width, height, samples per pixel, seed hash */
-  rs_int4 counts;   /* plane map texels along u, v (0 without a plane), lights, 0 */
-  rs_int2 env_dims; /* environment map width, height (1, 1 without one) */
-  rs_int row0;      /* the band's first row */
-  rs_int rows;      /* rows in the band */
-  rs_int want_exit; /* 1: write the exit directions */
+  rs_int4 image;        /* width, height, samples per pixel, seed hash */
+  rs_int4 counts;       /* plane map texels along u, v (0 without a plane), lights, 0 */
+  rs_int2 env_dims;     /* environment map width, height (1, 1 without one) */
+  rs_int row0;          /* the band's first row */
+  rs_int rows;          /* rows in the band */
+  rs_int want_exit;     /* 1: write the exit directions */
   rs_int first_sample;  /* index of this launch's first sample of each pixel */
   rs_int total_samples; /* samples of the whole image (> 1: spread over the pixel) */
   rs_int pad_;

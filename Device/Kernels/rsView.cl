@@ -240,6 +240,26 @@ static inline void rs_shade_exit(float3 o, float3 d, float tp, int front, float3
 
 /* Camera ray of sample k of pixel (i, j): through the pixel's centre with one
  * sample, else at an R2 sequence offset rotated per pixel by (r1, r2). */
+/* The view pass's fields per material point, in kernel units (per h):
+ * sigma_t = sigma_s + sigma_a and the in-scattering source
+ * S = sigma_s phi / (4 pi n^2), from the material fields (coefficients per
+ * h), the unsmoothed index n and the irradiance phi (3 floats per point). */
+__kernel void rs_view_fields(__global const float4* fields, __global const float* n,
+  __global const float* irradiance, __global float4* sigma_t, __global float4* source, int4 dims)
+{
+  const size_t i = get_global_id(0);
+  if (i >= (size_t)dims.x * (size_t)dims.y * (size_t)dims.z)
+  {
+    return;
+  }
+  const float3 ss = rs_field(fields, RS_FIELD_SIGMA_S, dims)[i].xyz;
+  const float3 sa = rs_field(fields, RS_FIELD_SIGMA_A, dims)[i].xyz;
+  const float3 phi = (float3)(irradiance[3 * i], irradiance[3 * i + 1], irradiance[3 * i + 2]);
+  const float k = 1.0f / (4.0f * M_PI_F * n[i] * n[i]);
+  sigma_t[i] = (float4)(ss + sa, 0.0f);
+  source[i] = (float4)(k * ss * phi, 0.0f);
+}
+
 /* Sample k of pixel (i, j) of an image of `total` samples per pixel: the
  * pixel's centre for one sample, else an R2 sequence over the pixel from the
  * pixel's random offset (r1, r2), so that samples [a, b) of one launch are
