@@ -32,6 +32,11 @@
  * the lights (rsDeviceTypes.h).
  */
 #define RS_PI 3.14159265358979f
+/* The camera rays' opacity cut (the host defines it as the light rays'
+ * roulette threshold, MarchPass::KernelDefines). */
+#ifndef RS_ROULETTE
+#define RS_ROULETTE 1e-4f
+#endif
 
 /* Entry and exit parameters of the line o + t d through the box [lo, hi]. */
 static inline int rs_slab(float3 o, float3 d, float3 lo, float3 hi, float* t0, float* t1)
@@ -410,9 +415,12 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
           break;
         }
         x = x1;
-        if (fmax(T.x, fmax(T.y, T.z)) < 1e-7f)
+        /* Opaque enough: below RS_ROULETTE (1e-4, the light rays' roulette
+         * threshold) of transmittance, what lies behind adds at most that
+         * fraction of the radiance it would have unattenuated, and is left out. */
+        if (fmax(T.x, fmax(T.y, T.z)) < RS_ROULETTE)
         {
-          T = (float3)(0.0f); /* opaque: nothing behind shows */
+          T = (float3)(0.0f);
           break;
         }
       }
