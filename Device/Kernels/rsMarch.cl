@@ -166,12 +166,16 @@ typedef struct
   float3 sc;  /* scattered power, sigma_s w P */
 } rs_entry;
 
-static inline void rs_flush(rs_entry* e, __global float4* hist, int* nent)
+/* A history slot is two uint4: the path's bits and the voxel index, the
+ * scattered power's bits. Integers, so that no float operation (a flush of
+ * denormals to zero) can touch the index, which as a float's bit pattern is
+ * a denormal below 2^23. */
+static inline void rs_flush(rs_entry* e, __global uint4* hist, int* nent)
 {
   if (e->voxel >= 0)
   {
-    hist[2 * (*nent)] = (float4)(e->phi, as_float(e->voxel));
-    hist[2 * (*nent) + 1] = (float4)(e->sc, 0.0f);
+    hist[2 * (*nent)] = (uint4)(as_uint3(e->phi), (uint)e->voxel);
+    hist[2 * (*nent) + 1] = (uint4)(as_uint3(e->sc), 0u);
     ++(*nent);
   }
   e->voxel = -1;
@@ -186,7 +190,7 @@ static inline void rs_flush(rs_entry* e, __global float4* hist, int* nent)
 static inline void rs_deposit_pieces(float3 x, float3 x1, float t0, float t1, float3 inv_s, int pad,
   int4 dims, int4 pd, __global const float4* sigma_s, __global const float4* sigma_a,
   __global const uchar* flag, float3* P, float3* absorbed, float3* scattered, rs_entry* e,
-  __global float4* hist, int* nent)
+  __global uint4* hist, int* nent)
 {
   const float3 idx_hi = convert_float3(dims.xyz) - 1.0f;
   const float L = length(x1 - x);
@@ -274,7 +278,7 @@ static inline void rs_roulette(float3* P, float P0, uint* rng, float3* roulette,
 __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global float4* ray_P,
   __global uint4* ray_meta, __global float4* tally_absorbed, __global float4* tally_scattered,
   __global float4* tally_escaped, __global float4* tally_entered, __global float4* tally_roulette,
-  __global float4* history, __global int* hist_count, __global const float4* fields,
+  __global uint4* history, __global int* hist_count, __global const float4* fields,
   __global const float4* grad_n, __global const uchar* flag,
   __global const uchar* cell_occ, __global const uchar* brick_occ, __global int* alive_count,
   __global float4* path_out, __global ulong* plane_acc, rs_march_params params)
@@ -305,7 +309,7 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
 
   uint4 meta = ray_meta[r]; /* x: rng state, y: status, z: steps, w: flags */
   uint rng = meta.x;
-  __global float4* hist = history + (size_t)r * RS_HCAP * 2;
+  __global uint4* hist = history + (size_t)r * RS_HCAP * 2;
   int nent = 0;
   if (meta.y != RS_ALIVE)
   {
@@ -438,29 +442,29 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
 
 /* Transfer: one work item per history slot; fixed point with `scale` units per
  * unit of (normalised) power times h. acc_* hold 3 channels per voxel. */
-__kernel void rs_transfer(__global const float4* history, __global const int* hist_count,
+__kernel void rs_transfer(__global const uint4* history, __global const int* hist_count,
   __global ulong* acc_phi, __global ulong* acc_sc, rs_transfer_params tp)
 {
   const int num_rays = tp.num_rays;
   const float scale = tp.scale;
   const int with_scatter = tp.with_scatter;
-  const int gid = get_global_id(0);
-  const int r = gid / RS_HCAP;
-  const int slot = gid - r * RS_HCAP;
+  const size_t gid = get_global_id(0);
+  const int r = (int)(gid / RS_HCAP);
+  const int slot = (int)(gid - (size_t)r * RS_HCAP);
   if (r >= num_rays || slot >= hist_count[r])
   {
     return;
   }
-  const float4 a = history[2 * (size_t)gid];
-  const float4 b = history[2 * (size_t)gid + 1];
-  const int vox = as_int(a.w);
-  rs_add_fixed(acc_phi + 3 * (size_t)vox, a.x, scale);
-  rs_add_fixed(acc_phi + 3 * (size_t)vox + 1, a.y, scale);
-  rs_add_fixed(acc_phi + 3 * (size_t)vox + 2, a.z, scale);
+  const uint4 a = history[2 * gid];
+  const uint4 b = history[2 * gid + 1];
+  const size_t vox = (size_t)a.w;
+  rs_add_fixed(acc_phi + 3 * vox, as_float(a.x), scale);
+  rs_add_fixed(acc_phi + 3 * vox + 1, as_float(a.y), scale);
+  rs_add_fixed(acc_phi + 3 * vox + 2, as_float(a.z), scale);
   if (with_scatter)
   {
-    rs_add_fixed(acc_sc + 3 * (size_t)vox, b.x, scale);
-    rs_add_fixed(acc_sc + 3 * (size_t)vox + 1, b.y, scale);
-    rs_add_fixed(acc_sc + 3 * (size_t)vox + 2, b.z, scale);
+    rs_add_fixed(acc_sc + 3 * vox, as_float(b.x), scale);
+    rs_add_fixed(acc_sc + 3 * vox + 1, as_float(b.y), scale);
+    rs_add_fixed(acc_sc + 3 * vox + 2, as_float(b.z), scale);
   }
 }
