@@ -29,12 +29,6 @@ constexpr double FixedScale = 72057594037927936.0; // 2^56
 // whole power cannot overflow.
 constexpr double RootScale = 281474976710656.0;
 
-inline cl::NDRange Range3(int x, int y, int z)
-{
-  return cl::NDRange(
-    static_cast<std::size_t>(x), static_cast<std::size_t>(y), static_cast<std::size_t>(z));
-}
-
 inline std::size_t RoundUp(std::size_t n, std::size_t m)
 {
   return (n + m - 1) / m * m;

@@ -300,12 +300,6 @@ cl::Event LatticePass::Inject(CLBuffer<cl_ulong>& source, std::vector<cl::Event>
   return c;
 }
 
-namespace
-{
-// Work-group of the global step: 16 x 4 sites (64 work items).
-const std::size_t GlobalLocal[2] = { 16, 4 };
-}
-
 //------------------------------------------------------------------------------
 void LatticePass::Launch()
 {
@@ -331,12 +325,8 @@ void LatticePass::Launch()
     {
       SetArgs(this->kGlobal, this->f, this->fAlt, this->P0, this->P1, this->P2, this->debt,
         this->phi, this->phiC, this->dphi, this->escaped, this->escapedC, params);
-      // Explicit work-groups of rows (the kernel bounds-checks the rounded range).
       q.enqueueNDRangeKernel(this->kGlobal, cl::NullRange,
-        cl::NDRange(RoundUp(static_cast<std::size_t>(this->dims[0]), GlobalLocal[0]),
-          RoundUp(static_cast<std::size_t>(this->dims[1]), GlobalLocal[1]),
-          static_cast<std::size_t>(this->dims[2])),
-        cl::NDRange(GlobalLocal[0], GlobalLocal[1], 1), nullptr, &e);
+        GridRange(this->dims[0], this->dims[1], this->dims[2]), GridWorkGroup(), nullptr, &e);
       this->events.push_back(e);
       std::swap(this->f, this->fAlt);
     }
