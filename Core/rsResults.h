@@ -47,7 +47,11 @@ struct LatticeStats
   std::uint64_t iterations = 0;   //!< LBL steps run
   std::uint64_t launches = 0;     //!< convergence checks (one per launch of stepsPerLaunch steps)
   std::uint64_t sites = 0;        //!< sites each step updates (the medium's, in front of the plane)
-  double remainingFraction = 0.0; //!< estimated fluence still to come / accumulated
+  double remainingFraction = 0.0; //!< estimated fluence still to come / accumulated (at the stop)
+  //! estimated relative error of the lattice's fluence: remainingFraction, or with the tail's
+  //! extrapolation (TransportSettings::latticeExtrapolation) that of the extrapolated result
+  double errorEstimate = 0.0;
+  bool extrapolated = false;      //!< the remaining content was handed on as the extrapolated tail
   bool converged = false;         //!< reached convergenceThreshold before maxIterations
   double seconds = 0.0;           //!< lattice kernels (device time)
   std::vector<double> history;    //!< remainingFraction after each check (after marching)

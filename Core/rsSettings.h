@@ -49,6 +49,12 @@ struct TransportSettings
   double convergenceThreshold = 1e-3; //!< estimated remaining / accumulated fluence
   int maxIterations = 10000;          //!< LBL steps at most
   /**
+   * At convergence, the lattice's remaining content is handed on as the
+   * extrapolated tail of the iteration (LatticePass::ExtrapolateTail)
+   * instead of being left undeposited.
+   */
+  bool latticeExtrapolation = true;
+  /**
    * Diffuse light that leaves the medium (the lattice's escaped power) is
    * re-emitted from the surface as cosine-distributed rays and marched like
    * light rays, to the ground plane, other objects and back into concave

@@ -55,7 +55,7 @@ std::uint64_t LatticePass::Layout::Bytes(bool withLattice) const
   std::uint64_t bytes = 2 * this->stage * sizeof(cl_ulong);
   if (withLattice)
   {
-    bytes += (this->fBuffers * this->f + 10 * this->perPoint + 2 * this->iface) * sizeof(cl_float4);
+    bytes += (this->fBuffers * this->f + 16 * this->perPoint + 2 * this->iface) * sizeof(cl_float4);
   }
   return bytes;
 }
@@ -132,12 +132,21 @@ void LatticePass::Setup(const PreparedVolume& vol, const MaterialVolume& m,
   this->fields = vol.fields;
   this->phi = CLBuffer<cl_float4>(ctx, "phi", l.perPoint);
   this->phiC = CLBuffer<cl_float4>(ctx, "phi_c", l.perPoint);
-  this->dphi = CLBuffer<cl_float4>(ctx, "dphi", l.perPoint);
+  for (CLBuffer<cl_float4>& b : this->dphiRing)
+  {
+    b = CLBuffer<cl_float4>(ctx, "dphi", l.perPoint);
+    b.Fill(q, zero);
+  }
+  for (CLBuffer<cl_float4>& b : this->snapshot)
+  {
+    b = CLBuffer<cl_float4>(ctx, "escaped_before", l.perPoint);
+    b.Fill(q, zero);
+  }
   this->escaped = CLBuffer<cl_float4>(ctx, "escaped", l.perPoint);
   this->escapedC = CLBuffer<cl_float4>(ctx, "escaped_c", l.perPoint);
   this->injected = CLBuffer<cl_float4>(ctx, "injected", l.perPoint);
-  for (CLBuffer<cl_float4>* b : { &this->f, &this->phi, &this->phiC, &this->dphi, &this->escaped,
-         &this->escapedC, &this->injected })
+  for (CLBuffer<cl_float4>* b :
+    { &this->f, &this->phi, &this->phiC, &this->escaped, &this->escapedC, &this->injected })
   {
     b->Fill(q, zero);
   }
@@ -210,6 +219,10 @@ void LatticePass::Build(const TransportSettings& settings, int walls)
   }
   this->kGlobal = cl::Kernel(program, "rs_lbl_global_step");
   this->kMonitor = cl::Kernel(program, "rs_lbl_monitor");
+  this->kMoments = cl::Kernel(program, "rs_lbl_tail_moments");
+  this->kContent = cl::Kernel(program, "rs_lbl_content");
+  this->kChange = cl::Kernel(program, "rs_lbl_tail_change");
+  this->kTailApply = cl::Kernel(program, "rs_lbl_tail_apply");
 }
 
 //------------------------------------------------------------------------------
@@ -250,7 +263,7 @@ void LatticePass::SetupMonitor(const MaterialVolume& m)
   {
     this->sites.Write(this->Context.Queue(), monitored, true);
   }
-  this->sums = CLBuffer<cl_float4>(this->Context, "sums", 2 * MonitorGroups);
+  this->sums = CLBuffer<cl_float4>(this->Context, "sums", 8 * MonitorGroups);
 }
 
 //------------------------------------------------------------------------------
@@ -309,8 +322,8 @@ void LatticePass::Launch()
   if (this->blocked)
   {
     SetArgs(this->kBlock, this->f, this->P0, this->P1, this->P2, this->iface[this->parity],
-      this->iface[1 - this->parity], this->debt, this->phi, this->phiC, this->dphi, this->escaped,
-      this->escapedC, params);
+      this->iface[1 - this->parity], this->debt, this->phi, this->phiC, this->Dphi(0),
+      this->escaped, this->escapedC, params);
     const std::size_t b3 =
       static_cast<std::size_t>(this->blockEdge) * this->blockEdge * this->blockEdge;
     q.enqueueNDRangeKernel(
@@ -320,11 +333,11 @@ void LatticePass::Launch()
   }
   else
   {
-    this->dphi.Fill(q, Float4(0, 0, 0));
+    this->Dphi(0).Fill(q, Float4(0, 0, 0));
     for (int s = 0; s < this->stepsPerLaunch; ++s)
     {
       SetArgs(this->kGlobal, this->f, this->fAlt, this->P0, this->P1, this->P2, this->debt,
-        this->phi, this->phiC, this->dphi, this->escaped, this->escapedC, params);
+        this->phi, this->phiC, this->Dphi(0), this->escaped, this->escapedC, params);
       q.enqueueNDRangeKernel(this->kGlobal, cl::NullRange,
         GridRange(this->dims[0], this->dims[1], this->dims[2]), GridWorkGroup(), nullptr, &e);
       this->events.push_back(e);
@@ -343,7 +356,7 @@ void LatticePass::Monitor(glm::dvec3& total, glm::dvec3& increment)
     return;
   }
   cl::CommandQueue& q = this->Context.DiffusionQueue();
-  SetArgs(this->kMonitor, this->phi, this->dphi, this->sites, this->sums,
+  SetArgs(this->kMonitor, this->phi, this->Dphi(0), this->sites, this->sums,
     cl::Local(2 * MonitorLocal * sizeof(cl_float4)), this->Params());
   q.enqueueNDRangeKernel(this->kMonitor, cl::NullRange, cl::NDRange(MonitorGroups * MonitorLocal),
     cl::NDRange(MonitorLocal));
@@ -354,6 +367,294 @@ void LatticePass::Monitor(glm::dvec3& total, glm::dvec3& increment)
     total += Vec3(sums[2 * g]);
     increment += Vec3(sums[2 * g + 1]);
   }
+}
+
+//------------------------------------------------------------------------------
+void LatticePass::BeginTrackedLaunch()
+{
+  // The oldest slots become the newest launch's: its increment, and the
+  // escaped tally before it.
+  ++this->tracked;
+  cl::CommandQueue& q = this->Context.DiffusionQueue();
+  q.enqueueCopyBuffer(
+    this->escaped.Get(), this->Snapshot(0).Get(), 0, 0, CLBuffer<cl_float4>::Bytes(this->count));
+}
+
+void LatticePass::Moments()
+{
+  cl::CommandQueue& q = this->Context.DiffusionQueue();
+  constexpr int M = 8; // RS_TAIL_MOMENTS
+  SetArgs(this->kMoments, this->Dphi(0), this->Dphi(1), this->Dphi(2), this->Dphi(3), this->phi,
+    this->P1, this->P2, this->escaped, this->Snapshot(0), this->sums,
+    cl::Local(7 * MonitorLocal * sizeof(cl_float4)), this->Params());
+  q.enqueueNDRangeKernel(this->kMoments, cl::NullRange, cl::NDRange(MonitorGroups * MonitorLocal),
+    cl::NDRange(MonitorLocal));
+  cl_float4 sums[M * MonitorGroups];
+  this->sums.Read(q, sums, M * MonitorGroups);
+  LaunchMoments m{};
+  for (int g = 0; g < MonitorGroups; ++g)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      m.g[j] += Vec3(sums[M * g + j]);
+    }
+    m.phi2 += Vec3(sums[M * g + 4]);
+    m.absorbed += Vec3(sums[M * g + 5]);
+    m.escaped += Vec3(sums[M * g + 6]);
+  }
+  this->history.push_back(m);
+}
+
+glm::dvec3 LatticePass::Content()
+{
+  cl::CommandQueue& q = this->Context.DiffusionQueue();
+  const cl_int nIface = this->blocked ? static_cast<cl_int>(this->iface[this->parity].Size()) : 0;
+  SetArgs(this->kContent, this->f, this->debt, this->iface[this->parity], nIface, this->sums,
+    cl::Local(MonitorLocal * sizeof(cl_float4)), this->Params());
+  q.enqueueNDRangeKernel(this->kContent, cl::NullRange, cl::NDRange(MonitorGroups * MonitorLocal),
+    cl::NDRange(MonitorLocal));
+  cl_float4 sums[MonitorGroups];
+  this->sums.Read(q, sums, MonitorGroups);
+  glm::dvec3 R(0.0);
+  for (int g = 0; g < MonitorGroups; ++g)
+  {
+    R += Vec3(sums[g]);
+  }
+  return R;
+}
+
+namespace
+{
+/** Solves the n x n system A x = b (n <= 3) by Gaussian elimination with pivoting. */
+bool SolveSmall(int n, double A[3][3], double b[3], double x[3])
+{
+  for (int c = 0; c < n; ++c)
+  {
+    int pivot = c;
+    for (int r = c + 1; r < n; ++r)
+    {
+      if (std::abs(A[r][c]) > std::abs(A[pivot][c]))
+      {
+        pivot = r;
+      }
+    }
+    if (!(std::abs(A[pivot][c]) > 0.0))
+    {
+      return false;
+    }
+    std::swap(A[c], A[pivot]);
+    std::swap(b[c], b[pivot]);
+    for (int r = c + 1; r < n; ++r)
+    {
+      const double f = A[r][c] / A[c][c];
+      for (int k = c; k < n; ++k)
+      {
+        A[r][k] -= f * A[c][k];
+      }
+      b[r] -= f * b[c];
+    }
+  }
+  for (int c = n - 1; c >= 0; --c)
+  {
+    double s = b[c];
+    for (int k = c + 1; k < n; ++k)
+    {
+      s -= A[c][k] * x[k];
+    }
+    x[c] = s / A[c][c];
+  }
+  return std::isfinite(x[0]) && std::isfinite(x[n - 1]);
+}
+
+/** Whether the recurrence h_n = sum_i p_i h_(n-i) (order m) decays: its impulse response. */
+bool Decays(int m, const double* p)
+{
+  double h[3] = { 1.0, 0.0, 0.0 }; // h_n, h_(n-1), h_(n-2)
+  for (int n = 0; n < 20000; ++n)
+  {
+    double next = 0.0;
+    for (int i = 0; i < m; ++i)
+    {
+      next += p[i] * h[i];
+    }
+    h[2] = h[1];
+    h[1] = h[0];
+    h[0] = next;
+    if (std::abs(h[0]) + std::abs(h[1]) + std::abs(h[2]) < 1e-12)
+    {
+      return true;
+    }
+    if (!(std::abs(h[0]) < 1e12))
+    {
+      return false;
+    }
+  }
+  return false;
+}
+}
+
+LatticePass::TailFit LatticePass::Fit()
+{
+  TailFit fit;
+  const std::size_t n = this->history.size();
+  if (n < static_cast<std::size_t>(TailOrder + 1))
+  {
+    return fit;
+  }
+  // D(i, j): the increments of launches k - i and k - j (k the newest) dotted.
+  auto D = [&](int i, int j, int c)
+  {
+    if (i > j)
+    {
+      std::swap(i, j);
+    }
+    return this->history[n - 1 - i].g[j - i][c];
+  };
+  for (int c = 0; c < 3; ++c)
+  {
+    const double d00 = D(0, 0, c);
+    const double phi2 = this->history[n - 1].phi2[c];
+    if (!(d00 > 0.0) || !(phi2 > 0.0))
+    {
+      continue; // no increment in this channel: nothing to extrapolate
+    }
+    // Least squares d_k ~ sum_(i=1..m) p_i d_(k-i): normal equations. Once
+    // the faster of the two modes has died out the two increments before
+    // are nearly parallel and the second-order fit is ill-posed: then the
+    // first order (one mode).
+    int m = TailOrder;
+    const double d12 = D(1, 2, c), d11 = D(1, 1, c), d22 = D(2, 2, c);
+    const double independence = 1.0 - d12 * d12 / (d11 * d22);
+    fit.order[c] = m = independence > TailIndependence ? 2 : 1;
+    double A[3][3] = {}, b[3] = {}, p[3] = {};
+    for (int l = 1; l <= m; ++l)
+    {
+      for (int i = 1; i <= m; ++i)
+      {
+        A[l - 1][i - 1] = D(i, l, c);
+      }
+      b[l - 1] = D(0, l, c);
+    }
+    if (!SolveSmall(m, A, b, p) || !Decays(m, p))
+    {
+      return this->history.back().fit = TailFit{};
+    }
+    double psum = 0.0;
+    for (int i = 0; i < m; ++i)
+    {
+      psum += p[i];
+    }
+    // sum_(n>k) d_n = sum_a w_a d_(k-a), w_a = sum_(i>a) p_i / (1 - sum p).
+    for (int a = 0; a < m; ++a)
+    {
+      double s = 0.0;
+      for (int i = a + 1; i <= m; ++i)
+      {
+        s += p[i - 1];
+      }
+      fit.w[c][a] = s / (1.0 - psum);
+    }
+    double res2 = d00, tail2 = 0.0, loss = 0.0;
+    for (int i = 1; i <= m; ++i)
+    {
+      res2 -= 2.0 * p[i - 1] * D(0, i, c);
+      for (int j = 1; j <= m; ++j)
+      {
+        res2 += p[i - 1] * p[j - 1] * D(i, j, c);
+      }
+    }
+    for (int a = 0; a < m; ++a)
+    {
+      for (int bb = 0; bb < m; ++bb)
+      {
+        tail2 += fit.w[c][a] * fit.w[c][bb] * D(a, bb, c);
+      }
+      loss +=
+        fit.w[c][a] * (this->history[n - 1 - a].absorbed[c] + this->history[n - 1 - a].escaped[c]);
+    }
+    const double rho = std::sqrt(std::max(res2, 0.0) / d00);
+    fit.tail[c] = std::sqrt(std::max(tail2, 0.0) / phi2);
+    fit.error[c] = rho * fit.tail[c];
+    fit.loss[c] = loss;
+  }
+  fit.valid = true;
+  // The extrapolated result's change over the newest launch: d_k plus this
+  // tail minus the tail after the launch before.
+  const TailFit& before = this->history[n - 2].fit;
+  if (before.valid)
+  {
+    cl_float4 cj[3] = { Float4(0, 0, 0), Float4(0, 0, 0), Float4(0, 0, 0) };
+    for (int c = 0; c < 3; ++c)
+    {
+      for (int j = 0; j <= TailOrder; ++j)
+      {
+        cj[j].s[c] = static_cast<cl_float>((j == 0 ? 1.0 : 0.0) +
+          (j < TailOrder ? fit.w[c][j] : 0.0) - (j > 0 ? before.w[c][j - 1] : 0.0));
+      }
+    }
+    cl::CommandQueue& q = this->Context.DiffusionQueue();
+    SetArgs(this->kChange, this->Dphi(0), this->Dphi(1), this->Dphi(2), cj[0], cj[1], cj[2],
+      this->sums, cl::Local(MonitorLocal * sizeof(cl_float4)), this->Params());
+    q.enqueueNDRangeKernel(this->kChange, cl::NullRange, cl::NDRange(MonitorGroups * MonitorLocal),
+      cl::NDRange(MonitorLocal));
+    cl_float4 sums[MonitorGroups];
+    this->sums.Read(q, sums, MonitorGroups);
+    glm::dvec3 v2(0.0);
+    for (int g = 0; g < MonitorGroups; ++g)
+    {
+      v2 += Vec3(sums[g]);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      const double phi2 = this->history[n - 1].phi2[c];
+      fit.change[c] = phi2 > 0.0 && v2[c] > 0.0 ? std::sqrt(v2[c] / phi2) : -1.0;
+    }
+  }
+  this->history.back().fit = fit;
+  return fit;
+}
+
+bool LatticePass::ExtrapolateTail(const TailFit& fit)
+{
+  if (!fit.valid)
+  {
+    return false;
+  }
+  const glm::dvec3 R = this->Content();
+  cl_float4 w[3] = { Float4(0, 0, 0), Float4(0, 0, 0), Float4(0, 0, 0) };
+  for (int c = 0; c < 3; ++c)
+  {
+    if (!(R[c] > 0.0))
+    {
+      continue;
+    }
+    if (!(fit.loss[c] > 0.0))
+    {
+      return false; // content the fit does not carry: keep iterating
+    }
+    // What the tail hands on is the lattice's content exactly.
+    const double scale = R[c] / fit.loss[c];
+    for (int a = 0; a < 3; ++a)
+    {
+      w[a].s[c] = static_cast<cl_float>(scale * fit.w[c][a]);
+    }
+  }
+  cl::CommandQueue& q = this->Context.DiffusionQueue();
+  SetArgs(this->kTailApply, this->f, this->debt, this->phi, this->phiC, this->Dphi(0),
+    this->Dphi(1), this->Dphi(2), this->escaped, this->escapedC, this->Snapshot(0),
+    this->Snapshot(1), this->Snapshot(2), w[0], w[1], w[2], this->Params());
+  cl::Event e;
+  q.enqueueNDRangeKernel(this->kTailApply, cl::NullRange, LinearRange(this->count),
+    cl::NDRange(LinearLocal), nullptr, &e);
+  this->events.push_back(e);
+  if (this->blocked)
+  {
+    for (CLBuffer<cl_float4>& b : this->iface)
+    {
+      b.Fill(q, Float4(0, 0, 0));
+    }
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -370,14 +671,34 @@ void LatticePass::Converge(const TransportSettings& settings, const glm::dvec3& 
     stats.converged = false;
     return;
   }
+  // Per channel: the monitored fluence's last increment, and with the
+  // extrapolation its extrapolated total E and E's last relative change.
   glm::dvec3 lastDelta(-1.0);
+  std::vector<double> changes[3]; // the fit's change after each launch, per channel
+  const bool extrapolate = settings.latticeExtrapolation;
+  this->history.clear();
   while (true)
   {
+    if (extrapolate)
+    {
+      this->BeginTrackedLaunch();
+    }
     this->Launch();
     glm::dvec3 total, delta;
     this->Monitor(total, delta);
     ++stats.launches;
-    double fraction = 0.0;
+    TailFit fit;
+    if (extrapolate)
+    {
+      this->Moments();
+      fit = this->Fit();
+    }
+    // fraction: the monitored fluence still to come over the accumulated,
+    // from the geometric tail r / (1 - r) of the increments (what the
+    // iteration still misses). error: the relative error of the result:
+    // this fraction, or less where the tail's fit estimates its own error.
+    double fraction = 0.0, error = 0.0;
+    glm::dvec3 est(0.0);
     for (int c = 0; c < 3; ++c)
     {
       if (!(expected[c] > 0.0))
@@ -397,15 +718,40 @@ void LatticePass::Converge(const TransportSettings& settings, const glm::dvec3& 
           remaining = delta[c] * r / (1.0 - r);
         }
       }
-      fraction = std::max(fraction, total[c] > 0.0 ? remaining / total[c] : remaining);
+      const double fc = total[c] > 0.0 ? remaining / total[c] : remaining;
+      fraction = std::max(fraction, fc);
+      // The extrapolated result's changes fall geometrically (the modes
+      // beyond the fit's decay): what is still to change is the geometric
+      // tail of the last change.
+      // The ratio is the largest of the last three (the changes fall
+      // unevenly while the fit settles).
+      est[c] = std::numeric_limits<double>::infinity();
+      changes[c].push_back(fit.valid ? fit.change[c] : -1.0);
+      const std::size_t nc = changes[c].size();
+      if (nc >= 4)
+      {
+        double qc = 0.0;
+        for (std::size_t j = nc - 3; j < nc; ++j)
+        {
+          const double a = changes[c][j - 1], b = changes[c][j];
+          qc = (a > 0.0 && b > 0.0) ? std::max(qc, b / a) : 2.0;
+        }
+        est[c] = qc < 1.0 ? changes[c][nc - 1] * qc / (1.0 - qc) : est[c];
+      }
+      error = std::max(error, std::min(fc, TailErrorMargin * est[c]));
     }
     stats.history.push_back(fraction);
     stats.increments.push_back(delta.x + delta.y + delta.z);
     stats.remainingFraction = fraction;
-    if (fraction <= settings.convergenceThreshold)
+    stats.errorEstimate = error;
+    if (error <= settings.convergenceThreshold)
     {
-      stats.converged = true;
-      break;
+      stats.extrapolated = fit.valid && this->ExtrapolateTail(fit);
+      if (stats.extrapolated || fraction <= settings.convergenceThreshold)
+      {
+        stats.converged = true;
+        break;
+      }
     }
     if (this->steps >= static_cast<std::uint64_t>(settings.maxIterations))
     {
@@ -416,8 +762,8 @@ void LatticePass::Converge(const TransportSettings& settings, const glm::dvec3& 
     {
       // Progress of the diffusion: how far the remaining fraction has come
       // down towards the threshold, on a log scale.
-      const double f = std::isfinite(fraction)
-        ? std::log(std::max(fraction, 1e-300)) / std::log(settings.convergenceThreshold)
+      const double f = std::isfinite(error)
+        ? std::log(std::max(error, 1e-300)) / std::log(settings.convergenceThreshold)
         : 0.0;
       if (!progress(0.5 + 0.5 * glm::clamp(f, 0.0, 0.99)))
       {

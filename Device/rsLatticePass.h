@@ -103,6 +103,35 @@ private:
   void SetupMonitor(const MaterialVolume& m);
   void Launch();
   void Monitor(glm::dvec3& total, glm::dvec3& increment);
+  /** The lattice's content (density still in it, debts subtracted), per channel. */
+  glm::dvec3 Content();
+  /**
+   * The tail's fit after the newest launch (Documentation/lattice-boltzmann.md,
+   * "Convergence"): per channel the weights of the last launches' increments,
+   * the tail's norm and the fit's estimated error, relative to the fluence.
+   * valid is false until enough launches without injection have run, or
+   * where the fitted recurrence does not decay.
+   */
+  struct TailFit
+  {
+    bool valid = false;
+    double w[3][3] = {}; // [channel][age of the increment]
+    glm::dvec3 tail{ 0.0 }, error{ 0.0 }, loss{ 0.0 };
+    //! |(phi + tail) - (the same after the launch before)| / |phi|, -1 where unknown
+    glm::dvec3 change{ -1.0 };
+    int order[3] = { 0, 0, 0 }; //!< the recurrence's order per channel (1 or 2)
+  };
+  /** Sums the newest launch's moments (rs_lbl_tail_moments) into the history. */
+  void Moments();
+  TailFit Fit();
+  /** Adds the fitted tail scaled to the lattice's content and empties the lattice. */
+  bool ExtrapolateTail(const TailFit& fit);
+  /** The fluence increment of the launch `age` launches before the newest. */
+  CLBuffer<cl_float4>& Dphi(int age) { return this->dphiRing[(this->tracked + 4 - age) % 4]; }
+  /** The escaped tally before the launch `age` launches before the newest. */
+  CLBuffer<cl_float4>& Snapshot(int age) { return this->snapshot[(this->tracked + 3 - age) % 3]; }
+  /** Starts a launch whose increment joins the fit's history. */
+  void BeginTrackedLaunch();
 
   CLContext& Context;
   std::vector<double> escapedTaken; // escaped per site and channel handed on so far (normalised)
@@ -122,10 +151,33 @@ private:
   int parity = 0; // interface half that the next launch reads
   std::uint64_t steps = 0;
   CLBuffer<cl_ulong> stage[2];
-  CLBuffer<cl_float4> P0, P1, P2, f, fAlt, iface[2], debt, phi, phiC, dphi, escaped, escapedC,
-    injected, spill, fields, sums; // fields: the material fields (PreparedVolume)
+  CLBuffer<cl_float4> P0, P1, P2, f, fAlt, iface[2], debt, phi, phiC, escaped, escapedC, injected,
+    spill, fields, sums; // fields: the material fields (PreparedVolume)
+  // The fluence increments of the last 4 launches and the escaped tally
+  // before each of the last 3, for the tail's fit; tracked: the launches
+  // that started with BeginTrackedLaunch (the rings' slots rotate with it).
+  CLBuffer<cl_float4> dphiRing[4], snapshot[3];
+  std::uint64_t tracked = 0;
+  struct LaunchMoments
+  {
+    glm::dvec3 g[4]; // the launch's increment against its own and the 3 before
+    glm::dvec3 absorbed, escaped, phi2;
+    TailFit fit; // the fit after this launch
+  };
+  std::vector<LaunchMoments> history; // tracked launches, oldest first
+  //! the fit's order: the increment of a launch from the M before it
+  static constexpr int TailOrder = 2;
+  //! the factor on the fit's estimated error: the changes' ratio grows as the
+  //! faster of the modes beyond the fit die out, so the geometric estimate
+  //! falls short (by up to 1.8x measured: TestLatticeConvergence, albedo 0.99)
+  static constexpr double TailErrorMargin = 3.0;
+  //! the second order needs the two increments before to be independent:
+  //! 1 - cos^2 of their angle above this (the float Gram sums' precision
+  //! is near 1e-7)
+  static constexpr double TailIndependence = 1e-5;
   CLBuffer<cl_int> sites;
-  cl::Kernel kParams, kSpill, kInject, kClear, kBlock, kGlobal, kMonitor;
+  cl::Kernel kParams, kSpill, kInject, kClear, kBlock, kGlobal, kMonitor, kMoments, kContent,
+    kTailApply, kChange;
   cl::Event injectDone[2];
   std::vector<cl::Event> events; // for the device time
   int nSites = 0;

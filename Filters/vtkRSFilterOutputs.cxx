@@ -73,6 +73,8 @@ void AddStatistics(vtkFieldData* fd, const rs::TransportResult& result)
   fd->AddArray(FieldScalar("LatticeIterations", static_cast<double>(result.lattice.iterations)));
   fd->AddArray(FieldScalar("LatticeRemainingFraction", result.lattice.remainingFraction));
   fd->AddArray(FieldScalar("LatticeConverged", result.lattice.converged ? 1.0 : 0.0));
+  fd->AddArray(FieldScalar("LatticeErrorEstimate", result.lattice.errorEstimate));
+  fd->AddArray(FieldScalar("LatticeExtrapolated", result.lattice.extrapolated ? 1.0 : 0.0));
   fd->AddArray(FieldScalar("DiffuseBounces", static_cast<double>(result.lattice.bounces)));
   fd->AddArray(FieldScalar("LatticeSeconds", result.lattice.seconds));
   fd->AddArray(FieldScalar("LatticeSites", static_cast<double>(result.lattice.sites)));

@@ -271,6 +271,7 @@ void vtkRSFilterScene::BuildSettings(vtkRefractiveScatteringFilter* filter)
   settings.stepsPerLaunch = filter->GetStepsPerLaunch();
   settings.convergenceThreshold = filter->GetConvergenceThreshold();
   settings.maxIterations = filter->GetMaxIterations();
+  settings.latticeExtrapolation = filter->GetLatticeExtrapolation();
   settings.diffuseBounces = filter->GetDiffuseBounces();
   settings.plane = this->Scene.Plane;
 }

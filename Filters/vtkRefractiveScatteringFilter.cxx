@@ -95,8 +95,8 @@ struct LightKey
       const rs::TransportSettings& s = k.Settings;
       return std::tie(k.MaterialVersion, s.rayHistoryLength, s.stepSize, s.gradientSmoothing,
         s.raysPerVoxel, s.device, s.seed, s.multipleScattering, s.lattice, s.schedule, s.blockSize,
-        s.stepsPerLaunch, s.convergenceThreshold, s.maxIterations, s.diffuseBounces, k.Lights,
-        k.HavePlane, k.PlaneOrigin, k.PlaneNormal, k.PlaneAlbedo);
+        s.stepsPerLaunch, s.convergenceThreshold, s.maxIterations, s.latticeExtrapolation,
+        s.diffuseBounces, k.Lights, k.HavePlane, k.PlaneOrigin, k.PlaneNormal, k.PlaneAlbedo);
     };
     return values(*this) == values(o);
   }
@@ -627,6 +627,7 @@ void vtkRefractiveScatteringFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlockSize: " << this->BlockSize << "\n";
   os << indent << "ConvergenceThreshold: " << this->ConvergenceThreshold << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "LatticeExtrapolation: " << this->LatticeExtrapolation << "\n";
   os << indent << "DiffuseBounces: " << this->DiffuseBounces << "\n";
   os << indent << "StepSize: " << this->StepSize << "\n";
   os << indent << "GradientSmoothing: " << this->GradientSmoothing << "\n";

@@ -311,12 +311,27 @@ public:
 
   ///@{
   /**
-   * The diffusion stops when the estimated fluence still to come (from the
-   * geometric decay of successive increments) falls under this fraction of
-   * the accumulated fluence at the monitored voxels. Default: 1e-3.
+   * The diffusion stops when the estimated relative error of the scattered
+   * fluence falls under this fraction: with LatticeExtrapolation, 3 times
+   * the geometric tail of the extrapolated result's changes; or, where
+   * smaller, the fluence still to come at the monitored voxels over the
+   * accumulated. Default: 1e-3.
    */
   vtkSetClampMacro(ConvergenceThreshold, double, 0.0, 1.0);
   vtkGetMacro(ConvergenceThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * Hand the density still in the lattice on as the extrapolated tail of
+   * the iteration (a recurrence of the last launches' increments fitted over
+   * the lattice, with the energy budget closed), so that high albedos stop
+   * after 2.5-3 times fewer steps. Off: the plain iteration runs until what
+   * is still to come falls under ConvergenceThreshold. Default: on.
+   */
+  vtkSetMacro(LatticeExtrapolation, bool);
+  vtkGetMacro(LatticeExtrapolation, bool);
+  vtkBooleanMacro(LatticeExtrapolation, bool);
   ///@}
 
   ///@{
@@ -602,6 +617,7 @@ protected:
   int BlockSize = 4;                  // b
   double ConvergenceThreshold = 1e-3; // diffusion stop criterion
   int MaxIterations = 10000;          // diffusion iteration bound
+  bool LatticeExtrapolation = true;   // the iteration's tail extrapolated
   int DiffuseBounces = 4;             // re-emissions of the light leaving the medium
   double StepSize = 0.5;              // delta, voxels
   double GradientSmoothing = 0.0;     // Gaussian std. dev., voxels

@@ -503,11 +503,15 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>
           The diffusion stops, after the last marching chunk, when the
-          estimated fluence still to come falls under this fraction of the
-          fluence accumulated at the monitored voxels, in [0, 1]. Default:
-          1e-3. The estimate is the geometric tail of the increments of
-          successive launches (increment r / (1 - r), r their ratio). Smaller
-          values cost more lattice steps.
+          estimated relative error of the scattered fluence falls under this
+          fraction, in [0, 1]. Default: 1e-3. The density still in the
+          lattice is then handed on as the extrapolated tail of the
+          iteration (a recurrence of the last launches' increments fitted
+          over the lattice), and the estimate is 3 times the geometric tail
+          of the extrapolated result's changes; or, where smaller, the
+          fluence still to come at the monitored voxels over the accumulated
+          (the geometric tail of successive increments). Smaller values cost
+          more lattice steps.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -522,6 +526,23 @@
           Upper bound of the lattice steps, in [1, 2147483647]. Default: 10000.
           Reaching it before convergence gives a warning that states the
           estimated missing fraction.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="LatticeExtrapolation"
+                         label="Lattice Extrapolation"
+                         command="SetLatticeExtrapolation"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Hands the density still in the lattice on as the extrapolated tail
+          of the iteration when the diffusion stops (a recurrence of the last
+          launches' increments fitted over the lattice, the energy budget
+          closed), so that high albedos need 2.5 to 3 times fewer steps for
+          the same error. Off: the plain iteration runs until the fluence
+          still to come falls under Convergence Threshold. Default: on.
         </Documentation>
       </IntVectorProperty>
 
@@ -921,6 +942,7 @@
         <Property name="StepsPerLaunch"/>
         <Property name="ConvergenceThreshold"/>
         <Property name="MaxIterations"/>
+        <Property name="LatticeExtrapolation"/>
         <Property name="DiffuseBounces"/>
       </PropertyGroup>
       <PropertyGroup label="Camera">

@@ -761,3 +761,188 @@ __kernel void rs_lbl_monitor(__global const float4* phi, __global const float4* 
     sums[2 * get_group_id(0) + 1] = scratch[n];
   }
 }
+
+/*
+ * Extrapolation of the lattice's tail (a minimal polynomial extrapolation of
+ * the linear iteration; Documentation/lattice-boltzmann.md, "Convergence").
+ * Without new injection one launch is a fixed linear map, so late in the
+ * iteration the fluence increments of successive launches, d_k(r), obey
+ * d_(k+1) = sum_i p_i d_(k+1-i) with common coefficients (the few slowest
+ * modes'); the host fits p by least squares over all sites from the Gram
+ * sums below, and the tail still to come, sum_(n>k) d_n, is then a weighted
+ * sum sum_j w_j d_(k-j) of the last increments. The same weights apply to
+ * the escape increments (any linear tally of the state obeys the same
+ * recurrence), and both are scaled so that what they hand on equals the
+ * density still in the lattice, which is then emptied: the budget stays
+ * closed whatever the fit's error.
+ */
+static inline void rs_kahan_local(float4* sum, float4* c, float4 x)
+{
+  const float4 y = x - *c;
+  const float4 t = *sum + y;
+  *c = (t - *sum) - y;
+  *sum = t;
+}
+
+/* Work-group sums, per channel, of the newest launch's increment d0 against
+ * itself and the three before (d1..d3), of phi^2, and of the newest launch's
+ * absorbed and escaped power:
+ * sums[8 g + j] = (d0.d0, d0.d1, d0.d2, d0.d3, phi.phi, absorbed, escaped, 0). */
+#define RS_TAIL_MOMENTS 8
+__kernel void rs_lbl_tail_moments(__global const float4* d0, __global const float4* d1,
+  __global const float4* d2, __global const float4* d3, __global const float4* phi,
+  __global const float4* P1, __global const float4* P2, __global const float4* escaped,
+  __global const float4* escaped_before, __global float4* sums, __local float4* scratch,
+  rs_lattice_params lat)
+{
+  const int count = lat.count;
+  const int lid = get_local_id(0), n = get_local_size(0);
+  float4 acc[7], cmp[7];
+  for (int j = 0; j < 7; ++j)
+  {
+    acc[j] = cmp[j] = (float4)(0.0f);
+  }
+  for (int k = get_global_id(0); k < count; k += get_global_size(0))
+  {
+    const float4 x = d0[k];
+    rs_kahan_local(&acc[0], &cmp[0], x * x);
+    rs_kahan_local(&acc[1], &cmp[1], x * d1[k]);
+    rs_kahan_local(&acc[2], &cmp[2], x * d2[k]);
+    rs_kahan_local(&acc[3], &cmp[3], x * d3[k]);
+    const float4 p = phi[k];
+    rs_kahan_local(&acc[4], &cmp[4], p * p);
+    /* absorbed = (1 - a) / w times the path (rs_collide) */
+    const float4 a = P1[k], w = P2[k];
+    rs_kahan_local(&acc[5], &cmp[5], (float4)(((1.0f - a.xyz) / w.xyz) * x.xyz, 0.0f));
+    rs_kahan_local(&acc[6], &cmp[6], escaped[k] - escaped_before[k]);
+  }
+  for (int j = 0; j < 7; ++j)
+  {
+    scratch[j * n + lid] = acc[j];
+  }
+  barrier(CLK_LOCAL_MEM_FENCE);
+  for (int s = n / 2; s > 0; s >>= 1)
+  {
+    if (lid < s)
+    {
+      for (int j = 0; j < 7; ++j)
+      {
+        scratch[j * n + lid] += scratch[j * n + lid + s];
+      }
+    }
+    barrier(CLK_LOCAL_MEM_FENCE);
+  }
+  if (lid == 0)
+  {
+    const int g = get_group_id(0);
+    for (int j = 0; j < 7; ++j)
+    {
+      sums[RS_TAIL_MOMENTS * g + j] = scratch[j * n];
+    }
+    sums[RS_TAIL_MOMENTS * g + 7] = (float4)(0.0f);
+  }
+}
+
+/* Work-group sums of the density still in the lattice, per channel:
+ * directional densities and block interfaces, minus the debts. */
+__kernel void rs_lbl_content(__global const float4* f, __global const float4* debt,
+  __global const float4* iface, int n_iface, __global float4* sums, __local float4* scratch,
+  rs_lattice_params lat)
+{
+  const int count = lat.count;
+  const int lid = get_local_id(0), n = get_local_size(0);
+  float4 R = (float4)(0.0f), Rc = (float4)(0.0f);
+  for (int k = get_global_id(0); k < count; k += get_global_size(0))
+  {
+    float4 content = (float4)(0.0f);
+    for (int i = 0; i < 6; ++i)
+    {
+      content += f[(size_t)i * count + k] - debt[(size_t)i * count + k];
+    }
+    rs_kahan_local(&R, &Rc, content);
+  }
+  for (int k = get_global_id(0); k < n_iface; k += get_global_size(0))
+  {
+    rs_kahan_local(&R, &Rc, iface[k]);
+  }
+  scratch[lid] = R;
+  barrier(CLK_LOCAL_MEM_FENCE);
+  for (int s = n / 2; s > 0; s >>= 1)
+  {
+    if (lid < s)
+    {
+      scratch[lid] += scratch[lid + s];
+    }
+    barrier(CLK_LOCAL_MEM_FENCE);
+  }
+  if (lid == 0)
+  {
+    sums[get_group_id(0)] = scratch[0];
+  }
+}
+
+/* Adds the tail, per channel w_j times the increments of the last three
+ * launches (d0 the newest; escape increments from the snapshots e0..e2 of
+ * the escaped tally taken before each of those launches), and empties the
+ * lattice's densities and debts (the host clears the interfaces). */
+__kernel void rs_lbl_tail_apply(__global float4* f, __global float4* debt, __global float4* phi,
+  __global float4* phi_c, __global const float4* d0, __global const float4* d1,
+  __global const float4* d2, __global float4* escaped, __global float4* escaped_c,
+  __global const float4* e0, __global const float4* e1, __global const float4* e2, float4 w0,
+  float4 w1, float4 w2, rs_lattice_params lat)
+{
+  const int count = lat.count;
+  const int id = get_global_id(0);
+  if (id >= count)
+  {
+    return;
+  }
+  const float4 dp = w0 * d0[id] + w1 * d1[id] + w2 * d2[id];
+  if (any(dp != (float4)(0.0f)))
+  {
+    rs_kahan_add(phi, phi_c, id, dp);
+  }
+  const float4 now = escaped[id], s0 = e0[id], s1 = e1[id], s2 = e2[id];
+  const float4 de = w0 * (now - s0) + w1 * (s0 - s1) + w2 * (s1 - s2);
+  if (any(de != (float4)(0.0f)))
+  {
+    rs_kahan_add(escaped, escaped_c, id, de);
+  }
+  for (int i = 0; i < 6; ++i)
+  {
+    f[(size_t)i * count + id] = (float4)(0.0f);
+    debt[(size_t)i * count + id] = (float4)(0.0f);
+  }
+}
+
+/* Work-group sums, per channel, of (c0 d0 + c1 d1 + c2 d2)^2: the squared
+ * norm of a combination of the last launches' increments (the change of the
+ * extrapolated result), formed per site so that no cancellation between
+ * large sums limits its precision. */
+__kernel void rs_lbl_tail_change(__global const float4* d0, __global const float4* d1,
+  __global const float4* d2, float4 c0, float4 c1, float4 c2, __global float4* sums,
+  __local float4* scratch, rs_lattice_params lat)
+{
+  const int count = lat.count;
+  const int lid = get_local_id(0), n = get_local_size(0);
+  float4 acc = (float4)(0.0f), cmp = (float4)(0.0f);
+  for (int k = get_global_id(0); k < count; k += get_global_size(0))
+  {
+    const float4 v = c0 * d0[k] + c1 * d1[k] + c2 * d2[k];
+    rs_kahan_local(&acc, &cmp, v * v);
+  }
+  scratch[lid] = acc;
+  barrier(CLK_LOCAL_MEM_FENCE);
+  for (int s = n / 2; s > 0; s >>= 1)
+  {
+    if (lid < s)
+    {
+      scratch[lid] += scratch[lid + s];
+    }
+    barrier(CLK_LOCAL_MEM_FENCE);
+  }
+  if (lid == 0)
+  {
+    sums[get_group_id(0)] = scratch[0];
+  }
+}

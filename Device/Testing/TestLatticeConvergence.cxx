@@ -1,24 +1,33 @@
 // Convergence of the lattice. In a finite medium the slowest diffusion mode
 // decays with the time 3 sigma_t Ld^2 / (1 + 3 pi^2 Ld^2 / L^2) (per unit
 // speed; Ld^2 = 1 / (3 sigma_a sigma_t) the diffusion length squared, L the
-// extrapolated size), so the steps to converge grow with the albedo and level
-// off. Checks: the steps grow from albedo 0.5 to 0.999; the growth from 0.99
-// to 0.999 follows the decay-time ratio within 35% (an infinite medium would
-// give 10x); the residual estimate falls geometrically; and the result at
-// albedo 0.999 with threshold 1e-3 differs from a run to 1e-7 by less than
-// 2 * 1e-3.
+// extrapolated size), so the steps of the plain iteration to converge grow
+// with the albedo and level off. Checks of the plain iteration (no tail
+// extrapolation): the steps grow from albedo 0.5 to 0.999; the growth from
+// 0.99 to 0.999 follows the decay-time ratio within 35% (an infinite medium
+// would give 10x); the residual estimate falls geometrically; and the result
+// at albedo 0.999 with threshold 1e-3 differs from a run to 1e-7 by less than
+// 2 * 1e-3. Checks of the extrapolated tail (the default): at albedo 0.99 and
+// 0.999, global and blocked lattice, threshold 1e-3, the fluence field lies
+// within 1e-3 (relative L2) of the plain run to 1e-7 in fewer steps, and the
+// budget injected = absorbed + escaped + remaining still closes.
 #include "rsDeviceTesting.h"
 #include "rsLatticeTestUtilities.h"
 
 namespace
 {
-rs::TransportResult Run(rs::LightTransport& t, double albedo, double threshold, bool& ok)
+using Mode = rs::TransportSettings::LatticeMode;
+
+rs::TransportResult Run(rs::LightTransport& t, double albedo, double threshold, bool& ok,
+  bool extrapolate = false, Mode mode = Mode::Automatic)
 {
   const auto m = rslt::HomogeneousCube(32, albedo);
   const std::vector<float> src = rslt::PointSource(m, 16, 16, 16);
   rs::TransportSettings s;
   s.convergenceThreshold = threshold;
   s.maxIterations = 1000000;
+  s.latticeExtrapolation = extrapolate;
+  s.lattice = mode;
   rs::TransportResult r;
   if (!rs::testing::RunLattice(t, m.volume(), src, s, rs::testing::LatticeControls(), r))
   {
@@ -44,6 +53,19 @@ double Total(const rs::TransportResult& r)
     t += r.scatteredIrradiance[i];
   }
   return t;
+}
+
+/** Relative L2 distance of the scattered fluence fields (all channels). */
+double FieldError(const rs::TransportResult& r, const rs::TransportResult& reference)
+{
+  double d2 = 0.0, r2 = 0.0;
+  for (std::size_t i = 0; i < reference.scatteredIrradiance.size(); ++i)
+  {
+    const double d = double(r.scatteredIrradiance[i]) - reference.scatteredIrradiance[i];
+    d2 += d * d;
+    r2 += double(reference.scatteredIrradiance[i]) * reference.scatteredIrradiance[i];
+  }
+  return std::sqrt(d2 / r2);
 }
 }
 
@@ -103,5 +125,35 @@ int TestLatticeConvergence(int, char*[])
   std::printf("%s threshold 1e-3 vs 1e-7 at albedo 0.999: total fluence differs by %.2e (< 2e-3)\n",
     diff < 2e-3 ? "  ok " : "FAIL:", diff);
   ok &= diff < 2e-3;
+
+  // The extrapolated tail against the plain iteration to 1e-7.
+  for (Mode mode : { Mode::Global, Mode::Blocked })
+  {
+    for (double albedo : { 0.99, 0.999 })
+    {
+      const rs::TransportResult reference = Run(t, albedo, 1e-7, ok, false, mode);
+      const rs::TransportResult plain = Run(t, albedo, 1e-3, ok, false, mode);
+      const rs::TransportResult tail = Run(t, albedo, 1e-3, ok, true, mode);
+      const char* name = mode == Mode::Global ? "global" : "blocked";
+      const double err = FieldError(tail, reference);
+      const bool fewer = tail.lattice.iterations < plain.lattice.iterations;
+      std::printf("%s %s lattice, albedo %.3f: %llu steps extrapolated (%s), %llu plain "
+                  "(%.2fx); field vs 1e-7 %.2e extrapolated (< 1e-3), %.2e plain; "
+                  "estimated error %.2e\n",
+        fewer && err < 1e-3 && tail.lattice.extrapolated ? "  ok " : "FAIL:", name, albedo,
+        static_cast<unsigned long long>(tail.lattice.iterations),
+        tail.lattice.extrapolated ? "yes" : "no",
+        static_cast<unsigned long long>(plain.lattice.iterations),
+        double(plain.lattice.iterations) / double(tail.lattice.iterations), err,
+        FieldError(plain, reference), tail.lattice.errorEstimate);
+      ok &= fewer && err < 1e-3 && tail.lattice.extrapolated && tail.lattice.converged;
+      const rs::EnergyBudget& b = tail.budget;
+      char what[96];
+      std::snprintf(what, sizeof(what),
+        "%s, albedo %.3f: injected = absorbed + escaped + remaining", name, albedo);
+      ok &= rslt::Bookkeeping(
+        what, b.latticeInjected.x, b.latticeAbsorbed.x + b.latticeEscaped.x + b.latticeRemaining.x);
+    }
+  }
   return ok ? 0 : 1;
 }

@@ -49,7 +49,10 @@
 //    missing is 0.5-1.5 x the threshold (0.93-0.98) and the estimate is within
 //    10% of it (3%); the steps per decade within 10% of their mean (362,
 //    geometric decay); at 1e-5 the RMSE and energy against Mitsuba within 1e-4
-//    of 1e-6's; RMSE <= 0.09 at 1e-4 (0.0661).
+//    of 1e-6's; RMSE <= 0.09 at 1e-4 (0.0661). These are of the plain
+//    iteration (LatticeExtrapolation off); with the default extrapolated
+//    tail, at 1e-2 ... 1e-4: converged and extrapolated, the scattered
+//    fluence within the threshold of the plain 1e-6 run's, fewer steps.
 #include "rsLightTransport.h"
 #include "rsValidationScenes.h"
 
@@ -495,10 +498,12 @@ bool Threshold(bool full)
   {
     // The study is of the lattice's own stopping rule and its estimate of
     // the fluence still to come: without the later bounces of the escaped
-    // light, which converge the lattice again after each (lattice-boltzmann.md).
+    // light, which converge the lattice again after each (lattice-boltzmann.md),
+    // and of the plain iteration (the extrapolated one is checked below).
     rs::TransportSettings s = Defaults();
     s.convergenceThreshold = thr;
     s.diffuseBounces = 0;
+    s.latticeExtrapolation = false;
     Render r;
     if (!RenderScene(transport, scene, s, r))
     {
@@ -586,6 +591,40 @@ bool Threshold(bool full)
   for (std::size_t k = 0; k < global.size(); ++k)
   {
     row("global", globalThresholds[k], global[k]);
+  }
+  // The default, extrapolated tail: the scattered fluence within the
+  // threshold of the plain iteration's converged one, in fewer steps.
+  for (std::size_t k = 0; k + 1 < thresholds.size(); ++k)
+  {
+    const double thr = thresholds[k];
+    if (thr > 1e-2 || thr < 1e-4)
+    {
+      continue;
+    }
+    rs::TransportSettings s = Defaults();
+    s.convergenceThreshold = thr;
+    s.diffuseBounces = 0;
+    Render r;
+    if (!RenderScene(transport, scene, s, r))
+    {
+      return false;
+    }
+    const double deficit = row("extrapolated", thr, r);
+    std::printf("extrapolated, threshold %.0e: estimated error %.3e, extrapolated %d; %llu lattice "
+                "steps against the plain iteration's %llu\n",
+      thr, r.light.lattice.errorEstimate, r.light.lattice.extrapolated ? 1 : 0,
+      static_cast<unsigned long long>(r.light.lattice.iterations),
+      static_cast<unsigned long long>(renders[k].light.lattice.iterations));
+    ok &= Check(r.light.lattice.converged && r.light.lattice.extrapolated,
+      Format("extrapolated, threshold %.0e: not converged or not extrapolated", thr));
+    ok &= Check(std::abs(deficit) <= thr,
+      Format("extrapolated, threshold %.0e: the scattered fluence is off by %.3e, more than the "
+             "threshold",
+        thr, deficit));
+    ok &= Check(r.light.lattice.iterations < renders[k].light.lattice.iterations,
+      Format("extrapolated, threshold %.0e: %llu lattice steps, not fewer than the plain %llu", thr,
+        static_cast<unsigned long long>(r.light.lattice.iterations),
+        static_cast<unsigned long long>(renders[k].light.lattice.iterations)));
   }
   // A geometric tail: the same number of steps per decade of the threshold (within 10%).
   std::vector<double> perDecade;

@@ -74,7 +74,8 @@ missing = [n for n in names if members.count(n) != 1]
 check(not missing, "every filter setting in exactly one group %s" % (missing or ""))
 advanced = {p.get("name") for p in properties(f) if p.get("panel_visibility") == "advanced"}
 expected = {"Device", "RandomSeed", "RayHistoryLength", "StepSize", "GradientSmoothing", "Lattice",
-            "Schedule", "BlockSize", "StepsPerLaunch", "ConvergenceThreshold", "MaxIterations"}
+            "Schedule", "BlockSize", "StepsPerLaunch", "ConvergenceThreshold", "MaxIterations",
+            "LatticeExtrapolation"}
 check(expected <= advanced, "advanced settings behind the gear (missing: %s)" %
       sorted(expected - advanced))
 domains = {d.get("name"): d for d in f.iter("InputArrayDomain")}

@@ -10,13 +10,16 @@
 // schedule (the defaults) run Global and Sequential on a CPU device (these
 // tests run on PoCL's): the field data LatticeMode and Schedule say so, and
 // the irradiance is bit for bit the explicit Global + Sequential run's;
-// explicit choices are reported as given.
+// explicit choices are reported as given. LatticeExtrapolation (the default)
+// stops albedo 0.99 in fewer steps than the plain iteration, both within 1e-3
+// of the fluence converged to 1e-6.
 #include "rsTestUtilities.h"
 #include "vtkRefractiveScatteringFilter.h"
 
 #include <vtkStringArray.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace
@@ -180,6 +183,60 @@ int TestRefractiveScatteringLattice(int, char*[])
     std::snprintf(
       what, sizeof(what), "albedo %.2f: Irradiance = Direct + Scattered (abs. error)", albedo);
     ok &= rstest::Bookkeeping(what, 1.0 + worst, 1.0);
+  }
+  {
+    // LatticeExtrapolation at albedo 0.99 and the default threshold (1e-3):
+    // fewer steps than the plain iteration, both within 1e-3 (relative L2 of
+    // the scattered irradiance) of the plain iteration converged to 1e-6, and
+    // the field data say which ran. DiffuseBounces 0, so that the difference
+    // is the lattice's alone (the bounce rays would follow its escaped power).
+    auto volume = Sphere(0.99);
+    auto run = [&](bool extrapolate, double threshold)
+    {
+      vtkNew<vtkRefractiveScatteringFilter> f;
+      f->RenderImageOff();
+      f->SetInputData(volume);
+      f->SetRaysPerVoxel(2);
+      f->SetDiffuseBounces(0);
+      f->SetLatticeExtrapolation(extrapolate);
+      f->SetConvergenceThreshold(threshold);
+      f->SetMaxIterations(1000000);
+      f->Update();
+      auto out = vtkSmartPointer<vtkImageData>::New();
+      out->ShallowCopy(f->GetOutput());
+      return out;
+    };
+    auto truth = run(false, 1e-6);
+    auto plain = run(false, 1e-3);
+    auto fast = run(true, 1e-3);
+    auto relativeL2 = [&](vtkImageData* out)
+    {
+      vtkDataArray* a = rstest::Array(out, "ScatteredIrradiance");
+      vtkDataArray* b = rstest::Array(truth, "ScatteredIrradiance");
+      double num = 0.0, den = 0.0;
+      for (vtkIdType i = 0; a && b && i < b->GetNumberOfValues(); ++i)
+      {
+        const double x = a->GetComponent(i / 3, i % 3), y = b->GetComponent(i / 3, i % 3);
+        num += (x - y) * (x - y);
+        den += y * y;
+      }
+      return den > 0.0 ? std::sqrt(num / den) : 1.0;
+    };
+    const double plainSteps = rstest::Field(plain, "LatticeIterations");
+    const double fastSteps = rstest::Field(fast, "LatticeIterations");
+    const bool flags = rstest::Field(fast, "LatticeExtrapolated") == 1.0 &&
+      rstest::Field(plain, "LatticeExtrapolated") == 0.0 &&
+      rstest::Field(fast, "LatticeConverged") == 1.0 &&
+      rstest::Field(plain, "LatticeConverged") == 1.0;
+    std::printf("%s albedo 0.99: extrapolated %.0f steps, plain %.0f (fewer), flags %d\n",
+      flags && fastSteps < plainSteps ? "  ok " : "ERROR: ", fastSteps, plainSteps, flags);
+    ok &= flags && fastSteps < plainSteps;
+    const double plainError = relativeL2(plain), fastError = relativeL2(fast);
+    std::printf("%s albedo 0.99: relative L2 vs 1e-6: extrapolated %.2e (estimate %.2e), plain "
+                "%.2e (< 1e-3)\n",
+      fastError < 1e-3 && plainError < 1e-3 ? "  ok " : "ERROR: ", fastError,
+      rstest::Field(fast, "LatticeErrorEstimate"), plainError);
+    ok &= fastError < 1e-3 && plainError < 1e-3;
   }
   {
     // Hitting MaxIterations: a warning with the missing fraction, output kept.
