@@ -614,23 +614,41 @@ LatticePass::TailFit LatticePass::Fit()
   return fit;
 }
 
-bool LatticePass::ExtrapolateTail(const TailFit& fit)
+glm::dvec3 LatticePass::TailMismatch(const TailFit& fit, const glm::dvec3& content)
+{
+  glm::dvec3 m(0.0);
+  for (int c = 0; c < 3; ++c)
+  {
+    if (content[c] > 0.0 && fit.loss[c] > 0.0)
+    {
+      m[c] = std::abs(content[c] / fit.loss[c] - 1.0) * fit.tail[c];
+    }
+    else if (content[c] > 0.0 || fit.loss[c] > 0.0)
+    {
+      // Content the fit does not carry, or a tail where the lattice holds
+      // none (debts of negative reflections outweigh the densities).
+      m[c] = std::numeric_limits<double>::infinity();
+    }
+  }
+  return m;
+}
+
+bool LatticePass::ExtrapolateTail(const TailFit& fit, const glm::dvec3& R)
 {
   if (!fit.valid)
   {
     return false;
   }
-  const glm::dvec3 R = this->Content();
   cl_float4 w[3] = { Float4(0, 0, 0), Float4(0, 0, 0), Float4(0, 0, 0) };
   for (int c = 0; c < 3; ++c)
   {
-    if (!(R[c] > 0.0))
+    if (!(R[c] > 0.0) && !(fit.loss[c] > 0.0))
     {
-      continue;
+      continue; // nothing to hand on in this channel
     }
-    if (!(fit.loss[c] > 0.0))
+    if (!(R[c] > 0.0) || !(fit.loss[c] > 0.0))
     {
-      return false; // content the fit does not carry: keep iterating
+      return false; // content and tail disagree: keep iterating
     }
     // What the tail hands on is the lattice's content exactly.
     const double scale = R[c] / fit.loss[c];
@@ -744,9 +762,28 @@ void LatticePass::Converge(const TransportSettings& settings, const glm::dvec3& 
     stats.increments.push_back(delta.x + delta.y + delta.z);
     stats.remainingFraction = fraction;
     stats.errorEstimate = error;
+    if (error <= settings.convergenceThreshold && fit.valid)
+    {
+      // Energy check of the fit: the tail must hand on what the lattice
+      // holds. Where the modes the fit misses carry part of it (a dense
+      // spectrum, as in heterogeneous media), the scaled tail would put
+      // that part in the wrong place: it counts as error, and the
+      // iteration goes on.
+      const glm::dvec3 content = this->Content();
+      const glm::dvec3 mismatch = TailMismatch(fit, content);
+      const double worst = std::max(mismatch.x, std::max(mismatch.y, mismatch.z));
+      if (worst > error)
+      {
+        error = std::min(fraction, worst);
+        stats.errorEstimate = error;
+      }
+      if (worst <= settings.convergenceThreshold)
+      {
+        stats.extrapolated = this->ExtrapolateTail(fit, content);
+      }
+    }
     if (error <= settings.convergenceThreshold)
     {
-      stats.extrapolated = fit.valid && this->ExtrapolateTail(fit);
       if (stats.extrapolated || fraction <= settings.convergenceThreshold)
       {
         stats.converged = true;

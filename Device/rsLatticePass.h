@@ -124,8 +124,15 @@ private:
   /** Sums the newest launch's moments (rs_lbl_tail_moments) into the history. */
   void Moments();
   TailFit Fit();
+  /**
+   * The part of the tail the fit misplaces, relative to the fluence, per
+   * channel: the fitted tail hands on fit.loss where the lattice holds
+   * `content`, so |content / loss - 1| of the tail is not where the fit puts
+   * it (infinite where the fit carries none of the content).
+   */
+  static glm::dvec3 TailMismatch(const TailFit& fit, const glm::dvec3& content);
   /** Adds the fitted tail scaled to the lattice's content and empties the lattice. */
-  bool ExtrapolateTail(const TailFit& fit);
+  bool ExtrapolateTail(const TailFit& fit, const glm::dvec3& content);
   /** The fluence increment of the launch `age` launches before the newest. */
   CLBuffer<cl_float4>& Dphi(int age) { return this->dphiRing[(this->tracked + 4 - age) % 4]; }
   /** The escaped tally before the launch `age` launches before the newest. */
