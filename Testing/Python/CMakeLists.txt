@@ -40,6 +40,17 @@ set_tests_properties(RefractiveScattering-Python-BenchmarkSmoke PROPERTIES
   PASS_REGULAR_EXPRESSION "benchmark: OK"
   FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|benchmark: FAILED")
 
+# The lattice's extrapolated tail on a noise cloud, against the plain
+# iteration converged to 1e-6.
+add_test(NAME RefractiveScattering-Python-LatticeExtrapolation
+  COMMAND "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestLatticeExtrapolation.py"
+    "$<TARGET_FILE:RefractiveScattering>")
+set_tests_properties(RefractiveScattering-Python-LatticeExtrapolation PROPERTIES
+  TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "lattice extrapolation: OK"
+  FAIL_REGULAR_EXPRESSION "Segmentation|AddressSanitizer|Traceback|FAILED")
+
 # Image regression of the view pass against the committed baselines.
 add_test(NAME RefractiveScattering-Python-ImageBaselines
   COMMAND "${RS_PVPYTHON_EXECUTABLE}" --force-offscreen-rendering

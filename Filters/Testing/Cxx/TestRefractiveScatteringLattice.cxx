@@ -12,7 +12,7 @@
 // the irradiance is bit for bit the explicit Global + Sequential run's;
 // explicit choices are reported as given. LatticeExtrapolation (the default)
 // stops albedo 0.99 in fewer steps than the plain iteration, both within 1e-3
-// of the fluence converged to 1e-6.
+// of the fluence converged to 1e-6, and so is a rough heterogeneous medium.
 #include "rsTestUtilities.h"
 #include "vtkRefractiveScatteringFilter.h"
 
@@ -191,11 +191,11 @@ int TestRefractiveScatteringLattice(int, char*[])
     // the field data say which ran. DiffuseBounces 0, so that the difference
     // is the lattice's alone (the bounce rays would follow its escaped power).
     auto volume = Sphere(0.99);
-    auto run = [&](bool extrapolate, double threshold)
+    auto run = [&](bool extrapolate, double threshold, vtkImageData* input = nullptr)
     {
       vtkNew<vtkRefractiveScatteringFilter> f;
       f->RenderImageOff();
-      f->SetInputData(volume);
+      f->SetInputData(input ? input : volume.GetPointer());
       f->SetRaysPerVoxel(2);
       f->SetDiffuseBounces(0);
       f->SetLatticeExtrapolation(extrapolate);
@@ -209,10 +209,11 @@ int TestRefractiveScatteringLattice(int, char*[])
     auto truth = run(false, 1e-6);
     auto plain = run(false, 1e-3);
     auto fast = run(true, 1e-3);
-    auto relativeL2 = [&](vtkImageData* out)
+    auto relativeL2 = [&](vtkImageData* out, vtkImageData* against = nullptr)
     {
       vtkDataArray* a = rstest::Array(out, "ScatteredIrradiance");
-      vtkDataArray* b = rstest::Array(truth, "ScatteredIrradiance");
+      vtkDataArray* b =
+        rstest::Array(against ? against : truth.GetPointer(), "ScatteredIrradiance");
       double num = 0.0, den = 0.0;
       for (vtkIdType i = 0; a && b && i < b->GetNumberOfValues(); ++i)
       {
@@ -237,6 +238,41 @@ int TestRefractiveScatteringLattice(int, char*[])
       fastError < 1e-3 && plainError < 1e-3 ? "  ok " : "ERROR: ", fastError,
       rstest::Field(fast, "LatticeErrorEstimate"), plainError);
     ok &= fastError < 1e-3 && plainError < 1e-3;
+
+    // A heterogeneous medium with holes and a rough surface (sigma_t from
+    // 0 to 4 per voxel, albedo 0.98), where the debts of the vacuum faces'
+    // negative reflections are paid back slowly: whether the tail is
+    // extrapolated or refused by its energy check, the default run is
+    // within 1e-3 of the plain iteration to 1e-6.
+    const double origin[3] = { -11.5, -11.5, -11.5 };
+    auto rough = rstest::MakeVolume(24, 24, 24, 1.0, origin,
+      [&](int i, int j, int k, float* ss, float* sa, float&)
+      {
+        const double x = origin[0] + i, y = origin[1] + j, z = origin[2] + k;
+        const double noise =
+          std::sin(0.9 * x + 1.3) * std::sin(0.7 * y + 0.4) * std::sin(1.1 * z + 2.1) +
+          0.5 * std::sin(1.9 * x - 0.7 * z + 0.3);
+        const double sigmaT = std::max(0.0, 1.0 + 2.0 * noise);
+        if (x * x + y * y + z * z <= 10.0 * 10.0 && sigmaT > 0.0)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            ss[c] = static_cast<float>(0.98 * sigmaT);
+            sa[c] = static_cast<float>(0.02 * sigmaT);
+          }
+        }
+      });
+    auto roughTruth = run(false, 1e-6, rough);
+    auto roughFast = run(true, 1e-3, rough);
+    const double roughError = relativeL2(roughFast, roughTruth);
+    std::printf(
+      "%s rough medium: relative L2 vs 1e-6 %.2e (< 1e-3), %.0f steps, extrapolated %.0f, "
+      "estimate %.2e\n",
+      roughError < 1e-3 ? "  ok " : "ERROR: ", roughError,
+      rstest::Field(roughFast, "LatticeIterations"),
+      rstest::Field(roughFast, "LatticeExtrapolated"),
+      rstest::Field(roughFast, "LatticeErrorEstimate"));
+    ok &= roughError < 1e-3;
   }
   {
     // Hitting MaxIterations: a warning with the missing fraction, output kept.
