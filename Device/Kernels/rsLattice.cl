@@ -729,6 +729,33 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   }
 }
 
+/* The work-group's sums of m arrays of local_size float4 each, held in
+ * scratch one after the other (a tree reduction): work-item 0 writes sum j to
+ * out[j]. Every work-item of the group must call it. */
+static inline void rs_group_sums(__local float4* scratch, int m, __global float4* out)
+{
+  const int lid = get_local_id(0), n = get_local_size(0);
+  barrier(CLK_LOCAL_MEM_FENCE);
+  for (int s = n / 2; s > 0; s >>= 1)
+  {
+    if (lid < s)
+    {
+      for (int j = 0; j < m; ++j)
+      {
+        scratch[j * n + lid] += scratch[j * n + lid + s];
+      }
+    }
+    barrier(CLK_LOCAL_MEM_FENCE);
+  }
+  if (lid == 0)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      out[j] = scratch[j * n];
+    }
+  }
+}
+
 /* Sums, per channel, the accumulated fluence (sums[2 g]) and the last
  * launch's increment (sums[2 g + 1]) of the monitored sites, for the
  * convergence test: one work-group g reduces a share of the sites. */
@@ -745,21 +772,7 @@ __kernel void rs_lbl_monitor(__global const float4* phi, __global const float4* 
   }
   scratch[lid] = acc;
   scratch[n + lid] = dacc;
-  barrier(CLK_LOCAL_MEM_FENCE);
-  for (int s = n / 2; s > 0; s >>= 1)
-  {
-    if (lid < s)
-    {
-      scratch[lid] += scratch[lid + s];
-      scratch[n + lid] += scratch[n + lid + s];
-    }
-    barrier(CLK_LOCAL_MEM_FENCE);
-  }
-  if (lid == 0)
-  {
-    sums[2 * get_group_id(0)] = scratch[0];
-    sums[2 * get_group_id(0) + 1] = scratch[n];
-  }
+  rs_group_sums(scratch, 2, sums + 2 * get_group_id(0));
 }
 
 /*
@@ -820,26 +833,10 @@ __kernel void rs_lbl_tail_moments(__global const float4* d0, __global const floa
   {
     scratch[j * n + lid] = acc[j];
   }
-  barrier(CLK_LOCAL_MEM_FENCE);
-  for (int s = n / 2; s > 0; s >>= 1)
-  {
-    if (lid < s)
-    {
-      for (int j = 0; j < 7; ++j)
-      {
-        scratch[j * n + lid] += scratch[j * n + lid + s];
-      }
-    }
-    barrier(CLK_LOCAL_MEM_FENCE);
-  }
+  rs_group_sums(scratch, 7, sums + RS_TAIL_MOMENTS * get_group_id(0));
   if (lid == 0)
   {
-    const int g = get_group_id(0);
-    for (int j = 0; j < 7; ++j)
-    {
-      sums[RS_TAIL_MOMENTS * g + j] = scratch[j * n];
-    }
-    sums[RS_TAIL_MOMENTS * g + 7] = (float4)(0.0f);
+    sums[RS_TAIL_MOMENTS * get_group_id(0) + 7] = (float4)(0.0f);
   }
 }
 
@@ -850,7 +847,7 @@ __kernel void rs_lbl_content(__global const float4* f, __global const float4* de
   rs_lattice_params lat)
 {
   const int count = lat.count;
-  const int lid = get_local_id(0), n = get_local_size(0);
+  const int lid = get_local_id(0);
   float4 R = (float4)(0.0f), Rc = (float4)(0.0f);
   for (int k = get_global_id(0); k < count; k += get_global_size(0))
   {
@@ -866,19 +863,7 @@ __kernel void rs_lbl_content(__global const float4* f, __global const float4* de
     rs_kahan_local(&R, &Rc, iface[k]);
   }
   scratch[lid] = R;
-  barrier(CLK_LOCAL_MEM_FENCE);
-  for (int s = n / 2; s > 0; s >>= 1)
-  {
-    if (lid < s)
-    {
-      scratch[lid] += scratch[lid + s];
-    }
-    barrier(CLK_LOCAL_MEM_FENCE);
-  }
-  if (lid == 0)
-  {
-    sums[get_group_id(0)] = scratch[0];
-  }
+  rs_group_sums(scratch, 1, sums + get_group_id(0));
 }
 
 /* Adds the tail, per channel w_j times the increments of the last three
@@ -924,7 +909,7 @@ __kernel void rs_lbl_tail_change(__global const float4* d0, __global const float
   __local float4* scratch, rs_lattice_params lat)
 {
   const int count = lat.count;
-  const int lid = get_local_id(0), n = get_local_size(0);
+  const int lid = get_local_id(0);
   float4 acc = (float4)(0.0f), cmp = (float4)(0.0f);
   for (int k = get_global_id(0); k < count; k += get_global_size(0))
   {
@@ -932,17 +917,5 @@ __kernel void rs_lbl_tail_change(__global const float4* d0, __global const float
     rs_kahan_local(&acc, &cmp, v * v);
   }
   scratch[lid] = acc;
-  barrier(CLK_LOCAL_MEM_FENCE);
-  for (int s = n / 2; s > 0; s >>= 1)
-  {
-    if (lid < s)
-    {
-      scratch[lid] += scratch[lid + s];
-    }
-    barrier(CLK_LOCAL_MEM_FENCE);
-  }
-  if (lid == 0)
-  {
-    sums[get_group_id(0)] = scratch[0];
-  }
+  rs_group_sums(scratch, 1, sums + get_group_id(0));
 }
