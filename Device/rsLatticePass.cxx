@@ -55,7 +55,7 @@ std::uint64_t LatticePass::Layout::Bytes(bool withLattice) const
   std::uint64_t bytes = 2 * this->stage * sizeof(cl_ulong);
   if (withLattice)
   {
-    bytes += (this->fBuffers * this->f + 16 * this->perPoint + 2 * this->iface) * sizeof(cl_float4);
+    bytes += (this->fBuffers * this->f + 14 * this->perPoint + 2 * this->iface) * sizeof(cl_float4);
   }
   return bytes;
 }
@@ -263,7 +263,7 @@ void LatticePass::SetupMonitor(const MaterialVolume& m)
   {
     this->sites.Write(this->Context.Queue(), monitored, true);
   }
-  this->sums = CLBuffer<cl_float4>(this->Context, "sums", 8 * MonitorGroups);
+  this->sums = CLBuffer<cl_float4>(this->Context, "sums", MaxGroupSlots * MonitorGroups);
 }
 
 //------------------------------------------------------------------------------
@@ -355,18 +355,31 @@ void LatticePass::Monitor(glm::dvec3& total, glm::dvec3& increment)
   {
     return;
   }
-  cl::CommandQueue& q = this->Context.DiffusionQueue();
   SetArgs(this->kMonitor, this->phi, this->Dphi(0), this->sites, this->sums,
     cl::Local(2 * MonitorLocal * sizeof(cl_float4)), this->Params());
-  q.enqueueNDRangeKernel(this->kMonitor, cl::NullRange, cl::NDRange(MonitorGroups * MonitorLocal),
-    cl::NDRange(MonitorLocal));
-  cl_float4 sums[2 * MonitorGroups];
-  this->sums.Read(q, sums, 2 * MonitorGroups);
+  const GroupTotals t = this->SumGroups(this->kMonitor, 2);
+  total = t[0];
+  increment = t[1];
+}
+
+//------------------------------------------------------------------------------
+LatticePass::GroupTotals LatticePass::SumGroups(cl::Kernel& kernel, int slots)
+{
+  cl::CommandQueue& q = this->Context.DiffusionQueue();
+  q.enqueueNDRangeKernel(
+    kernel, cl::NullRange, cl::NDRange(MonitorGroups * MonitorLocal), cl::NDRange(MonitorLocal));
+  cl_float4 sums[MaxGroupSlots * MonitorGroups];
+  this->sums.Read(q, sums, static_cast<std::size_t>(slots) * MonitorGroups);
+  GroupTotals t;
+  t.fill(glm::dvec3(0.0));
   for (int g = 0; g < MonitorGroups; ++g)
   {
-    total += Vec3(sums[2 * g]);
-    increment += Vec3(sums[2 * g + 1]);
+    for (int j = 0; j < slots; ++j)
+    {
+      t[j] += Vec3(sums[slots * g + j]);
+    }
   }
+  return t;
 }
 
 //------------------------------------------------------------------------------
@@ -382,45 +395,32 @@ void LatticePass::BeginTrackedLaunch()
 
 void LatticePass::Moments()
 {
-  cl::CommandQueue& q = this->Context.DiffusionQueue();
-  constexpr int M = 8; // RS_TAIL_MOMENTS
-  SetArgs(this->kMoments, this->Dphi(0), this->Dphi(1), this->Dphi(2), this->Dphi(3), this->phi,
-    this->P1, this->P2, this->escaped, this->Snapshot(0), this->sums,
-    cl::Local(7 * MonitorLocal * sizeof(cl_float4)), this->Params());
-  q.enqueueNDRangeKernel(this->kMoments, cl::NullRange, cl::NDRange(MonitorGroups * MonitorLocal),
-    cl::NDRange(MonitorLocal));
-  cl_float4 sums[M * MonitorGroups];
-  this->sums.Read(q, sums, M * MonitorGroups);
-  LaunchMoments m{};
-  for (int g = 0; g < MonitorGroups; ++g)
+  SetArgs(this->kMoments, this->Dphi(0), this->Dphi(1), this->Dphi(2), this->phi, this->P1,
+    this->P2, this->escaped, this->Snapshot(0), this->sums,
+    cl::Local(MaxGroupSlots * MonitorLocal * sizeof(cl_float4)), this->Params());
+  const GroupTotals t = this->SumGroups(this->kMoments, MaxGroupSlots); // RS_TAIL_MOMENTS
+  LaunchMoments m;
+  for (int j = 0; j <= TailOrder; ++j)
   {
-    for (int j = 0; j < 4; ++j)
-    {
-      m.g[j] += Vec3(sums[M * g + j]);
-    }
-    m.phi2 += Vec3(sums[M * g + 4]);
-    m.absorbed += Vec3(sums[M * g + 5]);
-    m.escaped += Vec3(sums[M * g + 6]);
+    m.g[j] = t[j];
+  }
+  m.phi2 = t[3];
+  m.absorbed = t[4];
+  m.escaped = t[5];
+  // The fit reads the newest launches' moments only.
+  if (this->history.size() == HistoryLength)
+  {
+    this->history.erase(this->history.begin());
   }
   this->history.push_back(m);
 }
 
 glm::dvec3 LatticePass::Content()
 {
-  cl::CommandQueue& q = this->Context.DiffusionQueue();
   const cl_int nIface = this->blocked ? static_cast<cl_int>(this->iface[this->parity].Size()) : 0;
   SetArgs(this->kContent, this->f, this->debt, this->iface[this->parity], nIface, this->sums,
     cl::Local(MonitorLocal * sizeof(cl_float4)), this->Params());
-  q.enqueueNDRangeKernel(this->kContent, cl::NullRange, cl::NDRange(MonitorGroups * MonitorLocal),
-    cl::NDRange(MonitorLocal));
-  cl_float4 sums[MonitorGroups];
-  this->sums.Read(q, sums, MonitorGroups);
-  glm::dvec3 R(0.0);
-  for (int g = 0; g < MonitorGroups; ++g)
-  {
-    R += Vec3(sums[g]);
-  }
-  return R;
+  return this->SumGroups(this->kContent, 1)[0];
 }
 
 namespace
@@ -554,15 +554,7 @@ LatticePass::TailFit LatticePass::Fit()
       }
       fit.w[c][a] = s / (1.0 - psum);
     }
-    double res2 = d00, tail2 = 0.0, loss = 0.0;
-    for (int i = 1; i <= m; ++i)
-    {
-      res2 -= 2.0 * p[i - 1] * D(0, i, c);
-      for (int j = 1; j <= m; ++j)
-      {
-        res2 += p[i - 1] * p[j - 1] * D(i, j, c);
-      }
-    }
+    double tail2 = 0.0, loss = 0.0;
     for (int a = 0; a < m; ++a)
     {
       for (int bb = 0; bb < m; ++bb)
@@ -572,9 +564,7 @@ LatticePass::TailFit LatticePass::Fit()
       loss +=
         fit.w[c][a] * (this->history[n - 1 - a].absorbed[c] + this->history[n - 1 - a].escaped[c]);
     }
-    const double rho = std::sqrt(std::max(res2, 0.0) / d00);
     fit.tail[c] = std::sqrt(std::max(tail2, 0.0) / phi2);
-    fit.error[c] = rho * fit.tail[c];
     fit.loss[c] = loss;
   }
   fit.valid = true;
@@ -592,18 +582,9 @@ LatticePass::TailFit LatticePass::Fit()
           (j < TailOrder ? fit.w[c][j] : 0.0) - (j > 0 ? before.w[c][j - 1] : 0.0));
       }
     }
-    cl::CommandQueue& q = this->Context.DiffusionQueue();
     SetArgs(this->kChange, this->Dphi(0), this->Dphi(1), this->Dphi(2), cj[0], cj[1], cj[2],
       this->sums, cl::Local(MonitorLocal * sizeof(cl_float4)), this->Params());
-    q.enqueueNDRangeKernel(this->kChange, cl::NullRange, cl::NDRange(MonitorGroups * MonitorLocal),
-      cl::NDRange(MonitorLocal));
-    cl_float4 sums[MonitorGroups];
-    this->sums.Read(q, sums, MonitorGroups);
-    glm::dvec3 v2(0.0);
-    for (int g = 0; g < MonitorGroups; ++g)
-    {
-      v2 += Vec3(sums[g]);
-    }
+    const glm::dvec3 v2 = this->SumGroups(this->kChange, 1)[0];
     for (int c = 0; c < 3; ++c)
     {
       const double phi2 = this->history[n - 1].phi2[c];
@@ -639,7 +620,7 @@ bool LatticePass::ExtrapolateTail(const TailFit& fit, const glm::dvec3& R)
   {
     return false;
   }
-  cl_float4 w[3] = { Float4(0, 0, 0), Float4(0, 0, 0), Float4(0, 0, 0) };
+  cl_float4 w[TailOrder] = { Float4(0, 0, 0), Float4(0, 0, 0) };
   for (int c = 0; c < 3; ++c)
   {
     if (!(R[c] > 0.0) && !(fit.loss[c] > 0.0))
@@ -652,15 +633,15 @@ bool LatticePass::ExtrapolateTail(const TailFit& fit, const glm::dvec3& R)
     }
     // What the tail hands on is the lattice's content exactly.
     const double scale = R[c] / fit.loss[c];
-    for (int a = 0; a < 3; ++a)
+    for (int a = 0; a < TailOrder; ++a)
     {
       w[a].s[c] = static_cast<cl_float>(scale * fit.w[c][a]);
     }
   }
   cl::CommandQueue& q = this->Context.DiffusionQueue();
   SetArgs(this->kTailApply, this->f, this->debt, this->phi, this->phiC, this->Dphi(0),
-    this->Dphi(1), this->Dphi(2), this->escaped, this->escapedC, this->Snapshot(0),
-    this->Snapshot(1), this->Snapshot(2), w[0], w[1], w[2], this->Params());
+    this->Dphi(1), this->escaped, this->escapedC, this->Snapshot(0), this->Snapshot(1), w[0], w[1],
+    this->Params());
   cl::Event e;
   q.enqueueNDRangeKernel(this->kTailApply, cl::NullRange, LinearRange(this->count),
     cl::NDRange(LinearLocal), nullptr, &e);

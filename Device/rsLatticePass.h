@@ -15,6 +15,7 @@
 #include "rsInitPass.h"
 #include "rsResults.h"
 
+#include <array>
 #include <vector>
 
 namespace rs
@@ -103,20 +104,28 @@ private:
   void SetupMonitor(const MaterialVolume& m);
   void Launch();
   void Monitor(glm::dvec3& total, glm::dvec3& increment);
+  //! the most sums per work-group a reduction kernel writes (RS_TAIL_MOMENTS)
+  static constexpr int MaxGroupSlots = 6;
+  using GroupTotals = std::array<glm::dvec3, MaxGroupSlots>;
+  /**
+   * Runs a reduction kernel (its arguments set) over the monitor's
+   * work-groups and adds each of its `slots` sums per group over the groups.
+   */
+  GroupTotals SumGroups(cl::Kernel& kernel, int slots);
   /** The lattice's content (density still in it, debts subtracted), per channel. */
   glm::dvec3 Content();
   /**
    * The tail's fit after the newest launch (Documentation/lattice-boltzmann.md,
    * "Convergence"): per channel the weights of the last launches' increments,
-   * the tail's norm and the fit's estimated error, relative to the fluence.
+   * the tail's norm relative to the fluence's and the loss it hands on.
    * valid is false until enough launches without injection have run, or
    * where the fitted recurrence does not decay.
    */
   struct TailFit
   {
     bool valid = false;
-    double w[3][3] = {}; // [channel][age of the increment]
-    glm::dvec3 tail{ 0.0 }, error{ 0.0 }, loss{ 0.0 };
+    double w[3][2] = {}; // [channel][age of the increment]
+    glm::dvec3 tail{ 0.0 }, loss{ 0.0 };
     //! |(phi + tail) - (the same after the launch before)| / |phi|, -1 where unknown
     glm::dvec3 change{ -1.0 };
     int order[3] = { 0, 0, 0 }; //!< the recurrence's order per channel (1 or 2)
@@ -134,9 +143,9 @@ private:
   /** Adds the fitted tail scaled to the lattice's content and empties the lattice. */
   bool ExtrapolateTail(const TailFit& fit, const glm::dvec3& content);
   /** The fluence increment of the launch `age` launches before the newest. */
-  CLBuffer<cl_float4>& Dphi(int age) { return this->dphiRing[(this->tracked + 4 - age) % 4]; }
+  CLBuffer<cl_float4>& Dphi(int age) { return this->dphiRing[(this->tracked + 3 - age) % 3]; }
   /** The escaped tally before the launch `age` launches before the newest. */
-  CLBuffer<cl_float4>& Snapshot(int age) { return this->snapshot[(this->tracked + 3 - age) % 3]; }
+  CLBuffer<cl_float4>& Snapshot(int age) { return this->snapshot[(this->tracked + 2 - age) % 2]; }
   /** Starts a launch whose increment joins the fit's history. */
   void BeginTrackedLaunch();
 
@@ -160,18 +169,19 @@ private:
   CLBuffer<cl_ulong> stage[2];
   CLBuffer<cl_float4> P0, P1, P2, f, fAlt, iface[2], debt, phi, phiC, escaped, escapedC, injected,
     spill, fields, sums; // fields: the material fields (PreparedVolume)
-  // The fluence increments of the last 4 launches and the escaped tally
-  // before each of the last 3, for the tail's fit; tracked: the launches
+  // The fluence increments of the last 3 launches and the escaped tally
+  // before each of the last 2, for the tail's fit; tracked: the launches
   // that started with BeginTrackedLaunch (the rings' slots rotate with it).
-  CLBuffer<cl_float4> dphiRing[4], snapshot[3];
+  CLBuffer<cl_float4> dphiRing[3], snapshot[2];
   std::uint64_t tracked = 0;
   struct LaunchMoments
   {
-    glm::dvec3 g[4]; // the launch's increment against its own and the 3 before
-    glm::dvec3 absorbed, escaped, phi2;
+    glm::dvec3 g[3]; // the launch's increment against its own and the 2 before
+    glm::dvec3 absorbed{ 0.0 }, escaped{ 0.0 }, phi2{ 0.0 };
     TailFit fit; // the fit after this launch
   };
-  std::vector<LaunchMoments> history; // tracked launches, oldest first
+  std::vector<LaunchMoments> history;             // the newest tracked launches, oldest first
+  static constexpr std::size_t HistoryLength = 3; //!< launches the fit reads
   //! the fit's order: the increment of a launch from the M before it
   static constexpr int TailOrder = 2;
   //! the factor on the fit's estimated error: the changes' ratio grows as the

@@ -798,20 +798,20 @@ static inline void rs_kahan_local(float4* sum, float4* c, float4 x)
 }
 
 /* Work-group sums, per channel, of the newest launch's increment d0 against
- * itself and the three before (d1..d3), of phi^2, and of the newest launch's
+ * itself and the two before (d1, d2), of phi^2, and of the newest launch's
  * absorbed and escaped power:
- * sums[8 g + j] = (d0.d0, d0.d1, d0.d2, d0.d3, phi.phi, absorbed, escaped, 0). */
-#define RS_TAIL_MOMENTS 8
+ * sums[6 g + j] = (d0.d0, d0.d1, d0.d2, phi.phi, absorbed, escaped). */
+#define RS_TAIL_MOMENTS 6
 __kernel void rs_lbl_tail_moments(__global const float4* d0, __global const float4* d1,
-  __global const float4* d2, __global const float4* d3, __global const float4* phi,
-  __global const float4* P1, __global const float4* P2, __global const float4* escaped,
+  __global const float4* d2, __global const float4* phi, __global const float4* P1,
+  __global const float4* P2, __global const float4* escaped,
   __global const float4* escaped_before, __global float4* sums, __local float4* scratch,
   rs_lattice_params lat)
 {
   const int count = lat.count;
   const int lid = get_local_id(0), n = get_local_size(0);
-  float4 acc[7], cmp[7];
-  for (int j = 0; j < 7; ++j)
+  float4 acc[RS_TAIL_MOMENTS], cmp[RS_TAIL_MOMENTS];
+  for (int j = 0; j < RS_TAIL_MOMENTS; ++j)
   {
     acc[j] = cmp[j] = (float4)(0.0f);
   }
@@ -821,23 +821,18 @@ __kernel void rs_lbl_tail_moments(__global const float4* d0, __global const floa
     rs_kahan_local(&acc[0], &cmp[0], x * x);
     rs_kahan_local(&acc[1], &cmp[1], x * d1[k]);
     rs_kahan_local(&acc[2], &cmp[2], x * d2[k]);
-    rs_kahan_local(&acc[3], &cmp[3], x * d3[k]);
     const float4 p = phi[k];
-    rs_kahan_local(&acc[4], &cmp[4], p * p);
+    rs_kahan_local(&acc[3], &cmp[3], p * p);
     /* absorbed = (1 - a) / w times the path (rs_collide) */
     const float4 a = P1[k], w = P2[k];
-    rs_kahan_local(&acc[5], &cmp[5], (float4)(((1.0f - a.xyz) / w.xyz) * x.xyz, 0.0f));
-    rs_kahan_local(&acc[6], &cmp[6], escaped[k] - escaped_before[k]);
+    rs_kahan_local(&acc[4], &cmp[4], (float4)(((1.0f - a.xyz) / w.xyz) * x.xyz, 0.0f));
+    rs_kahan_local(&acc[5], &cmp[5], escaped[k] - escaped_before[k]);
   }
-  for (int j = 0; j < 7; ++j)
+  for (int j = 0; j < RS_TAIL_MOMENTS; ++j)
   {
     scratch[j * n + lid] = acc[j];
   }
-  rs_group_sums(scratch, 7, sums + RS_TAIL_MOMENTS * get_group_id(0));
-  if (lid == 0)
-  {
-    sums[RS_TAIL_MOMENTS * get_group_id(0) + 7] = (float4)(0.0f);
-  }
+  rs_group_sums(scratch, RS_TAIL_MOMENTS, sums + RS_TAIL_MOMENTS * get_group_id(0));
 }
 
 /* Work-group sums of the density still in the lattice, per channel:
@@ -866,15 +861,14 @@ __kernel void rs_lbl_content(__global const float4* f, __global const float4* de
   rs_group_sums(scratch, 1, sums + get_group_id(0));
 }
 
-/* Adds the tail, per channel w_j times the increments of the last three
- * launches (d0 the newest; escape increments from the snapshots e0..e2 of
- * the escaped tally taken before each of those launches), and empties the
- * lattice's densities and debts (the host clears the interfaces). */
+/* Adds the tail, per channel w0 and w1 times the increments of the last two
+ * launches (d0 the newest; escape increments from the snapshots e0, e1 of
+ * the escaped tally taken before each of them), and empties the lattice's
+ * densities and debts (the host clears the interfaces). */
 __kernel void rs_lbl_tail_apply(__global float4* f, __global float4* debt, __global float4* phi,
   __global float4* phi_c, __global const float4* d0, __global const float4* d1,
-  __global const float4* d2, __global float4* escaped, __global float4* escaped_c,
-  __global const float4* e0, __global const float4* e1, __global const float4* e2, float4 w0,
-  float4 w1, float4 w2, rs_lattice_params lat)
+  __global float4* escaped, __global float4* escaped_c, __global const float4* e0,
+  __global const float4* e1, float4 w0, float4 w1, rs_lattice_params lat)
 {
   const int count = lat.count;
   const int id = get_global_id(0);
@@ -882,13 +876,13 @@ __kernel void rs_lbl_tail_apply(__global float4* f, __global float4* debt, __glo
   {
     return;
   }
-  const float4 dp = w0 * d0[id] + w1 * d1[id] + w2 * d2[id];
+  const float4 dp = w0 * d0[id] + w1 * d1[id];
   if (any(dp != (float4)(0.0f)))
   {
     rs_kahan_add(phi, phi_c, id, dp);
   }
-  const float4 now = escaped[id], s0 = e0[id], s1 = e1[id], s2 = e2[id];
-  const float4 de = w0 * (now - s0) + w1 * (s0 - s1) + w2 * (s1 - s2);
+  const float4 now = escaped[id], s0 = e0[id], s1 = e1[id];
+  const float4 de = w0 * (now - s0) + w1 * (s0 - s1);
   if (any(de != (float4)(0.0f)))
   {
     rs_kahan_add(escaped, escaped_c, id, de);
