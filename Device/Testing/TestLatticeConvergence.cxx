@@ -2,17 +2,20 @@
 // decays with the time 3 sigma_t Ld^2 / (1 + 3 pi^2 Ld^2 / L^2) (per unit
 // speed; Ld^2 = 1 / (3 sigma_a sigma_t) the diffusion length squared, L the
 // extrapolated size), so the steps of the plain iteration to converge grow
-// with the albedo and level off. Checks of the plain iteration (no tail
-// extrapolation): the steps grow from albedo 0.5 to 0.999; the growth from
-// 0.99 to 0.999 follows the decay-time ratio within 35% (an infinite medium
-// would give 10x); the residual estimate falls geometrically; and the result
-// at albedo 0.999 with threshold 1e-3 differs from a run to 1e-7 by less than
-// 2 * 1e-3. Checks of the extrapolated tail (the default): at albedo 0.99 and
-// 0.999, global and blocked lattice, threshold 1e-3, the fluence field lies
-// within 1e-3 (relative L2) of the plain run to 1e-7 in fewer steps, and the
-// budget injected = absorbed + escaped + remaining still closes.
+// with the albedo and level off. Checks of the plain iteration (global
+// lattice, no tail extrapolation): the steps grow from albedo 0.5 to 0.999;
+// the growth from 0.99 to 0.999 follows the decay-time ratio within 35% (an
+// infinite medium would give 10x); the residual estimate falls
+// geometrically; and the result at albedo 0.999 with threshold 1e-3 differs
+// from a run to 1e-7 by less than 2 * 1e-3. Checks of the extrapolated tail
+// (the default): at albedo 0.99 and 0.999, global and blocked lattice,
+// threshold 1e-3, the fluence field lies within 1e-3 (relative L2) of the
+// plain run to 1e-7 in fewer steps, and the budget injected = absorbed +
+// escaped + remaining still closes.
 #include "rsDeviceTesting.h"
 #include "rsLatticeTestUtilities.h"
+
+#include <map>
 
 namespace
 {
@@ -75,9 +78,13 @@ int TestLatticeConvergence(int, char*[])
   rs::LightTransport t;
   const double L = 31.0 + 2.0 * 0.7104; // extrapolated size (vacuum walls)
   std::vector<double> steps;
+  // The plain global lattice (the default on CPU devices) to 1e-3; the
+  // extrapolated tail's checks below compare with these runs too.
+  std::map<double, rs::TransportResult> plainGlobal;
   for (double albedo : { 0.5, 0.9, 0.99, 0.999 })
   {
-    const rs::TransportResult r = Run(t, albedo, 1e-3, ok);
+    const rs::TransportResult& r = plainGlobal[albedo] =
+      Run(t, albedo, 1e-3, ok, false, Mode::Global);
     steps.push_back(static_cast<double>(r.lattice.iterations));
     std::printf("albedo %.3f: %6llu steps to converge (decay time %.1f), remaining %.2e\n", albedo,
       static_cast<unsigned long long>(r.lattice.iterations), DecayTime(albedo, L),
@@ -96,7 +103,7 @@ int TestLatticeConvergence(int, char*[])
     DecayTime(0.999, L) / DecayTime(0.99, L), 0.35);
 
   // Geometric fall of the residual over the late launches at albedo 0.999.
-  const rs::TransportResult fine = Run(t, 0.999, 1e-7, ok);
+  const rs::TransportResult fine = Run(t, 0.999, 1e-7, ok, false, Mode::Global);
   const auto& h = fine.lattice.history;
   std::vector<double> ratios;
   for (std::size_t i = h.size() / 2; i + 1 < h.size(); ++i)
@@ -120,7 +127,7 @@ int TestLatticeConvergence(int, char*[])
     geometric ? "  ok " : "FAIL:", ratios.size(), mean, std::sqrt(var));
   ok &= geometric;
 
-  const rs::TransportResult coarse = Run(t, 0.999, 1e-3, ok);
+  const rs::TransportResult& coarse = plainGlobal[0.999];
   const double diff = std::abs(Total(coarse) / Total(fine) - 1.0);
   std::printf("%s threshold 1e-3 vs 1e-7 at albedo 0.999: total fluence differs by %.2e (< 2e-3)\n",
     diff < 2e-3 ? "  ok " : "FAIL:", diff);
@@ -131,10 +138,13 @@ int TestLatticeConvergence(int, char*[])
   {
     for (double albedo : { 0.99, 0.999 })
     {
-      const rs::TransportResult reference = Run(t, albedo, 1e-7, ok, false, mode);
-      const rs::TransportResult plain = Run(t, albedo, 1e-3, ok, false, mode);
+      const bool global = mode == Mode::Global;
+      const rs::TransportResult reference =
+        global && albedo == 0.999 ? fine : Run(t, albedo, 1e-7, ok, false, mode);
+      const rs::TransportResult plain =
+        global ? plainGlobal[albedo] : Run(t, albedo, 1e-3, ok, false, mode);
       const rs::TransportResult tail = Run(t, albedo, 1e-3, ok, true, mode);
-      const char* name = mode == Mode::Global ? "global" : "blocked";
+      const char* name = global ? "global" : "blocked";
       const double err = FieldError(tail, reference);
       const bool fewer = tail.lattice.iterations < plain.lattice.iterations;
       std::printf("%s %s lattice, albedo %.3f: %llu steps extrapolated (%s), %llu plain "
