@@ -9,6 +9,8 @@ scenes follow the paper's Figures 8 and 9 (Bernabei et al. 2012):
   object_in_sphere      a dense red torus inside a sphere of milky material (Fig. 8)
   two_spheres_in_cube   two coloured spheres inside a weakly scattering cube (Fig. 8)
   refracting_sphere     a clear, high-albedo glass-like sphere (n = 1.5) (Fig. 9)
+  noise_cloud           a cloud of fractal noise (a pipeline of the plugin's
+                        AssignMaterial and VoxelizeMaterials, not an image)
 
 render() runs the filter on a scene and returns the proxy; write_png() saves
 its image (output port 1). Used by the examples in this folder and by the
@@ -105,6 +107,29 @@ def refracting_sphere(N=64):
     sa[inside] = 0.003
     n[inside] = 1.5
     return _volume(N, ss, sa, n)
+
+
+def noise_cloud(N=64, filters=None):
+    """The benchmark's noise cloud: fractal noise (5 octaves) on a unit sphere,
+    sigma_s 4.9 and sigma_a 0.1 per world unit where the noise is 1 (albedo
+    0.98), voxelized on N^3 points with 2 samples per axis. Returns the
+    VoxelizeMaterials proxy. filters: the namespace the plugin's filters were
+    loaded into (LoadPlugin's ns; default paraview.simple)."""
+    import paraview.simple as simple
+
+    ns = filters if filters is not None else vars(simple)
+    cloud = ns["AssignMaterial"](Input=simple.Sphere(Radius=1.0, ThetaResolution=96,
+                                                     PhiResolution=48))
+    cloud.Scattering = [4.9, 4.9, 4.9]
+    cloud.Absorption = [0.1, 0.1, 0.1]
+    cloud.NoiseAmplitude = 3.0
+    cloud.NoiseScale = 0.6
+    cloud.NoiseOctaves = 5
+    cloud.NoiseSeed = 42
+    volume = ns["VoxelizeMaterials"](Input=[cloud])
+    volume.Dimensions = [N, N, N]
+    volume.SamplesPerAxis = 2
+    return volume
 
 
 def producer(image):

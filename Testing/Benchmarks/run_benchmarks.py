@@ -115,16 +115,7 @@ def scene_input(name, N):
         return rs_scenes.producer(dense_sphere(N, 0.95)), sun
     if name == "lens":
         return rs_scenes.producer(rs_scenes.sphere_with_lens(N)), sun
-    cloud = AssignMaterial(Input=simple.Sphere(Radius=1.0, ThetaResolution=96, PhiResolution=48))
-    cloud.Scattering = [4.9, 4.9, 4.9]
-    cloud.Absorption = [0.1, 0.1, 0.1]
-    cloud.NoiseAmplitude = 3.0
-    cloud.NoiseScale = 0.6
-    cloud.NoiseOctaves = 5
-    cloud.NoiseSeed = 42
-    volume = VoxelizeMaterials(Input=[cloud])
-    volume.Dimensions = [N, N, N]
-    volume.SamplesPerAxis = 2
+    volume = rs_scenes.noise_cloud(N, globals())
     spot = dict(AutoLight=0, KeyLightType="Spot", LightConeAngle=25.0, LightPosition=[0.8, 1.0, 3.0],
                 LightFocalPoint=[0.0, 0.0, 0.0])
     return volume, spot

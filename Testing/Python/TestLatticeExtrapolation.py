@@ -2,9 +2,10 @@
 
 Usage: pvpython --force-offscreen-rendering TestLatticeExtrapolation.py PLUGIN.so
 
-A noise cloud (AssignMaterial's noise on a sphere, VoxelizeMaterials at 24^3
-and 32^3, albedo 0.98, rough surface and holes) under a spot light, without
-diffuse bounces: the scattered irradiance of the default run
+The benchmark's noise cloud (rs_scenes.noise_cloud: AssignMaterial's noise on
+a sphere, VoxelizeMaterials at 24^3 and 32^3, albedo 0.98, rough surface and
+holes) under a spot light, without diffuse bounces: the scattered irradiance
+of the default run
 (LatticeExtrapolation on, ConvergenceThreshold 1e-3) must lie within 1e-3
 (relative L2) of the plain iteration run to 1e-6. Here the debts of the
 vacuum faces' negative reflections make the lattice's content fall below the
@@ -13,10 +14,11 @@ energy check must refuse it (or the tail must be right). Exits non-zero on
 failure.
 """
 
+import os
 import sys
 
 import numpy as np
-from paraview.simple import Delete, LoadPlugin, Sphere
+from paraview.simple import Delete, LoadPlugin
 from paraview import servermanager
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
@@ -24,22 +26,11 @@ if len(sys.argv) < 2:
     sys.stdout.write("usage: TestLatticeExtrapolation.py PLUGIN\n")
     sys.exit(2)
 LoadPlugin(sys.argv[1], remote=False, ns=globals())
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "..", "Examples", "pvpython"))
+import rs_scenes  # noqa: E402
 
 FAILED = []
-
-
-def cloud(n):
-    a = AssignMaterial(Input=Sphere(Radius=1.0, ThetaResolution=96, PhiResolution=48))
-    a.Scattering = [4.9, 4.9, 4.9]
-    a.Absorption = [0.1, 0.1, 0.1]
-    a.NoiseAmplitude = 3.0
-    a.NoiseScale = 0.6
-    a.NoiseOctaves = 5
-    a.NoiseSeed = 42
-    v = VoxelizeMaterials(Input=[a])
-    v.Dimensions = [n, n, n]
-    v.SamplesPerAxis = 2
-    return v
 
 
 def run(source, extrapolate, threshold):
@@ -66,7 +57,7 @@ def run(source, extrapolate, threshold):
 
 
 for n in (24, 32):
-    source = cloud(n)
+    source = rs_scenes.noise_cloud(n, globals())
     truth = run(source, 0, 1e-6)
     fast = run(source, 1, 1e-3)
     error = np.linalg.norm(fast[0] - truth[0]) / np.linalg.norm(truth[0])
