@@ -671,9 +671,9 @@ void LatticePass::Converge(const TransportSettings& settings, const glm::dvec3& 
     return;
   }
   // Per channel: the monitored fluence's last increment, and with the
-  // extrapolation its extrapolated total E and E's last relative change.
+  // extrapolation the fit's relative change after each launch.
   glm::dvec3 lastDelta(-1.0);
-  std::vector<double> changes[3]; // the fit's change after each launch, per channel
+  std::vector<double> changes[3];
   const bool extrapolate = settings.latticeExtrapolation;
   this->history.clear();
   while (true)
