@@ -4,6 +4,7 @@
 #include "rsInitKernel.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <vector>
 
@@ -97,11 +98,11 @@ std::uint64_t InitPass::Bytes(const Grid& g, int pad)
 {
   const PaddedCounts c(g, pad);
   // The float4 fields (sigma_s, sigma_a) and n at the points; the two
-  // scratch grids of n, grad n, the medium and dilated flags at the padded
-  // points; cells, bricks; the marching's two fixed-point accumulators (3
-  // channels per point).
+  // scratch grids of n, grad n, the medium and dilated flags and the two
+  // grids of bending points at the padded points; cells, bricks; the
+  // marching's two fixed-point accumulators (3 channels per point).
   return MaterialFieldPlanes() * Payload<cl_float4>(c.n) + Payload<cl_float>(c.n) +
-    2 * Payload<cl_float>(c.np) + Payload<cl_float4>(c.np) + 2 * Payload<cl_uchar>(c.np) +
+    2 * Payload<cl_float>(c.np) + Payload<cl_float4>(c.np) + 4 * Payload<cl_uchar>(c.np) +
     Payload<cl_uchar>(c.nc) + Payload<cl_uchar>(c.nb) + 2 * Payload<cl_ulong>(3 * c.n);
 }
 
@@ -114,12 +115,18 @@ std::string InitPass::Signature(
   os << deviceKey << '|' << s.materialVersion << '|' << m.grid.dims[0] << ',' << m.grid.dims[1]
      << ',' << m.grid.dims[2] << '|' << m.grid.origin.x << ',' << m.grid.origin.y << ','
      << m.grid.origin.z << '|' << m.grid.spacing.x << ',' << m.grid.spacing.y << ','
-     << m.grid.spacing.z << '|' << s.gradientSmoothing << '|';
+     << m.grid.spacing.z << '|' << s.gradientSmoothing << '|' << s.stepSize << '|';
   for (const MaterialFieldInfo& f : MaterialFields)
   {
     os << static_cast<const void*>(m.*f.values);
   }
   return os.str();
+}
+
+//------------------------------------------------------------------------------
+int InitPass::BendingReach(double stepSize)
+{
+  return static_cast<int>(std::floor(0.5 * stepSize)) + 1;
 }
 
 //------------------------------------------------------------------------------
@@ -190,12 +197,14 @@ PreparedVolume InitPass::Run(const MaterialVolume& m, const TransportSettings& s
   vol.cellOcc = CLBuffer<cl_uchar>(ctx, "cell_occ", c.nc);
   vol.brickOcc = CLBuffer<cl_uchar>(ctx, "brick_occ", c.nb);
   vol.nRaw.Write(q, nIn);
-  this->Launch(vol, GaussianWeights(settings.gradientSmoothing), seconds);
+  this->Launch(
+    vol, GaussianWeights(settings.gradientSmoothing), BendingReach(settings.stepSize), seconds);
   return vol;
 }
 
 //------------------------------------------------------------------------------
-void InitPass::Launch(PreparedVolume& vol, const std::vector<float>& weights, double& seconds)
+void InitPass::Launch(
+  PreparedVolume& vol, const std::vector<float>& weights, int reach, double& seconds)
 {
   CLContext& ctx = this->Context;
   cl::CommandQueue& q = ctx.Queue();
@@ -250,8 +259,22 @@ void InitPass::Launch(PreparedVolume& vol, const std::vector<float>& weights, do
   SetArgs(dil, medium, vol.flag, p);
   run(dil, padRange);
 
+  // The bending points, dilated as far as a step's gradient sample reaches.
+  CLBuffer<cl_uchar> bendA(ctx, "bend", np), bendB(ctx, "bend_dilated", np);
+  cl::Kernel bend(program, "rs_bending_points");
+  SetArgs(bend, vol.gradN, bendA, p);
+  run(bend, padRange);
+  CLBuffer<cl_uchar>* bendSrc = &bendA;
+  CLBuffer<cl_uchar>* bendDst = &bendB;
+  for (int pass = 0; pass < reach; ++pass)
+  {
+    SetArgs(dil, *bendSrc, *bendDst, p);
+    run(dil, padRange);
+    std::swap(bendSrc, bendDst);
+  }
+
   cl::Kernel cells(program, "rs_cell_occupancy");
-  SetArgs(cells, vol.flag, vol.cellOcc, p);
+  SetArgs(cells, vol.flag, *bendSrc, vol.cellOcc, p);
   run(cells, GridRange(vol.cd[0], vol.cd[1], vol.cd[2]));
 
   cl::Kernel bricks(program, "rs_brick_occupancy");

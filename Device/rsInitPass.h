@@ -79,7 +79,15 @@ public:
     const MaterialVolume& m, const TransportSettings& s, const std::string& deviceKey);
 
 private:
-  void Launch(PreparedVolume& vol, const std::vector<float>& weights, double& seconds);
+  /**
+   * Dilation passes of the bending points (rs_bending_points) for a step of
+   * `stepSize` voxels: the gradient sample at the step's midpoint, up to half
+   * a step from the cell of its start, reads the corners of a cell up to
+   * floor(stepSize / 2) + 1 points beyond that cell's corners.
+   */
+  static int BendingReach(double stepSize);
+
+  void Launch(PreparedVolume& vol, const std::vector<float>& weights, int reach, double& seconds);
 
   CLContext& Context;
 };

@@ -6,7 +6,8 @@
  * light rays (rsMarch.cl) and the camera rays (rsView.cl).
  *
  * Compile-time constants (-D): RS_BRICK (cells per brick edge), RS_STEP
- * (delta in h), RS_MAX_PIECES (pieces a step is cut into at most).
+ * (delta in h), RS_MAX_PIECES (pieces a step is cut into at most),
+ * RS_ALWAYS_BEND (test only, rs_step).
  */
 
 #ifndef RS_BRICK
@@ -25,6 +26,12 @@
 
 /* Skips past a face when leaving a cell or brick, in h units. */
 #define RS_SKIP_EPS 1e-3f
+
+/* Bits of a cell's occupancy (rs_cell_occupancy): light interacts with the
+ * medium in it; a ray step that starts in it may sample an index gradient
+ * (grad n != 0 or n != 1 within a step's reach of its corners). */
+#define RS_CELL_MEDIUM 1
+#define RS_CELL_BENDS 2
 
 /* Linear index of point (i, j, k) of a grid of d.xyz points, x fastest. */
 static inline int rs_lin(int i, int j, int k, int4 d)
@@ -99,6 +106,29 @@ static inline float3 rs_ray_step(float3 x, float3* v, __global const float4* gra
   const float3 x1 = xm + (0.5f * RS_STEP) * d1;
   *v = d1 * (g.w + dot(g.xyz, x1 - xm));
   return x1;
+}
+
+/* rs_ray_step where the gradient it would sample is exactly (0, 0, 0, 1)
+ * (no RS_CELL_BENDS): the same arithmetic with g = (0, 0, 0, 1), without the
+ * gather, so the same x1 and v to the last bit. */
+static inline float3 rs_straight_step(float3 x, float3* v)
+{
+  const float3 d = normalize(*v);
+  const float3 xm = x + (0.5f * RS_STEP) * d;
+  const float3 x1 = xm + (0.5f * RS_STEP) * d;
+  *v = d;
+  return x1;
+}
+
+/* One ray step from x in a cell with occupancy bits `cell` (RS_ALWAYS_BEND,
+ * test only: every step samples the gradient). */
+#ifndef RS_ALWAYS_BEND
+#define RS_ALWAYS_BEND 0
+#endif
+static inline float3 rs_step(float3 x, float3* v, uchar cell, __global const float4* grad_n, float3 inv_s, int4 pd)
+{
+  return (RS_ALWAYS_BEND || (cell & RS_CELL_BENDS)) ? rs_ray_step(x, v, grad_n, inv_s, pd)
+                                                    : rs_straight_step(x, v);
 }
 
 /* Parameter t in [0, 1] where x + t d leaves the box [lo, hi]. */
@@ -218,11 +248,12 @@ static inline float3 rs_piece_path(float3 st, float l, float3 T)
 /* Empty-space skipping: in an empty brick, or an empty cell of an occupied
  * brick (c: the cell of x; cd, bd: cell and brick counts; s: spacing), sets x1
  * to where the straight ray along dir leaves it, just past the face, and
- * returns 1; returns 0 in an occupied cell. */
+ * returns 1; returns 0 in an occupied cell, with its occupancy bits in *cell. */
 static inline int rs_skip_empty(float3 x, float3 dir, int3 c, int4 cd, int4 bd, float3 s,
-  __global const uchar* brick_occ, __global const uchar* cell_occ, float3* x1)
+  __global const uchar* brick_occ, __global const uchar* cell_occ, float3* x1, uchar* cell)
 {
   const int3 b = c / RS_BRICK;
+  *cell = 0;
   if (!brick_occ[rs_lin3(b, bd)])
   {
     /* Empty brick: straight line, nothing to interact with. */
@@ -231,7 +262,8 @@ static inline int rs_skip_empty(float3 x, float3 dir, int3 c, int4 cd, int4 bd, 
     *x1 = x + (rs_exit_t(x, dir, lo, hi) + RS_SKIP_EPS) * dir;
     return 1;
   }
-  if (!cell_occ[rs_lin3(c, cd)])
+  const uchar occ = cell_occ[rs_lin3(c, cd)];
+  if (!(occ & RS_CELL_MEDIUM))
   {
     /* Empty cell inside an occupied brick. */
     const float3 lo = convert_float3(c) * s;
@@ -239,5 +271,6 @@ static inline int rs_skip_empty(float3 x, float3 dir, int3 c, int4 cd, int4 bd, 
     *x1 = x + (rs_exit_t(x, dir, lo, hi) + RS_SKIP_EPS) * dir;
     return 1;
   }
+  *cell = occ;
   return 0;
 }

@@ -11,8 +11,11 @@
  *   rs_smooth_axis     one pass of a separable, normalised Gaussian along an axis
  *   rs_gradient        central differences of the smoothed n -> (dn/dx, dn/dy, dn/dz, n)
  *   rs_medium_points   points where light interacts: sigma_t > 0, n != 1 or grad n != 0
- *   rs_dilate          3x3x3 max filter of the medium flag
- *   rs_cell_occupancy  a cell is occupied when one of its 8 corners is flagged
+ *   rs_bending_points  points whose smoothed index is not exactly the vacuum's:
+ *                      grad n != 0 or n != 1 (a ray step sampling it may bend)
+ *   rs_dilate          3x3x3 max filter of a flag (the medium; the bending points)
+ *   rs_cell_occupancy  a cell's bits (RS_CELL_MEDIUM, RS_CELL_BENDS): one of its
+ *                      8 corners is flagged
  *   rs_brick_occupancy a brick of RS_BRICK^3 cells is occupied when one cell is
  *
  * Every kernel takes the grid's geometry and its own scalars in one
@@ -141,6 +144,23 @@ __kernel void rs_medium_points(__global const float4* fields, __global const flo
   medium[id] = m;
 }
 
+/* Points where a ray step's gradient sample can differ from (0, 0, 0, 1):
+ * any nonzero grad n or n != 1, exactly (no tolerance). Dilated by the host
+ * as far as half a step reaches, the cells without any of them step straight
+ * (rs_straight_step) with the result of the full step. */
+__kernel void rs_bending_points(__global const float4* grad_n, __global uchar* bend, rs_init_params p)
+{
+  const int i = get_global_id(0), j = get_global_id(1), k = get_global_id(2);
+  const int4 pd = rs_padded_dims(p.volume.dims, p.volume.pad);
+  if (i >= pd.x || j >= pd.y || k >= pd.z)
+  {
+    return;
+  }
+  const int id = rs_lin(i, j, k, pd);
+  const float4 g = grad_n[id];
+  bend[id] = (g.x != 0.0f || g.y != 0.0f || g.z != 0.0f || g.w != 1.0f) ? 1 : 0;
+}
+
 /* 3x3x3 max filter: points next to the medium get flagged too, so the dual
  * voxel of every flagged point lies inside occupied cells (see rsMarch.cl). */
 __kernel void rs_dilate(__global const uchar* src, __global uchar* dst, rs_init_params p)
@@ -165,8 +185,11 @@ __kernel void rs_dilate(__global const uchar* src, __global uchar* dst, rs_init_
   dst[rs_lin(i, j, k, pd)] = m;
 }
 
-/* Cells of the padded grid: (pd - 1) per axis. */
-__kernel void rs_cell_occupancy(__global const uchar* flag, __global uchar* occ, rs_init_params p)
+/* Cells of the padded grid: (pd - 1) per axis. A cell holds medium when one
+ * of its corners is flagged, and bends rays when one is a (dilated) bending
+ * point. */
+__kernel void rs_cell_occupancy(__global const uchar* flag, __global const uchar* bend,
+  __global uchar* occ, rs_init_params p)
 {
   const int i = get_global_id(0), j = get_global_id(1), k = get_global_id(2);
   const int4 pd = rs_padded_dims(p.volume.dims, p.volume.pad);
@@ -175,21 +198,24 @@ __kernel void rs_cell_occupancy(__global const uchar* flag, __global uchar* occ,
   {
     return;
   }
-  uchar m = 0;
+  uchar m = 0, b = 0;
   for (int c = 0; c < 2; ++c)
   {
-    for (int b = 0; b < 2; ++b)
+    for (int bb = 0; bb < 2; ++bb)
     {
       for (int a = 0; a < 2; ++a)
       {
-        m |= flag[rs_lin(i + a, j + b, k + c, pd)];
+        const int q = rs_lin(i + a, j + bb, k + c, pd);
+        m |= flag[q];
+        b |= bend[q];
       }
     }
   }
-  occ[rs_lin(i, j, k, cd)] = m;
+  occ[rs_lin(i, j, k, cd)] = (m ? RS_CELL_MEDIUM : 0) | (b ? RS_CELL_BENDS : 0);
 }
 
-/* Bricks of RS_BRICK^3 cells, for skipping empty space quickly. */
+/* Bricks of RS_BRICK^3 cells, for skipping empty space quickly: 1 where a
+ * cell holds medium. */
 __kernel void rs_brick_occupancy(__global const uchar* occ, __global uchar* bricks, rs_init_params p)
 {
   const int i = get_global_id(0), j = get_global_id(1), k = get_global_id(2);
@@ -206,7 +232,7 @@ __kernel void rs_brick_occupancy(__global const uchar* occ, __global uchar* bric
     {
       for (int a = i * RS_BRICK; a < min((i + 1) * RS_BRICK, cd.x); ++a)
       {
-        m |= occ[rs_lin(a, b, c, cd)];
+        m |= occ[rs_lin(a, b, c, cd)] & RS_CELL_MEDIUM;
       }
     }
   }

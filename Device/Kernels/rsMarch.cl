@@ -365,12 +365,13 @@ __kernel void rs_march(__global float4* ray_x, __global float4* ray_v, __global 
     const float3 dir = normalize(v);
     float3 x1;
     int bend = 0;
-    const int empty = rs_skip_empty(x, dir, c, cd, bd, s, brick_occ, cell_occ, &x1);
+    uchar cell;
+    const int empty = rs_skip_empty(x, dir, c, cd, bd, s, brick_occ, cell_occ, &x1, &cell);
     if (!empty)
     {
       /* One step of the ray equation (Eq. 2-3, second order); |x1 - x| <=
        * delta bounds the pieces per step (RS_MAX_PIECES). */
-      x1 = rs_ray_step(x, &v, grad_n, inv_s, pd);
+      x1 = rs_step(x, &v, cell, grad_n, inv_s, pd);
       bend = 1;
       meta.z += 1u;
     }

@@ -367,10 +367,11 @@ __kernel void rs_view(__global const float4* grad_n, __global const float4* sigm
         const int3 c = clamp(convert_int3(floor(up)), (int3)(0), cd.xyz - 1);
         const float3 dir = normalize(v);
         float3 x1;
-        const int empty = rs_skip_empty(x, dir, c, cd, bd, s, brick_occ, cell_occ, &x1);
+        uchar cell;
+        const int empty = rs_skip_empty(x, dir, c, cd, bd, s, brick_occ, cell_occ, &x1, &cell);
         if (!empty)
         {
-          x1 = rs_ray_step(x, &v, grad_n, inv_s, pd); /* as for the light rays */
+          x1 = rs_step(x, &v, cell, grad_n, inv_s, pd); /* as for the light rays */
           ++nsteps;
         }
         /* A ground plane inside the padded box: the ray ends on it. */

@@ -3,6 +3,11 @@
 // conserved in a layered medium). The marching kernel's path must match it
 // within 0.5 voxel over 50 voxels with a deflection of at least 10 voxels, and
 // its error must fall as the step squared (the second-order leapfrog step).
+// Steps that start in cells where no gradient sample can reach (no
+// RS_CELL_BENDS) go straight without sampling it: rays through a graded ball
+// in a faint absorber follow the same paths, to the last bit, as when every
+// step samples the gradient, for steps up to the largest allowed (the test
+// fails with the bending points dilated one point less at delta 4).
 #include "rsAnalytic.h"
 #include "rsDeviceTesting.h"
 #include "rsLightTransport.h"
@@ -72,6 +77,106 @@ PathError Trace(rs::LightTransport& transport, double stepSize)
 }
 }
 
+namespace
+{
+/**
+ * Paths of rays through a graded ball (n = 1.4 at its centre, 1 at radius 8
+ * voxels, smoothed by the prepared volume) in a faint absorber (sigma_a =
+ * 1e-4 per voxel, so that every cell holds medium and is stepped through,
+ * with or without a gradient within reach) filling a grid of 40^3, from
+ * the grid's face at offsets from the axis of 0 to 9 voxels; `alwaysBend`:
+ * every step samples the gradient (RS_ALWAYS_BEND).
+ */
+bool BallPaths(double stepSize, bool alwaysBend, std::vector<std::vector<glm::dvec3>>& paths)
+{
+  const int N = 40;
+  rs::Grid grid;
+  grid.dims = { N, N, N };
+  grid.origin = glm::dvec3(0.0);
+  grid.spacing = glm::dvec3(1.0);
+  const std::size_t n = grid.numberOfPoints();
+  std::vector<float> zero(3 * n, 0.0f), faint(3 * n, 1e-4f), index(n, 1.0f);
+  const double c = 0.5 * (N - 1), R = 8.0;
+  for (int z = 0; z < N; ++z)
+    for (int y = 0; y < N; ++y)
+      for (int x = 0; x < N; ++x)
+      {
+        const double r2 = ((x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c)) / (R * R);
+        index[x + N * (y + N * z)] = r2 < 1.0 ? static_cast<float>(1.0 + 0.4 * (1.0 - r2)) : 1.0f;
+      }
+  rs::MaterialVolume m;
+  m.grid = grid;
+  m.sigma_s = zero.data();
+  m.sigma_a = faint.data();
+  m.n = index.data();
+  rs::TransportSettings settings;
+  settings.stepSize = stepSize;
+  std::vector<glm::dvec3> origins, directions;
+  for (int k = 0; k < 10; ++k)
+  {
+    origins.push_back(glm::dvec3(0.41 * k, c + k, c + 0.37 * k));
+    directions.push_back(glm::dvec3(1.0, 0.05, 0.0));
+  }
+  rs::testing::SetExtraBuildOptions(alwaysBend ? "-DRS_ALWAYS_BEND=1" : "");
+  rs::LightTransport transport;
+  const bool ok = rs::testing::TracePaths(
+    transport, m, origins, directions, settings, static_cast<int>(3.0 * N / stepSize), paths);
+  rs::testing::SetExtraBuildOptions("");
+  if (!ok)
+  {
+    std::printf("TracePaths failed: %s\n", transport.LastError().c_str());
+  }
+  return ok;
+}
+
+/** Whether the straight steps leave every path of BallPaths unchanged. */
+bool StraightStepsExact()
+{
+  bool ok = true;
+  for (double stepSize : { 0.5, 1.5, 4.0 })
+  {
+    std::vector<std::vector<glm::dvec3>> straight, bent;
+    if (!BallPaths(stepSize, false, straight) || !BallPaths(stepSize, true, bent) ||
+      straight.size() != bent.size())
+    {
+      return false;
+    }
+    std::size_t points = 0, differing = 0;
+    double deflection = 0.0;
+    for (std::size_t r = 0; r < bent.size(); ++r)
+    {
+      points += bent[r].size();
+      differing += straight[r].size() != bent[r].size() ? 1 : 0;
+      for (std::size_t i = 0; i < std::min(straight[r].size(), bent[r].size()); ++i)
+      {
+        differing += straight[r][i] != bent[r][i] ? 1 : 0;
+      }
+      if (!bent[r].empty())
+      {
+        const glm::dvec3& e = bent[r].back();
+        const glm::dvec3 o(0.41 * r, 19.5 + r, 19.5 + 0.37 * r);
+        const glm::dvec3 straightEnd = o + (e.x - o.x) * glm::dvec3(1.0, 0.05, 0.0);
+        deflection = std::max(deflection, glm::length(e - straightEnd));
+      }
+    }
+    std::printf("graded ball, delta %.1f: %zu points, %zu differ from every step sampling the "
+                "gradient; largest deflection %.2f voxels\n",
+      stepSize, points, differing, deflection);
+    if (differing != 0 || points < 10 * 35 / stepSize)
+    {
+      std::printf("ERROR: the straight steps change the paths (or the paths were cut short)\n");
+      ok = false;
+    }
+    if (!(deflection > 1.0))
+    {
+      std::printf("ERROR: the ball does not bend the rays: the comparison shows nothing\n");
+      ok = false;
+    }
+  }
+  return ok;
+}
+}
+
 int TestGradientIndexPath(int, char*[])
 {
   rs::LightTransport transport;
@@ -114,5 +219,6 @@ int TestGradientIndexPath(int, char*[])
       ok = false;
     }
   }
+  ok = StraightStepsExact() && ok;
   return ok ? 0 : 1;
 }
