@@ -141,6 +141,14 @@ struct ViewSettings
    */
   int firstSample = 0;
   int totalSamples = 0;
+  /**
+   * Nonzero: the irradiance given to Render() has these values whenever it
+   * comes with this version (and TransportSettings::materialVersion is
+   * nonzero too), so the view pass's per-point fields (sigma_t and the
+   * in-scattering source) built from it are kept for the next render with
+   * the same versions. 0: rebuilt every render.
+   */
+  std::uint64_t irradianceVersion = 0;
 };
 
 /** The rendered image, row by row from the bottom (pixel (i, j) at i + width j). */
@@ -151,6 +159,7 @@ struct ViewResult
   std::vector<float>
     exitDirection;           //!< 3 floats per pixel (test support): direction after the medium
   std::uint64_t steps = 0;   //!< ray-equation steps of all view rays
+  bool fieldsReused = false; //!< the per-point fields of the last render were kept
   double seconds = 0.0;      //!< view kernel (device time)
   double totalSeconds = 0.0; //!< wall clock of the view pass
 };

@@ -174,13 +174,26 @@ void ViewPass::Run(const PreparedVolume& vol, const MaterialVolume& material,
   cl::Program& program = ctx.Program("rsView.cl", rsViewKernel, MarchPass::KernelDefines(settings));
   // sigma_t and the in-scattering source, per h, built on the device from the
   // prepared material fields and the irradiance (rs_view_fields).
-  Ensure(B.sigmaT, ctx, "sigma_t", n);
-  Ensure(B.source, ctx, "source", n);
-  Ensure(B.irradiance, ctx, "irradiance", 3 * n, CL_MEM_READ_ONLY);
-  B.irradiance.Write(q, irradiance.data(), 3 * n, false);
-  cl::Kernel kf(program, "rs_view_fields");
-  SetArgs(kf, vol.fields, vol.nRaw, B.irradiance, B.sigmaT, B.source, vol.Dims());
-  q.enqueueNDRangeKernel(kf, cl::NullRange, LinearRange(n), cl::NDRange(LinearLocal));
+  // Kept from the last render when the material and the irradiance carry the
+  // same nonzero versions (ViewSettings::irradianceVersion).
+  const std::string fieldsKey = settings.materialVersion != 0 && view.irradianceVersion != 0
+    ? InitPass::Signature(material, settings, ctx.DeviceKey()) + "|" +
+      std::to_string(view.irradianceVersion)
+    : std::string();
+  result.fieldsReused =
+    !fieldsKey.empty() && fieldsKey == B.fieldsKey && B.sigmaT.Size() == n && B.source.Size() == n;
+  if (!result.fieldsReused)
+  {
+    B.fieldsKey.clear();
+    Ensure(B.sigmaT, ctx, "sigma_t", n);
+    Ensure(B.source, ctx, "source", n);
+    Ensure(B.irradiance, ctx, "irradiance", 3 * n, CL_MEM_READ_ONLY);
+    B.irradiance.Write(q, irradiance.data(), 3 * n, false);
+    cl::Kernel kf(program, "rs_view_fields");
+    SetArgs(kf, vol.fields, vol.nRaw, B.irradiance, B.sigmaT, B.source, vol.Dims());
+    q.enqueueNDRangeKernel(kf, cl::NullRange, LinearRange(n), cl::NDRange(LinearLocal));
+    B.fieldsKey = fieldsKey;
+  }
 
   const rs_view_params params = ViewPass::ViewParams(vol, plane, view);
   CLBuffer<rs_view_params> bP(ctx, "view", 1, CL_MEM_READ_ONLY);

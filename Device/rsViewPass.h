@@ -15,6 +15,7 @@
 #include "rsResults.h"
 #include "rsView.h"
 
+#include <string>
 #include <vector>
 
 namespace rs
@@ -35,6 +36,9 @@ struct ViewBuffers
   CLBuffer<cl_float4> sigmaT, source, radiance, transmittance, exitDirection, planeE;
   CLBuffer<cl_float> irradiance;
   CLBuffer<cl_uint> steps;
+  /** What sigmaT and source were built from (empty: nothing kept; ViewSettings::irradianceVersion).
+   */
+  std::string fieldsKey;
   std::uint64_t planeKey = 0; // hash of what planeE was built from (0: nothing yet)
 };
 

@@ -123,6 +123,8 @@ struct vtkRefractiveScatteringFilter::vtkInternals
   std::optional<LightKey> LightRun;
   rs::TransportResult Light;
   std::vector<float> Irradiance; // direct + scattered
+  // Counts the values Irradiance has held (rs::ViewSettings::irradianceVersion).
+  std::uint64_t IrradianceVersion = 0;
 
   // The view pass of this execution.
   rs::ViewResult View;
@@ -556,6 +558,7 @@ bool vtkRefractiveScatteringFilter::RunLightPass(const vtkRSFilterScene& scene, 
   {
     I.Irradiance[i] += I.Light.scatteredIrradiance[i];
   }
+  ++I.IrradianceVersion;
   if (this->MultipleScattering && !I.Light.lattice.converged)
   {
     vtkWarningMacro("The diffusion stopped at MaxIterations ("
@@ -576,8 +579,10 @@ bool vtkRefractiveScatteringFilter::RunViewPass(const vtkRSFilterScene& scene, d
     this->UpdateProgress(share + (1.0 - share) * p);
     return !this->CheckAbort();
   };
+  rs::ViewSettings view = scene.View;
+  view.irradianceVersion = I.IrradianceVersion;
   if (!I.Transport.Render(material, I.Irradiance, scene.Scene.Lights, I.Light.plane, scene.Settings,
-        scene.View, I.View, progress))
+        view, I.View, progress))
   {
     if (this->GetAbortExecute())
     {

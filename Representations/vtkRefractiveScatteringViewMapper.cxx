@@ -315,6 +315,7 @@ bool vtkRefractiveScatteringViewMapper::UpdateImage(vtkViewport* viewport)
     this->ProgressiveSamples > 0 ? std::min(this->ProgressiveSamples, total - first) : total;
   view.firstSample = first;
   view.totalSamples = total;
+  view.irradianceVersion = I.MaterialVersion; // the irradiance is read with the input
   view.camera.samplesPerPixel = count;
   rs::ViewResult result;
   if (!I.Transport.Render(

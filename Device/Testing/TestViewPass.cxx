@@ -603,6 +603,72 @@ bool TestProgressive(rs::LightTransport& t)
   return ok;
 }
 
+/**
+ * The per-point fields kept between renders (ViewSettings::irradianceVersion):
+ * a render with the version of the last one reuses them and gives the same
+ * image; a new version with another irradiance gives that irradiance's image,
+ * the one of a render that keeps nothing (version 0).
+ */
+bool TestKeptFields(rs::LightTransport& t)
+{
+  bool ok = true;
+  rslt::Medium m = rslt::MakeMedium(20, 20, 20,
+    [&](int x, int y, int z, float& s, float& a, float&)
+    {
+      const double r =
+        std::sqrt((x - 9.5) * (x - 9.5) + (y - 9.5) * (y - 9.5) + (z - 9.5) * (z - 9.5));
+      if (r <= 8.0)
+      {
+        s = 0.3f;
+        a = 0.05f;
+      }
+    });
+  const std::size_t n = m.volume().grid.numberOfPoints();
+  std::vector<float> phiA(3 * n), phiB(3 * n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      phiA[3 * i + c] = 1.0f + 0.1f * c;
+      phiB[3 * i + c] = 2.0f + 0.001f * static_cast<float>(i % 97); // another irradiance
+    }
+  }
+  rs::TransportSettings settings;
+  settings.materialVersion = 21;
+  rs::ViewSettings vs;
+  vs.camera.position = glm::dvec3(9.5, -40, 20);
+  vs.camera.focalPoint = glm::dvec3(9.5);
+  vs.camera.viewUp = glm::dvec3(0, 0, 1);
+  vs.camera.width = 32;
+  vs.camera.height = 24;
+  auto render = [&](const std::vector<float>& phi, std::uint64_t version, rs::ViewResult& r)
+  {
+    vs.irradianceVersion = version;
+    if (!t.Render(m.volume(), phi, {}, rs::PlaneIrradiance(), settings, vs, r))
+    {
+      std::printf("ERROR: Render failed: %s\n", t.LastError().c_str());
+      return false;
+    }
+    return true;
+  };
+  rs::ViewResult a1, a2, b1, b0, a0;
+  if (!render(phiA, 1, a1) || !render(phiA, 1, a2) || !render(phiB, 2, b1) ||
+    !render(phiB, 0, b0) || !render(phiA, 0, a0))
+  {
+    return false;
+  }
+  std::printf("Kept fields: reused %d %d %d %d %d (versions 1, 1, 2, 0, 0)\n", a1.fieldsReused,
+    a2.fieldsReused, b1.fieldsReused, b0.fieldsReused, a0.fieldsReused);
+  ok &= Check(
+    !a1.fieldsReused && a2.fieldsReused && !b1.fieldsReused && !b0.fieldsReused && !a0.fieldsReused,
+    "the fields were kept or rebuilt against their versions");
+  ok &= Check(a2.radiance == a1.radiance, "a render with kept fields differs from the first");
+  ok &= Check(a1.radiance == a0.radiance, "the first render with a version differs from none");
+  ok &= Check(b1.radiance == b0.radiance, "a new version does not render its irradiance");
+  ok &= Check(b1.radiance != a1.radiance, "the two irradiances give one image: the test is blind");
+  return ok;
+}
+
 int TestViewPass(int, char*[])
 {
   rs::LightTransport t;
@@ -613,5 +679,6 @@ int TestViewPass(int, char*[])
   ok &= TestCaustic(t);
   ok &= TestEnvironmentLights();
   ok &= TestProgressive(t);
+  ok &= TestKeptFields(t);
   return ok ? 0 : 1;
 }
