@@ -41,8 +41,12 @@ inline std::size_t RoundUp(std::size_t n, std::size_t m)
 // changes.
 // Work-group of the 1-D kernels without local memory.
 constexpr std::size_t LinearLocal = 64;
-// Work-group of the 3-D grid kernels without local memory: rows of 16 points.
-constexpr std::size_t GridLocal[3] = { 16, 4, 1 };
+// Work-group of the 3-D grid kernels without local memory: rows of 64 points
+// along x. A CPU device runs a group's work items one after another, so a
+// row streams through each plane of the grid rather than jumping to the next
+// row every few points (Documentation/performance.md); on a GPU a row is
+// coalesced.
+constexpr std::size_t GridLocal[3] = { 64, 1, 1 };
 
 inline cl::NDRange LinearRange(std::size_t n)
 {
