@@ -195,6 +195,7 @@ void LatticePass::Build(const TransportSettings& settings, int walls)
     // local memory whatever BlockSize says.
     { "RS_B", std::to_string(this->blocked ? this->blockEdge : 2) },
     { "RS_STEPS", std::to_string(settings.stepsPerLaunch) },
+    { "RS_CONTIGUOUS_SHARES", ctx.IsCpu() ? "1" : "0" },
     { "RS_REFLECT", std::to_string(walls) } };
   cl::Program& program = ctx.Program("rsLattice.cl", rsLatticeKernel, defines);
   this->kParams = cl::Kernel(program, "rs_lbl_params");

@@ -39,8 +39,9 @@
  * Every kernel takes the lattice's dimensions and scalars in one
  * rs_lattice_params (rsDeviceTypes.h). Compile-time constants (-D): RS_B
  * (block edge b), RS_STEPS (LBL steps per launch of the blocked kernel),
- * RS_REFLECT (test only: 1, every wall reflects; 2, the grid's walls across
- * x and y reflect, a laterally infinite slab).
+ * RS_CONTIGUOUS_SHARES (1 on CPU devices: rs_share), RS_REFLECT (test only:
+ * 1, every wall reflects; 2, the grid's walls across x and y reflect, a
+ * laterally infinite slab).
  */
 
 #ifndef RS_B
@@ -729,6 +730,27 @@ __kernel __attribute__((reqd_work_group_size(RS_B3, 1, 1))) void rs_lbl_block(
   }
 }
 
+/* The share of [0, count) a work-item of a reduction visits: (begin, end,
+ * stride). On a GPU (RS_CONTIGUOUS_SHARES 0) the items stride through the
+ * range together, so that neighbours read neighbouring elements; a CPU device
+ * runs a group's items one after another, and there each item takes one
+ * contiguous run, which streams through memory instead of touching a new
+ * cache line at every element. */
+#ifndef RS_CONTIGUOUS_SHARES
+#define RS_CONTIGUOUS_SHARES 0
+#endif
+static inline int3 rs_share(int count)
+{
+  const int gid = get_global_id(0), size = get_global_size(0);
+  if (RS_CONTIGUOUS_SHARES)
+  {
+    const int chunk = (count + size - 1) / size;
+    const int begin = min(gid * chunk, count);
+    return (int3)(begin, min(begin + chunk, count), 1);
+  }
+  return (int3)(gid, count, size);
+}
+
 /* The work-group's sums of m arrays of local_size float4 each, held in
  * scratch one after the other (a tree reduction): work-item 0 writes sum j to
  * out[j]. Every work-item of the group must call it. */
@@ -765,7 +787,8 @@ __kernel void rs_lbl_monitor(__global const float4* phi, __global const float4* 
   const int nsites = lat.num_sites;
   const int lid = get_local_id(0), n = get_local_size(0);
   float4 acc = (float4)(0.0f), dacc = (float4)(0.0f);
-  for (int k = get_global_id(0); k < nsites; k += get_global_size(0))
+  const int3 share = rs_share(nsites);
+  for (int k = share.x; k < share.y; k += share.z)
   {
     acc += phi[sites[k]];
     dacc += dphi[sites[k]];
@@ -815,7 +838,8 @@ __kernel void rs_lbl_tail_moments(__global const float4* d0, __global const floa
   {
     acc[j] = cmp[j] = (float4)(0.0f);
   }
-  for (int k = get_global_id(0); k < count; k += get_global_size(0))
+  const int3 share = rs_share(count);
+  for (int k = share.x; k < share.y; k += share.z)
   {
     const float4 x = d0[k];
     rs_kahan_local(&acc[0], &cmp[0], x * x);
@@ -844,7 +868,8 @@ __kernel void rs_lbl_content(__global const float4* f, __global const float4* de
   const int count = lat.count;
   const int lid = get_local_id(0);
   float4 R = (float4)(0.0f), Rc = (float4)(0.0f);
-  for (int k = get_global_id(0); k < count; k += get_global_size(0))
+  const int3 share = rs_share(count);
+  for (int k = share.x; k < share.y; k += share.z)
   {
     float4 content = (float4)(0.0f);
     for (int i = 0; i < 6; ++i)
@@ -853,7 +878,8 @@ __kernel void rs_lbl_content(__global const float4* f, __global const float4* de
     }
     rs_kahan_local(&R, &Rc, content);
   }
-  for (int k = get_global_id(0); k < n_iface; k += get_global_size(0))
+  const int3 iface_share = rs_share(n_iface);
+  for (int k = iface_share.x; k < iface_share.y; k += iface_share.z)
   {
     rs_kahan_local(&R, &Rc, iface[k]);
   }
@@ -905,7 +931,8 @@ __kernel void rs_lbl_tail_change(__global const float4* d0, __global const float
   const int count = lat.count;
   const int lid = get_local_id(0);
   float4 acc = (float4)(0.0f), cmp = (float4)(0.0f);
-  for (int k = get_global_id(0); k < count; k += get_global_size(0))
+  const int3 share = rs_share(count);
+  for (int k = share.x; k < share.y; k += share.z)
   {
     const float4 v = c0 * d0[k] + c1 * d1[k] + c2 * d2[k];
     rs_kahan_local(&acc, &cmp, v * v);
