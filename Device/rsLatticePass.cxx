@@ -195,8 +195,7 @@ void LatticePass::Build(const TransportSettings& settings, int walls)
     // local memory whatever BlockSize says.
     { "RS_B", std::to_string(this->blocked ? this->blockEdge : 2) },
     { "RS_STEPS", std::to_string(settings.stepsPerLaunch) },
-    { "RS_CONTIGUOUS_SHARES", ctx.IsCpu() ? "1" : "0" },
-    { "RS_REFLECT", std::to_string(walls) } };
+    { "RS_CONTIGUOUS_SHARES", ctx.IsCpu() ? "1" : "0" }, { "RS_REFLECT", std::to_string(walls) } };
   cl::Program& program = ctx.Program("rsLattice.cl", rsLatticeKernel, defines);
   this->kParams = cl::Kernel(program, "rs_lbl_params");
   this->kSpill = cl::Kernel(program, "rs_lbl_spill_weights");
@@ -264,7 +263,7 @@ void LatticePass::SetupMonitor(const MaterialVolume& m)
   {
     this->sites.Write(this->Context.Queue(), monitored, true);
   }
-  this->sums = CLBuffer<cl_float4>(this->Context, "sums", MaxGroupSlots * MonitorGroups);
+  this->sums = CLBuffer<cl_float4>(this->Context, "sums", MaxGroupSlots * MonitorItems);
 }
 
 //------------------------------------------------------------------------------
@@ -356,8 +355,7 @@ void LatticePass::Monitor(glm::dvec3& total, glm::dvec3& increment)
   {
     return;
   }
-  SetArgs(this->kMonitor, this->phi, this->Dphi(0), this->sites, this->sums,
-    cl::Local(2 * MonitorLocal * sizeof(cl_float4)), this->Params());
+  SetArgs(this->kMonitor, this->phi, this->Dphi(0), this->sites, this->sums, this->Params());
   const GroupTotals t = this->SumGroups(this->kMonitor, 2);
   total = t[0];
   increment = t[1];
@@ -368,16 +366,17 @@ LatticePass::GroupTotals LatticePass::SumGroups(cl::Kernel& kernel, int slots)
 {
   cl::CommandQueue& q = this->Context.DiffusionQueue();
   q.enqueueNDRangeKernel(
-    kernel, cl::NullRange, cl::NDRange(MonitorGroups * MonitorLocal), cl::NDRange(MonitorLocal));
-  cl_float4 sums[MaxGroupSlots * MonitorGroups];
-  this->sums.Read(q, sums, static_cast<std::size_t>(slots) * MonitorGroups);
+    kernel, cl::NullRange, cl::NDRange(MonitorItems), cl::NDRange(MonitorLocal));
+  // The work-items' partial sums, added here in double precision.
+  std::vector<cl_float4> sums(static_cast<std::size_t>(slots) * MonitorItems);
+  this->sums.Read(q, sums.data(), sums.size());
   GroupTotals t;
   t.fill(glm::dvec3(0.0));
-  for (int g = 0; g < MonitorGroups; ++g)
+  for (int g = 0; g < MonitorItems; ++g)
   {
     for (int j = 0; j < slots; ++j)
     {
-      t[j] += Vec3(sums[slots * g + j]);
+      t[j] += Vec3(sums[static_cast<std::size_t>(slots) * g + j]);
     }
   }
   return t;
@@ -397,8 +396,7 @@ void LatticePass::BeginTrackedLaunch()
 void LatticePass::Moments()
 {
   SetArgs(this->kMoments, this->Dphi(0), this->Dphi(1), this->Dphi(2), this->phi, this->P1,
-    this->P2, this->escaped, this->Snapshot(0), this->sums,
-    cl::Local(MaxGroupSlots * MonitorLocal * sizeof(cl_float4)), this->Params());
+    this->P2, this->escaped, this->Snapshot(0), this->sums, this->Params());
   const GroupTotals t = this->SumGroups(this->kMoments, MaxGroupSlots); // RS_TAIL_MOMENTS
   LaunchMoments m;
   for (int j = 0; j <= TailOrder; ++j)
@@ -420,7 +418,7 @@ glm::dvec3 LatticePass::Content()
 {
   const cl_int nIface = this->blocked ? static_cast<cl_int>(this->iface[this->parity].Size()) : 0;
   SetArgs(this->kContent, this->f, this->debt, this->iface[this->parity], nIface, this->sums,
-    cl::Local(MonitorLocal * sizeof(cl_float4)), this->Params());
+    this->Params());
   return this->SumGroups(this->kContent, 1)[0];
 }
 
@@ -584,7 +582,7 @@ LatticePass::TailFit LatticePass::Fit()
       }
     }
     SetArgs(this->kChange, this->Dphi(0), this->Dphi(1), this->Dphi(2), cj[0], cj[1], cj[2],
-      this->sums, cl::Local(MonitorLocal * sizeof(cl_float4)), this->Params());
+      this->sums, this->Params());
     const glm::dvec3 v2 = this->SumGroups(this->kChange, 1)[0];
     for (int c = 0; c < 3; ++c)
     {

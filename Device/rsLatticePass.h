@@ -104,12 +104,13 @@ private:
   void SetupMonitor(const MaterialVolume& m);
   void Launch();
   void Monitor(glm::dvec3& total, glm::dvec3& increment);
-  //! the most sums per work-group a reduction kernel writes (RS_TAIL_MOMENTS)
+  //! the most sums per work-item a reduction kernel writes (RS_TAIL_MOMENTS)
   static constexpr int MaxGroupSlots = 6;
   using GroupTotals = std::array<glm::dvec3, MaxGroupSlots>;
   /**
    * Runs a reduction kernel (its arguments set) over the monitor's
-   * work-groups and adds each of its `slots` sums per group over the groups.
+   * work-items and adds each of its `slots` sums per item over the items,
+   * in double precision.
    */
   GroupTotals SumGroups(cl::Kernel& kernel, int slots);
   /** The lattice's content (density still in it, debts subtracted), per channel. */
@@ -201,6 +202,7 @@ private:
   std::uint64_t mediumSites = 0; // sites the kernels update (sigma_t > 0, in front of the plane)
   static constexpr int MonitorGroups = 16;
   static constexpr int MonitorLocal = 64;
+  static constexpr int MonitorItems = MonitorGroups * MonitorLocal; // partial sums per reduction
 };
 
 }

@@ -751,41 +751,25 @@ static inline int3 rs_share(int count)
   return (int3)(gid, count, size);
 }
 
-/* The work-group's sums of m arrays of local_size float4 each, held in
- * scratch one after the other (a tree reduction): work-item 0 writes sum j to
- * out[j]. Every work-item of the group must call it. */
-static inline void rs_group_sums(__local float4* scratch, int m, __global float4* out)
+/* A reduction's partial sums: work-item g writes its m running sums, less
+ * their Kahan compensations, to out[m g + j]; the host adds them in double
+ * precision, so the totals hardly depend on the order the items summed in. */
+static inline void rs_item_sums(const float4* acc, const float4* cmp, int m, __global float4* out)
 {
-  const int lid = get_local_id(0), n = get_local_size(0);
-  barrier(CLK_LOCAL_MEM_FENCE);
-  for (int s = n / 2; s > 0; s >>= 1)
+  const size_t g = get_global_id(0);
+  for (int j = 0; j < m; ++j)
   {
-    if (lid < s)
-    {
-      for (int j = 0; j < m; ++j)
-      {
-        scratch[j * n + lid] += scratch[j * n + lid + s];
-      }
-    }
-    barrier(CLK_LOCAL_MEM_FENCE);
-  }
-  if (lid == 0)
-  {
-    for (int j = 0; j < m; ++j)
-    {
-      out[j] = scratch[j * n];
-    }
+    out[(size_t)m * g + j] = acc[j] - cmp[j];
   }
 }
 
 /* Sums, per channel, the accumulated fluence (sums[2 g]) and the last
  * launch's increment (sums[2 g + 1]) of the monitored sites, for the
- * convergence test: one work-group g reduces a share of the sites. */
+ * convergence test: work-item g reduces a share of the sites. */
 __kernel void rs_lbl_monitor(__global const float4* phi, __global const float4* dphi,
-  __global const int* sites, __global float4* sums, __local float4* scratch, rs_lattice_params lat)
+  __global const int* sites, __global float4* sums, rs_lattice_params lat)
 {
   const int nsites = lat.num_sites;
-  const int lid = get_local_id(0), n = get_local_size(0);
   float4 acc = (float4)(0.0f), dacc = (float4)(0.0f);
   const int3 share = rs_share(nsites);
   for (int k = share.x; k < share.y; k += share.z)
@@ -793,9 +777,8 @@ __kernel void rs_lbl_monitor(__global const float4* phi, __global const float4* 
     acc += phi[sites[k]];
     dacc += dphi[sites[k]];
   }
-  scratch[lid] = acc;
-  scratch[n + lid] = dacc;
-  rs_group_sums(scratch, 2, sums + 2 * get_group_id(0));
+  const float4 total[2] = { acc, dacc }, none[2] = { (float4)(0.0f), (float4)(0.0f) };
+  rs_item_sums(total, none, 2, sums);
 }
 
 /*
@@ -820,7 +803,7 @@ static inline void rs_kahan_local(float4* sum, float4* c, float4 x)
   *sum = t;
 }
 
-/* Work-group sums, per channel, of the newest launch's increment d0 against
+/* Work-item sums, per channel, of the newest launch's increment d0 against
  * itself and the two before (d1, d2), of phi^2, and of the newest launch's
  * absorbed and escaped power:
  * sums[6 g + j] = (d0.d0, d0.d1, d0.d2, phi.phi, absorbed, escaped). */
@@ -828,11 +811,9 @@ static inline void rs_kahan_local(float4* sum, float4* c, float4 x)
 __kernel void rs_lbl_tail_moments(__global const float4* d0, __global const float4* d1,
   __global const float4* d2, __global const float4* phi, __global const float4* P1,
   __global const float4* P2, __global const float4* escaped,
-  __global const float4* escaped_before, __global float4* sums, __local float4* scratch,
-  rs_lattice_params lat)
+  __global const float4* escaped_before, __global float4* sums, rs_lattice_params lat)
 {
   const int count = lat.count;
-  const int lid = get_local_id(0), n = get_local_size(0);
   float4 acc[RS_TAIL_MOMENTS], cmp[RS_TAIL_MOMENTS];
   for (int j = 0; j < RS_TAIL_MOMENTS; ++j)
   {
@@ -852,21 +833,15 @@ __kernel void rs_lbl_tail_moments(__global const float4* d0, __global const floa
     rs_kahan_local(&acc[4], &cmp[4], (float4)(((1.0f - a.xyz) / w.xyz) * x.xyz, 0.0f));
     rs_kahan_local(&acc[5], &cmp[5], escaped[k] - escaped_before[k]);
   }
-  for (int j = 0; j < RS_TAIL_MOMENTS; ++j)
-  {
-    scratch[j * n + lid] = acc[j];
-  }
-  rs_group_sums(scratch, RS_TAIL_MOMENTS, sums + RS_TAIL_MOMENTS * get_group_id(0));
+  rs_item_sums(acc, cmp, RS_TAIL_MOMENTS, sums);
 }
 
-/* Work-group sums of the density still in the lattice, per channel:
+/* Work-item sums of the density still in the lattice, per channel:
  * directional densities and block interfaces, minus the debts. */
 __kernel void rs_lbl_content(__global const float4* f, __global const float4* debt,
-  __global const float4* iface, int n_iface, __global float4* sums, __local float4* scratch,
-  rs_lattice_params lat)
+  __global const float4* iface, int n_iface, __global float4* sums, rs_lattice_params lat)
 {
   const int count = lat.count;
-  const int lid = get_local_id(0);
   float4 R = (float4)(0.0f), Rc = (float4)(0.0f);
   const int3 share = rs_share(count);
   for (int k = share.x; k < share.y; k += share.z)
@@ -883,8 +858,7 @@ __kernel void rs_lbl_content(__global const float4* f, __global const float4* de
   {
     rs_kahan_local(&R, &Rc, iface[k]);
   }
-  scratch[lid] = R;
-  rs_group_sums(scratch, 1, sums + get_group_id(0));
+  rs_item_sums(&R, &Rc, 1, sums);
 }
 
 /* Adds the tail, per channel w0 and w1 times the increments of the last two
@@ -920,16 +894,15 @@ __kernel void rs_lbl_tail_apply(__global float4* f, __global float4* debt, __glo
   }
 }
 
-/* Work-group sums, per channel, of (c0 d0 + c1 d1 + c2 d2)^2: the squared
+/* Work-item sums, per channel, of (c0 d0 + c1 d1 + c2 d2)^2: the squared
  * norm of a combination of the last launches' increments (the change of the
  * extrapolated result), formed per site so that no cancellation between
  * large sums limits its precision. */
 __kernel void rs_lbl_tail_change(__global const float4* d0, __global const float4* d1,
   __global const float4* d2, float4 c0, float4 c1, float4 c2, __global float4* sums,
-  __local float4* scratch, rs_lattice_params lat)
+  rs_lattice_params lat)
 {
   const int count = lat.count;
-  const int lid = get_local_id(0);
   float4 acc = (float4)(0.0f), cmp = (float4)(0.0f);
   const int3 share = rs_share(count);
   for (int k = share.x; k < share.y; k += share.z)
@@ -937,6 +910,5 @@ __kernel void rs_lbl_tail_change(__global const float4* d0, __global const float
     const float4 v = c0 * d0[k] + c1 * d1[k] + c2 * d2[k];
     rs_kahan_local(&acc, &cmp, v * v);
   }
-  scratch[lid] = acc;
-  rs_group_sums(scratch, 1, sums + get_group_id(0));
+  rs_item_sums(&acc, &cmp, 1, sums);
 }
