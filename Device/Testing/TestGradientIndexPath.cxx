@@ -10,6 +10,7 @@
 // fails with the bending points dilated one point less at delta 4).
 #include "rsAnalytic.h"
 #include "rsDeviceTesting.h"
+#include "rsLatticeTestUtilities.h"
 #include "rsLightTransport.h"
 
 #include <cmath>
@@ -90,25 +91,14 @@ namespace
 bool BallPaths(double stepSize, bool alwaysBend, std::vector<std::vector<glm::dvec3>>& paths)
 {
   const int N = 40;
-  rs::Grid grid;
-  grid.dims = { N, N, N };
-  grid.origin = glm::dvec3(0.0);
-  grid.spacing = glm::dvec3(1.0);
-  const std::size_t n = grid.numberOfPoints();
-  std::vector<float> zero(3 * n, 0.0f), faint(3 * n, 1e-4f), index(n, 1.0f);
   const double c = 0.5 * (N - 1), R = 8.0;
-  for (int z = 0; z < N; ++z)
-    for (int y = 0; y < N; ++y)
-      for (int x = 0; x < N; ++x)
-      {
-        const double r2 = ((x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c)) / (R * R);
-        index[x + N * (y + N * z)] = r2 < 1.0 ? static_cast<float>(1.0 + 0.4 * (1.0 - r2)) : 1.0f;
-      }
-  rs::MaterialVolume m;
-  m.grid = grid;
-  m.sigma_s = zero.data();
-  m.sigma_a = faint.data();
-  m.n = index.data();
+  const rslt::Medium m = rslt::MakeMedium(N, N, N,
+    [&](int x, int y, int z, float&, float& a, float& n)
+    {
+      const double r2 = ((x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c)) / (R * R);
+      a = 1e-4f;
+      n = r2 < 1.0 ? static_cast<float>(1.0 + 0.4 * (1.0 - r2)) : 1.0f;
+    });
   rs::TransportSettings settings;
   settings.stepSize = stepSize;
   std::vector<glm::dvec3> origins, directions;
@@ -119,8 +109,8 @@ bool BallPaths(double stepSize, bool alwaysBend, std::vector<std::vector<glm::dv
   }
   rs::testing::SetExtraBuildOptions(alwaysBend ? "-DRS_ALWAYS_BEND=1" : "");
   rs::LightTransport transport;
-  const bool ok = rs::testing::TracePaths(
-    transport, m, origins, directions, settings, static_cast<int>(3.0 * N / stepSize), paths);
+  const bool ok = rs::testing::TracePaths(transport, m.volume(), origins, directions, settings,
+    static_cast<int>(3.0 * N / stepSize), paths);
   rs::testing::SetExtraBuildOptions("");
   if (!ok)
   {
